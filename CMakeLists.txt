@@ -1,0 +1,59 @@
+# Handover Studio: top-level build. Finds every dependency of the design once, here, so that the
+# folders below only declare their targets.
+cmake_minimum_required(VERSION 3.25)
+project(HandoverStudio VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HANDOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HANDOVER_BUILD_TESTS "Build the tests" ON)
+option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+# --- dependencies (all from Debian 12 packages; scripts/common.sh installs them) ---------------
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test)
+find_package(QCustomPlotQt6 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vs visp_vision visp_klt visp_robot)
+# VISPConfig.cmake sets CMAKE_CXX_STANDARD to its own (17): the project stays on C++20.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc features2d)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# ViSP exports plain variables, not targets: wrap them in one interface target whose headers are
+# treated as system headers (their warnings are not ours).
+add_library(handover_visp INTERFACE)
+target_include_directories(handover_visp SYSTEM INTERFACE ${VISP_INCLUDE_DIRS})
+target_link_libraries(handover_visp INTERFACE ${VISP_LIBRARIES})
+
+# The Debian QCustomPlot package only ships the "NONE" configuration: use it for every build type.
+set_target_properties(QCustomPlotQt6::QCustomPlotQt6 PROPERTIES
+  MAP_IMPORTED_CONFIG_RELEASE NONE MAP_IMPORTED_CONFIG_DEBUG NONE
+  MAP_IMPORTED_CONFIG_RELWITHDEBINFO NONE)
+
+# --- options applied to the project's own targets -----------------------------------------------
+add_library(handover_warnings INTERFACE)
+target_compile_options(handover_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(HANDOVER_SANITIZE)
+  target_compile_options(handover_warnings INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(handover_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(HANDOVER_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+
+add_subdirectory(core)
+add_subdirectory(drivers)
+add_subdirectory(app)
+add_subdirectory(ui)
+
+if(HANDOVER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,15 @@
+// A headless demonstration of the grip-control core: the minimum grip force f_nLS it computes for
+// each Table 1 object under a few loads, and the ν_w − ν_s hysteresis check of SPEC §6.
+#pragma once
+
+#include <ostream>
+
+#include "config/object_database.hpp"
+#include "params/control_parameters.hpp"
+
+namespace handover::app {
+
+void printCoreDemo(std::ostream& out, const ObjectDatabase& objects,
+                   const core::ControlParameters& parameters);
+
+}  // namespace handover::app

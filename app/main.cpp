@@ -1,0 +1,77 @@
+// Entry point of Handover Studio. Until the runtime and GUI land, it runs the core
+// demonstration (the default) or loads and validates the configuration files.
+#include <QCoreApplication>
+#include <QDir>
+#include <QString>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "config/object_database.hpp"
+#include "config/parameter_schema.hpp"
+#include "core_demo.hpp"
+
+#ifndef HANDOVER_RESOURCE_DIR
+#error "HANDOVER_RESOURCE_DIR must be defined by the build"
+#endif
+
+namespace {
+
+void printUsage() {
+  std::cout << "usage: handover-studio [--demo] [--resources DIR] [--set key=value ...]\n"
+               "\n"
+               "  --demo            print the grip force the control core computes for each\n"
+               "                    Table 1 object under a few loads (the default)\n"
+               "  --resources DIR   folder with parameters.json and objects.json\n"
+               "                    (default: " HANDOVER_RESOURCE_DIR
+               ")\n"
+               "  --set key=value   override a parameter of resources/parameters.json\n"
+               "  --help            this text\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication application(argc, argv);
+  QString resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+  std::vector<std::string> assignments;
+  const QStringList arguments = QCoreApplication::arguments();
+  for (int i = 1; i < arguments.size(); ++i) {
+    const QString& argument = arguments[i];
+    if (argument == QStringLiteral("--help") || argument == QStringLiteral("-h")) {
+      printUsage();
+      return 0;
+    }
+    if (argument == QStringLiteral("--demo")) continue;
+    if ((argument == QStringLiteral("--resources") || argument == QStringLiteral("--set")) &&
+        i + 1 < arguments.size()) {
+      if (argument == QStringLiteral("--resources")) {
+        resources = arguments[++i];
+      } else {
+        assignments.push_back(arguments[++i].toStdString());
+      }
+      continue;
+    }
+    std::cerr << "handover-studio: unknown or incomplete argument \"" << argument.toStdString()
+              << "\"; try --help\n";
+    return 2;
+  }
+  try {
+    const QDir folder(resources);
+    const auto schema =
+        handover::app::ParameterSchema::load(folder.filePath(QStringLiteral("parameters.json")));
+    const auto objects =
+        handover::app::ObjectDatabase::load(folder.filePath(QStringLiteral("objects.json")));
+    handover::core::ControlParameters parameters = schema.defaults();
+    for (const std::string& assignment : assignments) {
+      schema.applyAssignment(parameters, assignment, QStringLiteral("--set"));
+    }
+    handover::app::ParameterSchema::checkConsistency(parameters, QStringLiteral("--set"));
+    handover::app::printCoreDemo(std::cout, objects, parameters);
+  } catch (const std::exception& error) {
+    std::cerr << "handover-studio: " << error.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

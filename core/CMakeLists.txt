@@ -1,0 +1,16 @@
+# handover_core: the control laws, estimators, state machines and visual-servo math (SPEC §1–5).
+# No Qt, no I/O, no threads.
+add_library(handover_core STATIC
+  contact/pressure_distribution.cpp
+  contact/limit_surface.cpp
+  estimation/slip_observer.cpp
+  estimation/grasp_estimator.cpp
+  control/grip_controller.cpp
+  grasp/grasp_wrench.cpp
+  params/control_parameters.cpp
+)
+target_include_directories(handover_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handover_core PUBLIC Eigen3::Eigen PRIVATE handover_warnings)
+# The visual-servo math of SPEC §4 (a later issue) builds on these; linked now so the core's
+# dependency set is complete.
+target_link_libraries(handover_core PUBLIC Ceres::ceres handover_visp)

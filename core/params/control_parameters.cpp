@@ -1,0 +1,90 @@
+// Key bindings and component views of ControlParameters.
+#include "params/control_parameters.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace handover::core {
+namespace {
+
+constexpr std::array kBindings{
+    ParameterBinding{"contact.pressure_exponent", &ControlParameters::pressureExponent},
+    ParameterBinding{"contact.radius_exponent", &ControlParameters::radiusExponent},
+    ParameterBinding{"contact.static_margin", &ControlParameters::staticMargin},
+    ParameterBinding{"contact.threshold", &ControlParameters::contactThreshold},
+    ParameterBinding{"observer.gain", &ControlParameters::observerGain},
+    ParameterBinding{"observer.bristle_stiffness", &ControlParameters::bristleStiffness},
+    ParameterBinding{"observer.virtual_friction_scale", &ControlParameters::virtualFrictionScale},
+    ParameterBinding{"grip.proportional_gain", &ControlParameters::proportionalGain},
+    ParameterBinding{"grip.integral_gain", &ControlParameters::integralGain},
+    ParameterBinding{"grip.integrator_dc_gain", &ControlParameters::integratorDcGain},
+    ParameterBinding{"grip.min_force", &ControlParameters::minGripForce},
+    ParameterBinding{"grip.max_force", &ControlParameters::maxGripForce},
+    ParameterBinding{"grip.pivot_filter", &ControlParameters::pivotFilter},
+    ParameterBinding{"grip.release_rate", &ControlParameters::releaseRate},
+    ParameterBinding{"grip.sliding_force", &ControlParameters::slidingForce},
+    ParameterBinding{"loop.rate", &ControlParameters::loopRate},
+    ParameterBinding{"servo.gain", &ControlParameters::servoGain},
+    ParameterBinding{"servo.tolerance", &ControlParameters::servoTolerance},
+    ParameterBinding{"servo.trajectory_time", &ControlParameters::servoTrajectoryTime},
+    ParameterBinding{"fsm.share_ratio", &ControlParameters::shareRatio},
+    ParameterBinding{"fsm.withdraw_ratio", &ControlParameters::withdrawRatio},
+    ParameterBinding{"fsm.lift_threshold", &ControlParameters::liftThreshold},
+    ParameterBinding{"fsm.pull_threshold", &ControlParameters::pullThreshold},
+    ParameterBinding{"fsm.virtual_angle_threshold", &ControlParameters::virtualAngleThreshold},
+    ParameterBinding{"fsm.slip_velocity_threshold", &ControlParameters::slipVelocityThreshold},
+    ParameterBinding{"fsm.regrasp_distance", &ControlParameters::regraspDistance},
+    ParameterBinding{"sensor.force_noise", &ControlParameters::forceNoise},
+};
+
+}  // namespace
+
+std::span<const ParameterBinding> parameterBindings() {
+  return kBindings;
+}
+
+const ParameterBinding* findParameterBinding(std::string_view key) {
+  for (const ParameterBinding& binding : kBindings) {
+    if (binding.key == key) return &binding;
+  }
+  return nullptr;
+}
+
+GripControllerParameters gripControllerParameters(const ControlParameters& p) {
+  GripControllerParameters g;
+  g.proportionalGain = p.proportionalGain;
+  g.integralGain = p.integralGain;
+  g.integratorDcGain = p.integratorDcGain;
+  g.minForce = p.minGripForce;
+  g.maxForce = p.maxGripForce;
+  g.pivotFilterAt500Hz = p.pivotFilter;
+  g.releaseRate = p.releaseRate;
+  g.slidingForce = p.slidingForce;
+  return g;
+}
+
+SlipObserverParameters slipObserverParameters(const ControlParameters& p) {
+  return {p.observerGain, p.bristleStiffness};
+}
+
+GraspEstimatorParameters graspEstimatorParameters(const ControlParameters& p, double mu,
+                                                  double delta, double viscousPerArea,
+                                                  double fingerOffset) {
+  GraspEstimatorParameters e;
+  e.friction.mu = mu;
+  e.friction.delta = delta;
+  e.friction.gamma = p.radiusExponent;
+  e.friction.viscousPerArea = viscousPerArea;
+  e.friction.contactThreshold = p.contactThreshold;
+  e.staticMargin = p.staticMargin;
+  e.virtualFrictionScale = p.virtualFrictionScale;
+  e.fingerOffset = fingerOffset;
+  e.observer = slipObserverParameters(p);
+  return e;
+}
+
+double sharingHysteresis(const ControlParameters& p, double objectWeight) {
+  return (p.withdrawRatio - p.shareRatio) * std::abs(objectWeight);
+}
+
+}  // namespace handover::core

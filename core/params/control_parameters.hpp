@@ -1,0 +1,70 @@
+// Every tunable number of the controller in one flat value type (SPEC §6), the binding of each
+// to its key in resources/parameters.json, and the views the individual components take.
+// Object-dependent friction (μ, β_a, δ) comes from the object database, not from here.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "control/grip_controller.hpp"
+#include "estimation/grasp_estimator.hpp"
+
+namespace handover::core {
+
+struct ControlParameters {
+  // contact model (SPEC §1)
+  double pressureExponent = 4.0;   // k
+  double radiusExponent = 0.254;   // γ
+  double staticMargin = 1.0;       // m_s
+  double contactThreshold = 0.03;  // N
+  // observer (SPEC §2)
+  double observerGain = 4000.0;       // l
+  double bristleStiffness = 50.0;     // σ0
+  double virtualFrictionScale = 0.9;  // κ
+  // grip control (SPEC §3)
+  double proportionalGain = 13.0;  // K_p
+  double integralGain = 50.0;      // K_i
+  double integratorDcGain = 35.0;  // K_dc
+  double minGripForce = 0.5;       // N
+  double maxGripForce = 20.0;      // N
+  double pivotFilter = 0.006;      // α at 500 Hz
+  double releaseRate = 0.3;        // N/s
+  double slidingForce = 1.0;       // N
+  double loopRate = 500.0;         // Hz
+  // visual servo (SPEC §4)
+  double servoGain = 1.0;            // λ
+  double servoTolerance = 0.002;     // ε_v (m)
+  double servoTrajectoryTime = 3.0;  // t_f (s)
+  // state machines (SPEC §5)
+  double shareRatio = 0.5;               // ν_s (Eq. 14)
+  double withdrawRatio = 0.98;           // ν_w (Eq. 15)
+  double liftThreshold = 1.0;            // ψ_z (Eq. 16, N)
+  double pullThreshold = 0.6;            // ψ_p (Eqs. 16, 17, 19, N)
+  double virtualAngleThreshold = 0.087;  // ψ_ϑ (Eq. 18, rad)
+  double slipVelocityThreshold = 0.05;   // ψ_ω (Eq. 20, rad/s)
+  double regraspDistance = 0.025;        // m, R2R receiver Regrasp
+  // sensing
+  double forceNoise = 0.2;  // N, fingertip force error (for the ν_w − ν_s check)
+};
+
+struct ParameterBinding {
+  std::string_view key;
+  double ControlParameters::*member;
+};
+
+// One binding per schema key, in schema order.
+std::span<const ParameterBinding> parameterBindings();
+const ParameterBinding* findParameterBinding(std::string_view key);
+
+GripControllerParameters gripControllerParameters(const ControlParameters& p);
+SlipObserverParameters slipObserverParameters(const ControlParameters& p);
+// The estimator's parameters for one fingertip–object pair (μ, δ, β_a from the object database).
+GraspEstimatorParameters graspEstimatorParameters(const ControlParameters& p, double mu,
+                                                  double delta, double viscousPerArea,
+                                                  double fingerOffset);
+
+// (ν_w − ν_s)·|f_z,i^w|: the hysteresis of Eqs. 14–15 for an object of this weight (N); it must
+// exceed the force noise (SPEC §6).
+double sharingHysteresis(const ControlParameters& p, double objectWeight);
+
+}  // namespace handover::core

@@ -1,0 +1,18 @@
+# Tests: unit/ (GoogleTest), bench/ (Google Benchmark, run by scripts/bench, smoke-run by ctest).
+include(GoogleTest)
+
+# handover_add_gtest(NAME SOURCES... LIBS ...): one GoogleTest executable registered with ctest.
+function(handover_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
+    handover_warnings)
+  target_compile_definitions(${name} PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+add_subdirectory(unit)
+if(HANDOVER_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

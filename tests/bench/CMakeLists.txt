@@ -1,0 +1,6 @@
+# Google Benchmark suite: figures for the closing notes, never pass/fail on speed. ctest runs each
+# once for a few milliseconds only to prove it still builds and runs.
+add_executable(bench_control_tick bench_control_tick.cpp)
+target_link_libraries(bench_control_tick PRIVATE handover_core benchmark::benchmark handover_warnings)
+add_test(NAME bench_control_tick_smoke
+  COMMAND bench_control_tick --benchmark_min_time=0.001 --benchmark_repetitions=1)

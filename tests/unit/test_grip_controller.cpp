@@ -1,0 +1,138 @@
+// Grip-force control of SPEC §3: SA static and dynamic (Eq. 12), bounds, anti-windup, pivoting
+// (Eq. 13) at two loop rates, the release ramp, controlled sliding and the safe hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "control/grip_controller.hpp"
+
+namespace handover::core {
+namespace {
+
+GripControlInput estimates(double minGripForce, double slipVelocity = 0.0,
+                           double freePivotForce = 0.0) {
+  return {minGripForce, slipVelocity, freePivotForce, true};
+}
+
+TEST(GripController, StaticSlippingAvoidanceFollowsMinimumGripForceWithinBounds) {
+  GripController controller;
+  const GripDirective sa{GripMode::SlippingAvoidanceStatic, 0.0};
+  EXPECT_DOUBLE_EQ(controller.step(sa, estimates(3.2), 0.002).forceReference, 3.2);
+  EXPECT_DOUBLE_EQ(controller.step(sa, estimates(7.9, 0.4), 0.002).forceReference, 7.9);
+  EXPECT_DOUBLE_EQ(controller.step(sa, estimates(0.1), 0.002).forceReference, 0.5);  // lower
+  const GripCommand high = controller.step(sa, estimates(25.0), 0.002);
+  EXPECT_DOUBLE_EQ(high.forceReference, 20.0);  // upper bound
+  EXPECT_TRUE(high.saturated);
+  EXPECT_DOUBLE_EQ(high.dynamicForce, 0.0);
+}
+
+TEST(GripController, DynamicActionAddsForceWhileSlippingAndDecaysAfter) {
+  GripController controller;
+  const GripDirective sa{GripMode::SlippingAvoidanceDynamic, 0.0};
+  EXPECT_DOUBLE_EQ(controller.step(sa, estimates(2.0, 0.0), 0.002).forceReference, 2.0);
+  double peak = 0.0;
+  for (int i = 0; i < 100; ++i) {  // 0.2 s of slip at 0.05 rad/s
+    const GripCommand command = controller.step(sa, estimates(2.0, 0.05), 0.002);
+    EXPECT_GT(command.forceReference, 2.0 + 13.0 * 0.05 - 1e-12);
+    peak = std::max(peak, command.forceReference);
+  }
+  EXPECT_GT(peak, 2.0 + 13.0 * 0.05 + 0.1);  // the integrator has built up on top of K_p·ω
+  // Slip stops: the proportional part vanishes at once, the leaky integrator decays with
+  // time constant K_dc/K_i = 0.7 s.
+  const double integratorAtStop = controller.integratorState();
+  controller.step(sa, estimates(2.0, 0.0), 0.002);
+  for (int i = 1; i < 350; ++i) controller.step(sa, estimates(2.0, 0.0), 0.002);
+  EXPECT_NEAR(controller.integratorState(), integratorAtStop * std::exp(-0.7 / 0.7), 1e-3);
+  for (int i = 0; i < 2500; ++i) controller.step(sa, estimates(2.0, 0.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 2.0, 0.01);
+}
+
+TEST(GripController, AntiWindupLetsTheForceLeaveSaturationPromptly) {
+  GripController controller;
+  const GripDirective sa{GripMode::SlippingAvoidanceDynamic, 0.0};
+  for (int i = 0; i < 2500; ++i) {  // 5 s of slip at 0.5 rad/s: saturated
+    const GripCommand command = controller.step(sa, estimates(5.0, 0.5), 0.002);
+    EXPECT_LE(command.forceReference, 20.0);
+  }
+  EXPECT_GT(controller.step(sa, estimates(5.0, 0.5), 0.002).forceReference, 19.9);
+  // The integrator stopped where the force saturated (20 − 5 − K_p·ω = 8.5 N) instead of winding
+  // up to its dc value K_dc·ω = 17.5 N.
+  EXPECT_GT(controller.integratorState(), 8.0);
+  EXPECT_LT(controller.integratorState(), 8.6);
+  int ticks = 0;
+  while (controller.step(sa, estimates(5.0, 0.0), 0.002).forceReference >= 20.0 && ticks < 5000) {
+    ++ticks;
+  }
+  EXPECT_LT(ticks * 0.002, 0.01);
+}
+
+TEST(GripController, PivotingReachesCoulombForceWithTheTimeConstantAtAnyRate) {
+  for (const double rate : {500.0, 1000.0}) {
+    GripController controller;
+    controller.reset(8.0);
+    const GripDirective pivot{GripMode::Pivoting, 0.0};
+    const double target = 2.0;                                   // f_t/μ
+    const double timeConstant = -0.002 / std::log(1.0 - 0.006);  // 0.3323 s
+    const int ticks = static_cast<int>(std::lround(timeConstant * rate));
+    for (int i = 0; i < ticks; ++i) controller.step(pivot, estimates(0.0, 0.0, target), 1.0 / rate);
+    EXPECT_NEAR((controller.forceReference() - target) / (8.0 - target), std::exp(-1.0), 0.005)
+        << rate;
+    for (int i = 0; i < 10 * ticks; ++i)
+      controller.step(pivot, estimates(0.0, 0.0, target), 1.0 / rate);
+    EXPECT_NEAR(controller.forceReference(), target, 1e-3) << rate;
+  }
+  EXPECT_NEAR(pivotFilterCoefficient(0.006, 0.002), 0.006, 1e-15);
+}
+
+TEST(GripController, ReleaseRampFallsAtPointThreeNewtonsPerSecond) {
+  GripController controller;
+  controller.reset(1.0);
+  const GripDirective release{GripMode::ReleaseRamp, 0.0};
+  for (int i = 0; i < 500; ++i) controller.step(release, estimates(5.0, 1.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 0.7, 1e-9);
+  for (int i = 0; i < 1000; ++i) controller.step(release, estimates(5.0, 1.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 0.1, 1e-9);
+  for (int i = 0; i < 1000; ++i) {
+    EXPECT_FALSE(controller.step(release, estimates(5.0, 1.0), 0.002).open);
+  }
+  EXPECT_DOUBLE_EQ(controller.forceReference(), 0.0);
+}
+
+TEST(GripController, InvalidOrNonFiniteEstimatesHoldTheGrip) {
+  GripController controller;
+  const GripDirective sa{GripMode::SlippingAvoidanceDynamic, 0.0};
+  controller.step(sa, estimates(4.0, 0.0), 0.002);
+  const double held = controller.forceReference();
+  GripControlInput stale = estimates(0.0, 0.0);
+  stale.valid = false;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const GripControlInput& bad : {stale, estimates(nan), estimates(1.0, nan),
+                                      estimates(std::numeric_limits<double>::infinity())}) {
+    const GripCommand command = controller.step(sa, bad, 0.002);
+    EXPECT_EQ(command.mode, GripMode::Hold);
+    EXPECT_DOUBLE_EQ(command.forceReference, held);
+    EXPECT_FALSE(command.open);
+  }
+  EXPECT_EQ(controller.step(sa, estimates(4.0), nan).mode, GripMode::Hold);
+  EXPECT_DOUBLE_EQ(controller.forceReference(), held);
+}
+
+TEST(GripController, SlidingFixedForceAndOpen) {
+  GripController controller;
+  controller.reset(6.0);
+  EXPECT_DOUBLE_EQ(
+      controller.step({GripMode::ControlledSliding, 0.0}, estimates(6.0), 0.002).forceReference,
+      1.0);
+  EXPECT_DOUBLE_EQ(
+      controller.step({GripMode::FixedForce, 11.0}, estimates(6.0), 0.002).forceReference, 11.0);
+  EXPECT_DOUBLE_EQ(controller.step({GripMode::Hold, 0.0}, estimates(0.0), 0.002).forceReference,
+                   11.0);
+  const GripCommand open = controller.step({GripMode::Open, 0.0}, estimates(6.0), 0.002);
+  EXPECT_TRUE(open.open);
+  EXPECT_DOUBLE_EQ(open.forceReference, 0.0);
+  EXPECT_STREQ(gripModeName(GripMode::SlippingAvoidanceDynamic), "sa_dynamic");
+}
+
+}  // namespace
+}  // namespace handover::core
