@@ -1,4 +1,10 @@
-# handover_drivers: device ports and their implementations (sim/, replay/, wsg/, …); filled by the
-# simulated-world issue. Depends on core only for shared value types.
-add_library(handover_drivers INTERFACE)
-target_link_libraries(handover_drivers INTERFACE handover_core)
+# handover_drivers: the device ports (ports/) and their implementations: sim/ (the simulated
+# world), later replay/ and the hardware drivers. Depends on core only for shared value types.
+add_library(handover_drivers STATIC
+  ports/device_status.cpp
+)
+target_include_directories(handover_drivers PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(handover_drivers PUBLIC handover_core handover_visp PRIVATE handover_warnings)
+
+add_subdirectory(sim)
+add_subdirectory(sim_camera)

@@ -5,3 +5,8 @@ handover_add_gtest(test_grip_controller SOURCES test_grip_controller.cpp LIBS ha
 handover_add_gtest(test_grasp_estimation SOURCES test_grasp_estimation.cpp LIBS handover_core)
 handover_add_gtest(test_tick_allocation SOURCES test_tick_allocation.cpp LIBS handover_core)
 handover_add_gtest(test_config SOURCES test_config.cpp LIBS handover_app)
+
+# Each area's tests in its own folder.
+add_subdirectory(fsm)
+add_subdirectory(vision)
+add_subdirectory(sim)

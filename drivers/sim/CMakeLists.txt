@@ -1,0 +1,1 @@
+# handover_sim: the simulated world (filled below).
