@@ -1,0 +1,127 @@
+// H2R: Init → Grasp ("grasp reached") → MoveBack ("contact at min grip force") → Holding
+// ("move back done, load stable").
+#include "fsm/h2r_fsm.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fsm/guards.hpp"
+
+namespace handover::core::fsm {
+
+const char* stateName(H2rState state) {
+  switch (state) {
+    case H2rState::Init:
+      return "Init";
+    case H2rState::Grasp:
+      return "Grasp";
+    case H2rState::MoveBack:
+      return "MoveBack";
+    case H2rState::Holding:
+      return "Holding";
+  }
+  return "unknown";
+}
+
+H2rFsm::H2rFsm(const ControlParameters& parameters, const FsmMotionParameters& motion)
+    : parameters_(parameters), motion_(motion) {}
+
+void H2rFsm::reset() {
+  state_ = H2rState::Init;
+  moveBack_.clear();
+  settle_.reset();
+}
+
+void H2rFsm::enter(H2rState next, const FsmInputs& in, FsmOutput& out, const char* guard,
+                   std::initializer_list<GuardValue> values) {
+  out.transition = detail::makeEvent(in.time, kMachineName, stateName(state_), stateName(next),
+                                     static_cast<std::uint8_t>(state_),
+                                     static_cast<std::uint8_t>(next), guard, values);
+  state_ = next;
+  moveBack_.clear();
+  settle_.reset();
+}
+
+FsmOutput H2rFsm::step(const FsmInputs& in) noexcept {
+  if (!detail::tactileUsable(in)) {
+    moveBack_.interrupt();
+    return detail::faultHoldOutput();
+  }
+  const bool servoing = state_ == H2rState::Init || state_ == H2rState::Grasp;
+  if (servoing && !detail::visionUsable(in)) {
+    // Object lost: stop the arm and do not close. In Grasp the reference is frozen at the force
+    // already measured (at most the closing force), so a force-controlled gripper stops closing.
+    FsmOutput out = detail::faultHoldOutput();
+    if (state_ == H2rState::Grasp) {
+      out.grip = detail::gripMode(GripMode::FixedForce,
+                                  std::clamp(in.gripForce, 0.0, parameters_.minGripForce));
+    }
+    return out;
+  }
+  FsmOutput out;
+  moveBack_.observe(in.completedMotionId);
+  evaluate(in, out);
+  command(in, out);
+  return out;
+}
+
+void H2rFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
+  const ControlParameters& p = parameters_;
+  switch (state_) {
+    case H2rState::Init:
+      if (graspPoseReached(in.servoTrajectoryEnded, in.servoErrorNorm, p.servoTolerance)) {
+        enter(H2rState::Grasp, in, out, "grasp reached",
+              {{"|e|", in.servoErrorNorm}, {"eps_v", p.servoTolerance}});
+      }
+      break;
+    case H2rState::Grasp:
+      if (graspContactEstablished(in.contacts, in.gripForce, p.minGripForce)) {
+        enter(H2rState::MoveBack, in, out, "contact at min grip force",
+              {{"f_n", in.gripForce},
+               {"contacts", static_cast<double>(in.contacts)},
+               {"f_n,min", p.minGripForce}});
+      }
+      break;
+    case H2rState::MoveBack: {
+      const bool stable = settle_.update(slipQuiet(in.slipVelocity, p.slipVelocityThreshold),
+                                         in.period, motion_.settleTime);
+      if (moveBack_.done() && stable) {
+        const double stableFor = settle_.elapsed();
+        enter(H2rState::Holding, in, out, "move back done, load stable",
+              {{"omega", in.slipVelocity}, {"t_stable", stableFor}});
+      }
+      break;
+    }
+    case H2rState::Holding:
+      break;
+  }
+}
+
+void H2rFsm::command(const FsmInputs& in, FsmOutput& out) {
+  switch (state_) {
+    case H2rState::Init:
+      out.grip = detail::gripMode(GripMode::Open);
+      out.arm = detail::armServo();
+      out.servoEnabled = true;
+      break;
+    case H2rState::Grasp:  // close with the minimum grip force; the servo keeps tracking
+      out.grip = detail::gripMode(GripMode::FixedForce, parameters_.minGripForce);
+      out.arm = detail::armServo();
+      out.servoEnabled = true;
+      break;
+    case H2rState::MoveBack: {
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      // Away from the giver along the retreat direction (the haptic cue of §3.1).
+      out.arm = moveBack_.driveAlong(ArmMotionKind::MoveBack, in.retreatDirection,
+                                     motion_.moveBackDistance, motion_.moveBackDuration, false,
+                                     in.completedMotionId);
+      break;
+    }
+    case H2rState::Holding:
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      out.arm = detail::armStop();
+      break;
+  }
+}
+
+}  // namespace handover::core::fsm

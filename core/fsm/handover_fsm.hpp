@@ -1,0 +1,10 @@
+// The four handover state machines of SPEC §5 in one include: H2R, R2H, R2R giver and receiver.
+// FsmInputs (fields, units, sign conventions, faults) is documented in fsm/fsm_types.hpp.
+#pragma once
+
+#include "fsm/fsm_types.hpp"
+#include "fsm/guards.hpp"
+#include "fsm/h2r_fsm.hpp"
+#include "fsm/r2h_fsm.hpp"
+#include "fsm/r2r_giver_fsm.hpp"
+#include "fsm/r2r_receiver_fsm.hpp"

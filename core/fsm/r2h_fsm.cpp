@@ -1,0 +1,150 @@
+// R2H: Init → Wait ("weight acquired") → Sharing (Eq. 14) ⇄ Wait (Eq. 15); Sharing → Release
+// (Eq. 16) → End ("grip released"). Eq. 16 is evaluated only in Sharing.
+#include "fsm/r2h_fsm.hpp"
+
+#include <limits>
+
+#include "fsm/guards.hpp"
+
+namespace handover::core::fsm {
+
+const char* stateName(R2hState state) {
+  switch (state) {
+    case R2hState::Init:
+      return "Init";
+    case R2hState::Wait:
+      return "Wait";
+    case R2hState::Sharing:
+      return "Sharing";
+    case R2hState::Release:
+      return "Release";
+    case R2hState::End:
+      return "End";
+  }
+  return "unknown";
+}
+
+R2hFsm::R2hFsm(const ControlParameters& parameters, const FsmMotionParameters& motion)
+    : parameters_(parameters),
+      motion_(motion),
+      initialVerticalForce_(std::numeric_limits<double>::quiet_NaN()) {}
+
+void R2hFsm::reset() {
+  state_ = R2hState::Init;
+  initPhase_ = R2hInitPhase::Pivoting;
+  phaseTime_ = 0.0;
+  restartWeighing();
+  initialVerticalForce_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+void R2hFsm::restartWeighing() {
+  settle_.reset();
+  weightSum_ = 0.0;
+  weightSamples_ = 0;
+}
+
+void R2hFsm::enter(R2hState next, const FsmInputs& in, FsmOutput& out, const char* guard,
+                   std::initializer_list<GuardValue> values) {
+  out.transition = detail::makeEvent(in.time, kMachineName, stateName(state_), stateName(next),
+                                     static_cast<std::uint8_t>(state_),
+                                     static_cast<std::uint8_t>(next), guard, values);
+  state_ = next;
+}
+
+FsmOutput R2hFsm::step(const FsmInputs& in) noexcept {
+  if (!detail::tactileUsable(in)) return detail::faultHoldOutput();
+  FsmOutput out;
+  evaluate(in, out);
+  command(out);
+  return out;
+}
+
+void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
+  const ControlParameters& p = parameters_;
+  const double pull = detail::effectivePull(in);
+  switch (state_) {
+    case R2hState::Init: {
+      phaseTime_ += in.period;
+      // Stable load: both fingers hold the object and it does not rotate in them.
+      const bool quiet = in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
+      if (initPhase_ == R2hInitPhase::Pivoting) {
+        const bool settled = settle_.update(quiet, in.period, motion_.settleTime);
+        if (phaseTime_ >= motion_.pivotMinDuration && settled) {
+          initPhase_ = R2hInitPhase::Weighing;
+          phaseTime_ = 0.0;
+          restartWeighing();
+        }
+        break;
+      }
+      if (!quiet) {
+        restartWeighing();
+        break;
+      }
+      weightSum_ += in.verticalForce;
+      ++weightSamples_;
+      if (settle_.update(quiet, in.period, motion_.settleTime)) {
+        const double weight = weightSum_ / weightSamples_;
+        // The robot must feel a weight above the force noise, or Eqs. 14–15 mean nothing.
+        if (weight < -p.forceNoise) {
+          initialVerticalForce_ = weight;
+          enter(R2hState::Wait, in, out, "weight acquired",
+                {{"f_z,i^w", weight}, {"omega", in.slipVelocity}});
+        } else {
+          restartWeighing();
+        }
+      }
+      break;
+    }
+    case R2hState::Wait:
+      if (loadSharingStarted(in.verticalForce, initialVerticalForce_, p.shareRatio)) {
+        enter(R2hState::Sharing, in, out, "Eq. 14",
+              {{"f_z^w", in.verticalForce},
+               {"f_z,i^w", initialVerticalForce_},
+               {"nu_s*f_z,i^w", p.shareRatio * initialVerticalForce_}});
+      }
+      break;
+    case R2hState::Sharing:
+      // Withdrawal first: with the weight back on the robot a pull must not release.
+      if (loadSharingWithdrawn(in.verticalForce, initialVerticalForce_, p.withdrawRatio)) {
+        enter(R2hState::Wait, in, out, "Eq. 15",
+              {{"f_z^w", in.verticalForce},
+               {"f_z,i^w", initialVerticalForce_},
+               {"nu_w*f_z,i^w", p.withdrawRatio * initialVerticalForce_}});
+      } else if (releaseCueDetected(in.verticalForce, pull, p.liftThreshold, p.pullThreshold)) {
+        enter(R2hState::Release, in, out, "Eq. 16",
+              {{"f_z^w", in.verticalForce}, {"f_pull", pull}});
+      }
+      break;
+    case R2hState::Release:
+      if (gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold)) {
+        enter(R2hState::End, in, out, "grip released",
+              {{"f_n", in.gripForce}, {"f_n,ref", in.gripForceReference}});
+      }
+      break;
+    case R2hState::End:
+      break;
+  }
+}
+
+void R2hFsm::command(FsmOutput& out) const {
+  out.arm = detail::armStop();
+  switch (state_) {
+    case R2hState::Init:
+      out.grip = detail::gripMode(initPhase_ == R2hInitPhase::Pivoting
+                                      ? GripMode::Pivoting
+                                      : GripMode::SlippingAvoidanceDynamic);
+      break;
+    case R2hState::Wait:
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      break;
+    case R2hState::Sharing:
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceStatic);
+      break;
+    case R2hState::Release:
+    case R2hState::End:
+      out.grip = detail::gripMode(GripMode::Open);
+      break;
+  }
+}
+
+}  // namespace handover::core::fsm

@@ -1,0 +1,67 @@
+// The R2H state machine (paper §3.2, SPEC §5, Figure 4 top right): the robot gives an object to a
+// human — pivot to vertical, weigh, wait for load sharing (Eq. 14), release on the pull (Eq. 16).
+#pragma once
+
+#include <cstdint>
+
+#include "fsm/fsm_support.hpp"
+#include "fsm/fsm_types.hpp"
+#include "params/control_parameters.hpp"
+
+namespace handover::core::fsm {
+
+enum class R2hState : std::uint8_t {
+  Init,     // pivoting to present the object vertical, then SA dynamic; capture f_z,i^w
+  Wait,     // SA dynamic (rejects disturbances); Eq. 14 → Sharing
+  Sharing,  // SA static (no vibration felt); Eq. 15 → Wait, Eq. 16 → Release
+  Release,  // open the gripper; grip released → End
+  End,      // the human has the object (gripper open)
+};
+
+// The two phases of Init (not states of Figure 4).
+enum class R2hInitPhase : std::uint8_t {
+  Pivoting,  // Eq. 13 for at least pivotMinDuration, until the load is stable
+  Weighing,  // SA dynamic; f_z,i^w = mean f_z^w over settleTime of stable load
+};
+
+const char* stateName(R2hState state);
+
+class R2hFsm {
+ public:
+  static constexpr const char* kMachineName = "R2H";
+
+  explicit R2hFsm(const ControlParameters& parameters = {}, const FsmMotionParameters& motion = {});
+
+  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
+  const ControlParameters& parameters() const { return parameters_; }
+  const FsmMotionParameters& motionParameters() const { return motion_; }
+
+  void reset();
+  FsmOutput step(const FsmInputs& in) noexcept;
+
+  R2hState state() const { return state_; }
+  R2hInitPhase initPhase() const { return initPhase_; }
+  bool finished() const { return state_ == R2hState::End; }
+  // f_z,i^w captured at the end of Init (N, negative); NaN before.
+  double initialVerticalForce() const { return initialVerticalForce_; }
+
+ private:
+  void evaluate(const FsmInputs& in, FsmOutput& out);
+  void command(FsmOutput& out) const;
+  void enter(R2hState next, const FsmInputs& in, FsmOutput& out, const char* guard,
+             std::initializer_list<GuardValue> values);
+  void restartWeighing();
+
+  ControlParameters parameters_;
+  FsmMotionParameters motion_;
+  R2hState state_ = R2hState::Init;
+  R2hInitPhase initPhase_ = R2hInitPhase::Pivoting;
+  double phaseTime_ = 0.0;  // s in the current Init phase
+  detail::SettleTimer settle_;
+  double weightSum_ = 0.0;  // Σ f_z^w over the current stable window
+  int weightSamples_ = 0;
+  double initialVerticalForce_;  // f_z,i^w
+};
+
+}  // namespace handover::core::fsm

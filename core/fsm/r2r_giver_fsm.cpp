@@ -1,0 +1,148 @@
+// R2R giver: Init → Wait ("presented") → Release (Eq. 17) → End ("grip released") or → Wait
+// (Eq. 18, abort: cue, then f_n,i) → Release (Eq. 17) …
+#include "fsm/r2r_giver_fsm.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "fsm/guards.hpp"
+
+namespace handover::core::fsm {
+
+const char* stateName(R2rGiverState state) {
+  switch (state) {
+    case R2rGiverState::Init:
+      return "Init";
+    case R2rGiverState::Wait:
+      return "Wait";
+    case R2rGiverState::Release:
+      return "Release";
+    case R2rGiverState::End:
+      return "End";
+  }
+  return "unknown";
+}
+
+R2rGiverFsm::R2rGiverFsm(const ControlParameters& parameters, const FsmMotionParameters& motion)
+    : parameters_(parameters),
+      motion_(motion),
+      initialGripForce_(std::numeric_limits<double>::quiet_NaN()) {}
+
+void R2rGiverFsm::reset() {
+  state_ = R2rGiverState::Init;
+  initPhase_ = R2rGiverInitPhase::Settling;
+  waitPhase_ = R2rGiverWaitPhase::Ready;
+  settle_.reset();
+  motionTracker_.clear();
+  virtualAngle_.reset();
+  initialGripForce_ = std::numeric_limits<double>::quiet_NaN();
+  aborts_ = 0;
+}
+
+void R2rGiverFsm::enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out, const char* guard,
+                        std::initializer_list<GuardValue> values) {
+  out.transition = detail::makeEvent(in.time, kMachineName, stateName(state_), stateName(next),
+                                     static_cast<std::uint8_t>(state_),
+                                     static_cast<std::uint8_t>(next), guard, values);
+  state_ = next;
+  motionTracker_.clear();
+  settle_.reset();
+  if (next == R2rGiverState::Release) virtualAngle_.reset();  // ϑ_g from 0 (SPEC §2)
+}
+
+FsmOutput R2rGiverFsm::step(const FsmInputs& in) noexcept {
+  if (!detail::tactileUsable(in) || !std::isfinite(in.virtualSlipVelocity)) {
+    motionTracker_.interrupt();
+    return detail::faultHoldOutput();
+  }
+  FsmOutput out;
+  motionTracker_.observe(in.completedMotionId);
+  evaluate(in, out);
+  command(in, out);
+  return out;
+}
+
+void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
+  const ControlParameters& p = parameters_;
+  const double pull = detail::effectivePull(in);
+  switch (state_) {
+    case R2rGiverState::Init:
+      if (initPhase_ == R2rGiverInitPhase::Settling) {
+        const bool quiet = in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
+        if (settle_.update(quiet, in.period, motion_.settleTime)) {
+          initialGripForce_ = in.gripForce;  // f_n,i: what SA needs in this configuration
+          initPhase_ = R2rGiverInitPhase::Presenting;
+          motionTracker_.clear();
+        }
+      } else if (motionTracker_.done()) {
+        enter(R2rGiverState::Wait, in, out, "presented", {{"f_n,i", initialGripForce_}});
+        waitPhase_ = R2rGiverWaitPhase::Ready;
+      }
+      break;
+    case R2rGiverState::Wait:
+      if (waitPhase_ == R2rGiverWaitPhase::AbortCue) {
+        // The own cue pushes and pulls the object: Eq. 17 is not armed until it is over.
+        if (motionTracker_.done()) waitPhase_ = R2rGiverWaitPhase::Recovered;
+      } else if (giverPullCueDetected(pull, p.pullThreshold)) {
+        enter(R2rGiverState::Release, in, out, "Eq. 17",
+              {{"f_pull,g", pull}, {"psi_p", p.pullThreshold}});
+      }
+      break;
+    case R2rGiverState::Release:
+      virtualAngle_.step(in.virtualSlipVelocity, in.period);
+      // Grip at 0 first → success; ϑ_g over ψ_ϑ with grip left → abort.
+      if (gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold)) {
+        enter(R2rGiverState::End, in, out, "grip released",
+              {{"f_n", in.gripForce},
+               {"f_n,ref", in.gripForceReference},
+               {"theta_g", virtualAngle_.angle()}});
+      } else if (virtualSlipExceeded(virtualAngle_.angle(), p.virtualAngleThreshold)) {
+        const double angle = virtualAngle_.angle();
+        enter(R2rGiverState::Wait, in, out, "Eq. 18",
+              {{"theta_g", angle}, {"psi_theta", p.virtualAngleThreshold}, {"f_n", in.gripForce}});
+        waitPhase_ = R2rGiverWaitPhase::AbortCue;
+        ++aborts_;
+      }
+      break;
+    case R2rGiverState::End:
+      break;
+  }
+}
+
+void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
+  out.arm = detail::armStop();
+  switch (state_) {
+    case R2rGiverState::Init:
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      if (initPhase_ == R2rGiverInitPhase::Presenting) {
+        out.arm = motionTracker_.drive(ArmMotionKind::Present, in.presentDisplacement,
+                                       motion_.presentDuration, false, in.completedMotionId);
+      }
+      break;
+    case R2rGiverState::Wait:
+      switch (waitPhase_) {
+        case R2rGiverWaitPhase::Ready:
+          out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+          break;
+        case R2rGiverWaitPhase::AbortCue:
+          // SA again, and a forward-and-back cue towards the receiver (against the retreat).
+          out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+          out.arm = motionTracker_.driveAlong(ArmMotionKind::Cue, -in.retreatDirection,
+                                              motion_.cueDistance, motion_.cueDuration, true,
+                                              in.completedMotionId);
+          break;
+        case R2rGiverWaitPhase::Recovered:
+          out.grip = detail::gripMode(GripMode::FixedForce, initialGripForce_);  // back to f_n,i
+          break;
+      }
+      break;
+    case R2rGiverState::Release:
+      out.grip = detail::gripMode(GripMode::ReleaseRamp);
+      break;
+    case R2rGiverState::End:
+      out.grip = detail::gripMode(GripMode::Open);
+      break;
+  }
+}
+
+}  // namespace handover::core::fsm

@@ -1,0 +1,79 @@
+// The R2R giver state machine (paper §3.3, SPEC §5, Figure 4 bottom): hold in SA, record f_n,i,
+// present; on the receiver's pull cue (Eq. 17) ramp the grip down, watching the virtual sliding
+// angle ϑ_g (Eq. 18): grip at 0 first → End, ϑ_g over ψ_ϑ first → abort, cue, back to f_n,i.
+#pragma once
+
+#include <cstdint>
+
+#include "estimation/slip_observer.hpp"
+#include "fsm/fsm_support.hpp"
+#include "fsm/fsm_types.hpp"
+#include "params/control_parameters.hpp"
+
+namespace handover::core::fsm {
+
+enum class R2rGiverState : std::uint8_t {
+  Init,     // SA dynamic; record f_n,i once the grasp is stable; present the object
+  Wait,     // wait for the receiver's cue (Eq. 17)
+  Release,  // release ramp at 0.3 N/s; ϑ_g = ∫ω_g dt from 0
+  End,      // fully released (gripper open)
+};
+
+enum class R2rGiverInitPhase : std::uint8_t {
+  Settling,    // SA until the load is stable for settleTime; then f_n,i = f_n
+  Presenting,  // relative motion by FsmInputs::presentDisplacement (zero: none)
+};
+
+enum class R2rGiverWaitPhase : std::uint8_t {
+  Ready,      // SA dynamic, Eq. 17 armed (first entry from Init)
+  AbortCue,   // after Eq. 18: SA dynamic, forward-and-back cue to the receiver; Eq. 17 not armed
+  Recovered,  // grip held at f_n,i (FixedForce), Eq. 17 armed
+};
+
+const char* stateName(R2rGiverState state);
+
+// ϑ_g is integrated here from FsmInputs::virtualSlipVelocity (ω_g) with core::SlipAngleIntegrator,
+// on the good ticks of Release only, and reset when Release is entered.
+class R2rGiverFsm {
+ public:
+  static constexpr const char* kMachineName = "R2R giver";
+
+  explicit R2rGiverFsm(const ControlParameters& parameters = {},
+                       const FsmMotionParameters& motion = {});
+
+  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
+  const ControlParameters& parameters() const { return parameters_; }
+  const FsmMotionParameters& motionParameters() const { return motion_; }
+
+  void reset();
+  FsmOutput step(const FsmInputs& in) noexcept;
+
+  R2rGiverState state() const { return state_; }
+  R2rGiverInitPhase initPhase() const { return initPhase_; }
+  R2rGiverWaitPhase waitPhase() const { return waitPhase_; }
+  bool finished() const { return state_ == R2rGiverState::End; }
+  double initialGripForce() const { return initialGripForce_; }  // f_n,i (N); NaN before
+  double virtualAngle() const { return virtualAngle_.angle(); }  // ϑ_g (rad)
+  int aborts() const { return aborts_; }                         // Eq. 18 aborts so far
+  std::uint32_t activeMotionId() const { return motionTracker_.activeId(); }
+
+ private:
+  void evaluate(const FsmInputs& in, FsmOutput& out);
+  void command(const FsmInputs& in, FsmOutput& out);
+  void enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out, const char* guard,
+             std::initializer_list<GuardValue> values);
+
+  ControlParameters parameters_;
+  FsmMotionParameters motion_;
+  R2rGiverState state_ = R2rGiverState::Init;
+  R2rGiverInitPhase initPhase_ = R2rGiverInitPhase::Settling;
+  R2rGiverWaitPhase waitPhase_ = R2rGiverWaitPhase::Ready;
+  detail::SettleTimer settle_;
+  detail::RelativeMotionTracker motionTracker_;
+  SlipAngleIntegrator virtualAngle_;  // ϑ_g (Eq. 18)
+  double initialGripForce_;           // f_n,i
+  int aborts_ = 0;
+};
+
+}  // namespace handover::core::fsm

@@ -1,0 +1,172 @@
+// R2R receiver: Init → Wait ("cue sent") → Regrasp (Eq. 19) → Init ("regrasp done") …, or
+// Wait → End (Eq. 20).
+#include "fsm/r2r_receiver_fsm.hpp"
+
+#include <algorithm>
+
+#include "fsm/guards.hpp"
+
+namespace handover::core::fsm {
+
+const char* stateName(R2rReceiverState state) {
+  switch (state) {
+    case R2rReceiverState::Init:
+      return "Init";
+    case R2rReceiverState::Wait:
+      return "Wait";
+    case R2rReceiverState::Regrasp:
+      return "Regrasp";
+    case R2rReceiverState::End:
+      return "End";
+  }
+  return "unknown";
+}
+
+R2rReceiverFsm::R2rReceiverFsm(const ControlParameters& parameters,
+                               const FsmMotionParameters& motion)
+    : parameters_(parameters), motion_(motion) {}
+
+void R2rReceiverFsm::reset() {
+  state_ = R2rReceiverState::Init;
+  enterInitPhase(R2rReceiverInitPhase::Servoing);
+  regrasps_ = 0;
+}
+
+void R2rReceiverFsm::enterInitPhase(R2rReceiverInitPhase phase) {
+  initPhase_ = phase;
+  settle_.reset();
+  motionTracker_.clear();
+}
+
+void R2rReceiverFsm::enter(R2rReceiverState next, const FsmInputs& in, FsmOutput& out,
+                           const char* guard, std::initializer_list<GuardValue> values) {
+  out.transition = detail::makeEvent(in.time, kMachineName, stateName(state_), stateName(next),
+                                     static_cast<std::uint8_t>(state_),
+                                     static_cast<std::uint8_t>(next), guard, values);
+  state_ = next;
+  settle_.reset();
+  motionTracker_.clear();
+}
+
+FsmOutput R2rReceiverFsm::step(const FsmInputs& in) noexcept {
+  if (!detail::tactileUsable(in)) {
+    motionTracker_.interrupt();
+    return detail::faultHoldOutput();
+  }
+  const bool servoing =
+      state_ == R2rReceiverState::Init &&
+      (initPhase_ == R2rReceiverInitPhase::Servoing || initPhase_ == R2rReceiverInitPhase::Closing);
+  if (servoing && !detail::visionUsable(in)) {
+    // Object lost: stop, do not close (while closing, freeze the reference at the measured force).
+    FsmOutput out = detail::faultHoldOutput();
+    if (initPhase_ == R2rReceiverInitPhase::Closing) {
+      out.grip = detail::gripMode(GripMode::FixedForce,
+                                  std::clamp(in.gripForce, 0.0, parameters_.minGripForce));
+    }
+    return out;
+  }
+  FsmOutput out;
+  motionTracker_.observe(in.completedMotionId);
+  evaluate(in, out);
+  command(in, out);
+  return out;
+}
+
+void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
+  const ControlParameters& p = parameters_;
+  const double pull = detail::effectivePull(in);
+  switch (state_) {
+    case R2rReceiverState::Init:
+      switch (initPhase_) {
+        case R2rReceiverInitPhase::Servoing:
+          if (graspPoseReached(in.servoTrajectoryEnded, in.servoErrorNorm, p.servoTolerance)) {
+            enterInitPhase(R2rReceiverInitPhase::Closing);
+          }
+          break;
+        case R2rReceiverInitPhase::Closing:
+          if (graspContactEstablished(in.contacts, in.gripForce, p.minGripForce)) {
+            enterInitPhase(R2rReceiverInitPhase::Securing);
+          }
+          break;
+        case R2rReceiverInitPhase::Securing: {
+          const bool quiet =
+              in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
+          if (settle_.update(quiet, in.period, motion_.settleTime)) {
+            enterInitPhase(R2rReceiverInitPhase::Cue);
+          }
+          break;
+        }
+        case R2rReceiverInitPhase::Cue:
+          if (motionTracker_.done()) {
+            enter(R2rReceiverState::Wait, in, out, "cue sent",
+                  {{"f_n", in.gripForce}, {"f_pull,r", pull}});
+          }
+          break;
+      }
+      break;
+    case R2rReceiverState::Wait:
+      if (receiverAbortCueDetected(pull, p.pullThreshold)) {
+        enter(R2rReceiverState::Regrasp, in, out, "Eq. 19",
+              {{"f_pull,r", pull}, {"psi_p", p.pullThreshold}});
+        ++regrasps_;
+      } else if (fullLoadArrived(pull, in.slipVelocity, p.pullThreshold, p.slipVelocityThreshold)) {
+        enter(R2rReceiverState::End, in, out, "Eq. 20",
+              {{"f_pull,r", pull},
+               {"omega_r", in.slipVelocity},
+               {"psi_omega", p.slipVelocityThreshold}});
+      }
+      break;
+    case R2rReceiverState::Regrasp:
+      if (motionTracker_.done()) {
+        enter(R2rReceiverState::Init, in, out, "regrasp done",
+              {{"f_n", in.gripForce}, {"distance", p.regraspDistance}});
+        enterInitPhase(R2rReceiverInitPhase::Securing);  // then SA: secure, cue again
+      }
+      break;
+    case R2rReceiverState::End:
+      break;
+  }
+}
+
+void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
+  out.arm = detail::armStop();
+  switch (state_) {
+    case R2rReceiverState::Init:
+      switch (initPhase_) {
+        case R2rReceiverInitPhase::Servoing:
+          out.grip = detail::gripMode(GripMode::Open);
+          out.arm = detail::armServo();
+          out.servoEnabled = true;
+          break;
+        case R2rReceiverInitPhase::Closing:
+          out.grip = detail::gripMode(GripMode::FixedForce, parameters_.minGripForce);
+          out.arm = detail::armServo();
+          out.servoEnabled = true;
+          break;
+        case R2rReceiverInitPhase::Securing:
+          out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+          break;
+        case R2rReceiverInitPhase::Cue:
+          // Backward (pulls the object out of the giver's fingers) and forward again.
+          out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+          out.arm = motionTracker_.driveAlong(ArmMotionKind::Cue, in.retreatDirection,
+                                              motion_.cueDistance, motion_.cueDuration, true,
+                                              in.completedMotionId);
+          break;
+      }
+      break;
+    case R2rReceiverState::Wait:
+    case R2rReceiverState::End:
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      break;
+    case R2rReceiverState::Regrasp:
+      // The fingers slide along the object at the sliding force (1 N) towards its CoG.
+      out.grip = detail::gripMode(GripMode::ControlledSliding);
+      out.arm = motionTracker_.driveAlong(ArmMotionKind::Regrasp, in.regraspDirection,
+                                          parameters_.regraspDistance, motion_.regraspDuration,
+                                          false, in.completedMotionId);
+      break;
+  }
+}
+
+}  // namespace handover::core::fsm

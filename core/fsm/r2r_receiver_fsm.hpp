@@ -1,0 +1,68 @@
+// The R2R receiver state machine (paper §3.3, SPEC §5, Figure 4 bottom): servo to the grasp,
+// grasp in SA and send the backward-and-forward cue; then either the giver's abort cue (Eq. 19)
+// → Regrasp 2.5 cm towards the centre of gravity, or the full load arrives (Eq. 20) → End.
+#pragma once
+
+#include <cstdint>
+
+#include "fsm/fsm_support.hpp"
+#include "fsm/fsm_types.hpp"
+#include "params/control_parameters.hpp"
+
+namespace handover::core::fsm {
+
+enum class R2rReceiverState : std::uint8_t {
+  Init,     // servo, close, secure in SA, cue (see R2rReceiverInitPhase)
+  Wait,     // SA dynamic; Eq. 19 → Regrasp, Eq. 20 → End
+  Regrasp,  // controlled sliding at the sliding force while the arm slides regraspDistance
+  End,      // the receiver holds the full load (SA dynamic)
+};
+
+enum class R2rReceiverInitPhase : std::uint8_t {
+  Servoing,  // visual servo, gripper open; "grasp reached" → Closing
+  Closing,   // close at the minimum grip force, servo on; contact → Securing
+  Securing,  // servo off, SA dynamic until the load is stable for settleTime
+  Cue,       // SA dynamic, backward-and-forward cue to the giver; done → Wait
+};
+
+const char* stateName(R2rReceiverState state);
+
+// After Regrasp, Init restarts at Securing (the fingers already hold the object at the new place).
+class R2rReceiverFsm {
+ public:
+  static constexpr const char* kMachineName = "R2R receiver";
+
+  explicit R2rReceiverFsm(const ControlParameters& parameters = {},
+                          const FsmMotionParameters& motion = {});
+
+  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
+  const ControlParameters& parameters() const { return parameters_; }
+  const FsmMotionParameters& motionParameters() const { return motion_; }
+
+  void reset();
+  FsmOutput step(const FsmInputs& in) noexcept;
+
+  R2rReceiverState state() const { return state_; }
+  R2rReceiverInitPhase initPhase() const { return initPhase_; }
+  bool finished() const { return state_ == R2rReceiverState::End; }
+  int regrasps() const { return regrasps_; }
+  std::uint32_t activeMotionId() const { return motionTracker_.activeId(); }
+
+ private:
+  void evaluate(const FsmInputs& in, FsmOutput& out);
+  void command(const FsmInputs& in, FsmOutput& out);
+  void enter(R2rReceiverState next, const FsmInputs& in, FsmOutput& out, const char* guard,
+             std::initializer_list<GuardValue> values);
+  void enterInitPhase(R2rReceiverInitPhase phase);
+
+  ControlParameters parameters_;
+  FsmMotionParameters motion_;
+  R2rReceiverState state_ = R2rReceiverState::Init;
+  R2rReceiverInitPhase initPhase_ = R2rReceiverInitPhase::Servoing;
+  detail::SettleTimer settle_;
+  detail::RelativeMotionTracker motionTracker_;
+  int regrasps_ = 0;
+};
+
+}  // namespace handover::core::fsm

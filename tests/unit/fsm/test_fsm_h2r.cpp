@@ -1,0 +1,214 @@
+// H2R state machine (paper §3.1): the full sequence Init → Grasp → MoveBack → Holding with the
+// directives of each state, the guard labels and values of each transition, and the move-back
+// motion's id handling.
+#include <gtest/gtest.h>
+
+#include "fsm_test_support.hpp"
+
+namespace handover::core::fsm {
+namespace {
+
+using testing::Driver;
+using testing::labelIs;
+
+TEST(H2rFsm, FullSequenceWithDirectivesAndEvents) {
+  H2rFsm fsm;
+  Driver<H2rFsm> d(fsm);
+
+  // Init: gripper open, arm follows the servo.
+  d.in.servoErrorNorm = 0.01;
+  FsmOutput out = d.tick();
+  EXPECT_EQ(fsm.state(), H2rState::Init);
+  EXPECT_EQ(out.grip.mode, GripMode::Open);
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::Servo);
+  EXPECT_TRUE(out.servoEnabled);
+  EXPECT_FALSE(out.transition);
+
+  // Small error but the Eq. 5 trajectory still running: stay.
+  d.in.servoErrorNorm = 0.001;
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), H2rState::Init);
+  // Trajectory ended but ‖e‖ ≥ ε_v: stay.
+  d.in.servoTrajectoryEnded = true;
+  d.in.servoErrorNorm = 0.0025;
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), H2rState::Init);
+  EXPECT_TRUE(d.events.empty());
+
+  // Grasp reached.
+  d.in.servoErrorNorm = 0.0015;
+  out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Init", "Grasp", "grasp reached"));
+  EXPECT_STREQ(out.transition->machine, "H2R");
+  EXPECT_DOUBLE_EQ(out.transition->value("|e|"), 0.0015);
+  EXPECT_DOUBLE_EQ(out.transition->value("eps_v"), 0.002);
+  EXPECT_NEAR(out.transition->time, d.now() - testing::kPeriod, 1e-12);
+  EXPECT_EQ(out.transition->fromState, static_cast<std::uint8_t>(H2rState::Init));
+  EXPECT_EQ(out.transition->toState, static_cast<std::uint8_t>(H2rState::Grasp));
+  // The new state's directive applies on the transition tick: close at the minimum force with the
+  // servo still on.
+  EXPECT_EQ(out.grip.mode, GripMode::FixedForce);
+  EXPECT_DOUBLE_EQ(out.grip.fixedForce, 0.5);
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::Servo);
+  EXPECT_TRUE(out.servoEnabled);
+
+  // One finger, or both below the minimum grip force: keep closing.
+  d.in.contacts = 1;
+  d.in.gripForce = 0.8;
+  d.tickFor(0.05);
+  d.in.contacts = 2;
+  d.in.gripForce = 0.45;
+  d.tickFor(0.05);
+  EXPECT_EQ(fsm.state(), H2rState::Grasp);
+
+  // Contact at the minimum grip force: servo off, SA dynamic, move back.
+  d.in.gripForce = 0.52;
+  d.in.slipVelocity = 0.3;  // the human still moves the object
+  out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Grasp", "MoveBack", "contact at min grip force"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_n"), 0.52);
+  EXPECT_DOUBLE_EQ(out.transition->value("contacts"), 2.0);
+  EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
+  EXPECT_FALSE(out.servoEnabled);
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::MoveBack);
+  EXPECT_NE(out.arm.motionId, 0u);
+  EXPECT_FALSE(out.arm.returnToStart);
+  EXPECT_DOUBLE_EQ(out.arm.duration, 0.3);
+  EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(-0.02, 0.0, 0.0)));
+  const std::uint32_t moveId = out.arm.motionId;
+
+  // The same motion is repeated until the arm reports it done; the load is still moving.
+  const double moveBackStart = d.now();
+  for (int i = 0; i < 100; ++i) {
+    out = d.tick();
+    ASSERT_EQ(fsm.state(), H2rState::MoveBack);
+    EXPECT_EQ(out.arm.motionId, moveId);
+  }
+  EXPECT_EQ(d.arm.started(), 1);
+  // Past the motion's end (0.3 s) the load still slips: not stable yet.
+  d.tickFor(0.15);
+  EXPECT_EQ(fsm.state(), H2rState::MoveBack);
+  EXPECT_EQ(d.arm.completed(), moveId);
+  EXPECT_EQ(d.last.arm.kind, ArmMotionKind::Stop);  // done: the arm rests
+
+  // The giver lets go, the load settles: Holding after settleTime of |ω| < ψ_ω.
+  d.in.slipVelocity = 0.01;
+  const double quietFrom = d.now();
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == H2rState::Holding; }, 200));
+  const TransitionEvent& holding = d.events.back();
+  EXPECT_TRUE(labelIs(holding, "MoveBack", "Holding", "move back done, load stable"));
+  EXPECT_NEAR(holding.time - quietFrom, 0.1 - testing::kPeriod, 1e-9);
+  EXPECT_GT(holding.time - moveBackStart, 0.3);
+  EXPECT_DOUBLE_EQ(holding.value("omega"), 0.01);
+  EXPECT_TRUE(fsm.finished());
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
+  EXPECT_EQ(d.last.arm.kind, ArmMotionKind::Stop);
+
+  // Holding is the end: nothing leaves it.
+  d.in.slipVelocity = 1.0;
+  d.in.pullForce = 5.0;
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), H2rState::Holding);
+  EXPECT_EQ(d.events.size(), 3u);
+}
+
+TEST(H2rFsm, HoldingNeedsTheMoveBackDoneEvenWithAStableLoad) {
+  H2rFsm fsm;
+  Driver<H2rFsm> d(fsm);
+  ASSERT_TRUE(testing::driveH2r(d, fsm, H2rState::MoveBack));
+  d.in.slipVelocity = 0.0;
+  d.tickFor(0.28);  // stable all along, motion (0.3 s) not over
+  EXPECT_EQ(fsm.state(), H2rState::MoveBack);
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == H2rState::Holding; }, 50));
+}
+
+TEST(H2rFsm, MoveBackWaitsForAUsableRetreatDirection) {
+  H2rFsm fsm;
+  Driver<H2rFsm> d(fsm);
+  d.in.retreatDirection = Eigen::Vector3d::Zero();
+  ASSERT_TRUE(testing::driveH2r(d, fsm, H2rState::MoveBack));
+  d.tickFor(1.0);
+  EXPECT_EQ(d.last.arm.kind, ArmMotionKind::Stop);
+  EXPECT_EQ(fsm.state(), H2rState::MoveBack);  // never "done" without a motion
+  d.in.retreatDirection = Eigen::Vector3d(0.0, -3.0, 0.0);
+  const FsmOutput out = d.tick();
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::MoveBack);
+  EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.0, -0.02, 0.0)));
+}
+
+TEST(H2rFsm, StaleMotionIdOfAnEarlierRunDoesNotCompleteTheNewMoveBack) {
+  H2rFsm fsm;
+  Driver<H2rFsm> d(fsm);
+  ASSERT_TRUE(testing::driveH2r(d, fsm, H2rState::Holding));
+  const std::uint32_t firstId = d.arm.completed();
+  fsm.reset();
+  EXPECT_EQ(fsm.state(), H2rState::Init);
+  ASSERT_TRUE(testing::driveH2r(d, fsm, H2rState::MoveBack));
+  EXPECT_NE(d.last.arm.motionId, firstId);
+  EXPECT_EQ(d.in.completedMotionId, firstId);
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), H2rState::MoveBack);
+}
+
+TEST(H2rFsm, ParametersSwapAtTheNextTick) {
+  H2rFsm fsm;
+  Driver<H2rFsm> d(fsm);
+  d.in.servoTrajectoryEnded = true;
+  d.in.servoErrorNorm = 0.003;
+  d.tickFor(0.1);
+  EXPECT_EQ(fsm.state(), H2rState::Init);
+  ControlParameters looser;
+  looser.servoTolerance = 0.004;
+  fsm.setParameters(looser);
+  d.tick();
+  EXPECT_EQ(fsm.state(), H2rState::Grasp);
+  ASSERT_FALSE(d.events.empty());
+  EXPECT_DOUBLE_EQ(d.events.back().value("eps_v"), 0.004);
+}
+
+}  // namespace
+}  // namespace handover::core::fsm
+
+namespace handover::core::fsm::detail {
+namespace {
+
+TEST(RelativeMotionTracker, NewIdsSkipTheArmsLastReportedId) {
+  RelativeMotionTracker tracker;
+  const Eigen::Vector3d d(0.01, 0.0, 0.0);
+  // A fresh tracker while the arm still reports id 1 from another machine.
+  ArmDirective a = tracker.drive(ArmMotionKind::Cue, d, 0.2, true, 1);
+  EXPECT_EQ(a.motionId, 2u);
+  tracker.observe(1);
+  EXPECT_FALSE(tracker.done());
+  tracker.observe(2);
+  EXPECT_TRUE(tracker.done());
+  EXPECT_EQ(tracker.drive(ArmMotionKind::Cue, d, 0.2, true, 2).kind, ArmMotionKind::Stop);
+  tracker.clear();
+  a = tracker.drive(ArmMotionKind::Cue, d, 0.2, true, 2);
+  EXPECT_EQ(a.motionId, 3u);
+  // An interrupted motion is issued again under a new id.
+  tracker.interrupt();
+  a = tracker.drive(ArmMotionKind::Cue, d, 0.2, true, 2);
+  EXPECT_EQ(a.motionId, 4u);
+  EXPECT_TRUE(a.returnToStart);
+}
+
+TEST(RelativeMotionTracker, ZeroMotionIsDoneAtOnceAndNonFiniteIsNotIssued) {
+  RelativeMotionTracker tracker;
+  EXPECT_EQ(tracker.drive(ArmMotionKind::Present, Eigen::Vector3d::Zero(), 1.0, false, 0).kind,
+            ArmMotionKind::Stop);
+  EXPECT_TRUE(tracker.done());
+  tracker.clear();
+  const Eigen::Vector3d bad(testing::kNaN, 0.0, 0.0);
+  EXPECT_EQ(tracker.drive(ArmMotionKind::Present, bad, 1.0, false, 0).kind, ArmMotionKind::Stop);
+  EXPECT_FALSE(tracker.done());
+  EXPECT_FALSE(tracker.issued());
+  EXPECT_EQ(tracker.driveAlong(ArmMotionKind::Cue, bad, 0.01, 0.2, true, 0).kind,
+            ArmMotionKind::Stop);
+  EXPECT_FALSE(tracker.issued());
+}
+
+}  // namespace
+}  // namespace handover::core::fsm::detail

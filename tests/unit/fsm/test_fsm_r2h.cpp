@@ -1,0 +1,251 @@
+// R2H state machine (paper §3.2): pivot then weigh in Init, disturbances and pulls in Wait that
+// must not release, sharing (Eq. 14) and withdrawal (Eq. 15), release on either part of Eq. 16
+// (checked only in Sharing), and End once the grip is released.
+#include <gtest/gtest.h>
+
+#include "fsm_test_support.hpp"
+
+namespace handover::core::fsm {
+namespace {
+
+using testing::Driver;
+using testing::labelIs;
+
+TEST(R2hFsm, InitPivotsThenWeighsInDynamicSaAndCapturesTheWeight) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  d.in.contacts = 2;
+  d.in.gripForce = 4.0;
+  d.in.verticalForce = -1.9;
+  d.in.slipVelocity = 0.4;  // the object rotates to vertical
+
+  FsmOutput out = d.tick();
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Pivoting);
+  EXPECT_EQ(out.grip.mode, GripMode::Pivoting);
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::Stop);
+  EXPECT_TRUE(std::isnan(fsm.initialVerticalForce()));
+  d.tickFor(1.5);  // still rotating: keep pivoting past the minimum duration
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Pivoting);
+
+  d.in.slipVelocity = 0.0;  // vertical now
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.initPhase() == R2hInitPhase::Weighing; }, 100));
+  EXPECT_EQ(fsm.state(), R2hState::Init);
+  // Weighing: the mean of a noisy f_z^w over the settle window.
+  int k = 0;
+  ASSERT_TRUE(d.tickUntil(
+      [&] {
+        d.in.verticalForce = (++k % 2 == 0) ? -1.9 : -2.1;
+        return fsm.state() == R2hState::Wait;
+      },
+      200));
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
+  EXPECT_NEAR(fsm.initialVerticalForce(), -2.0, 0.01);
+  ASSERT_EQ(d.events.size(), 1u);
+  EXPECT_TRUE(labelIs(d.events[0], "Init", "Wait", "weight acquired"));
+  EXPECT_DOUBLE_EQ(d.events[0].value("f_z,i^w"), fsm.initialVerticalForce());
+}
+
+TEST(R2hFsm, PivotingLastsAtLeastItsMinimumDuration) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  d.in.contacts = 2;
+  d.in.verticalForce = -2.0;
+  d.tickFor(0.9);
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Pivoting);
+  d.tickFor(0.12);
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Weighing);
+}
+
+TEST(R2hFsm, InitWithoutAWeightAboveTheNoiseNeverWaits) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  d.in.contacts = 2;
+  d.in.verticalForce = -0.15;  // below the 0.2 N force noise
+  d.tickFor(3.0);
+  EXPECT_EQ(fsm.state(), R2hState::Init);
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Weighing);
+  d.in.contacts = 1;  // and one finger only: not even stable
+  d.in.verticalForce = -2.0;
+  d.tickFor(1.0);
+  EXPECT_EQ(fsm.state(), R2hState::Init);
+  EXPECT_TRUE(d.events.empty());
+}
+
+TEST(R2hFsm, DisturbancesAndPullsWithoutSharingNeverRelease) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Wait));
+  const std::size_t before = d.events.size();
+  // A strong pull out of the gripper while the robot still carries the weight.
+  d.in.pullForce = 5.0;
+  d.tickFor(1.0);
+  // Pushes, a heavier object (pressed down), a partial lift below ν_s.
+  d.in.pullForce = -3.0;
+  d.in.verticalForce = -3.5;
+  d.tickFor(0.5);
+  d.in.pullForce = 4.0;
+  d.in.verticalForce = -1.05;  // 47 % shared: under ν_s = 0.5
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), R2hState::Wait);
+  EXPECT_EQ(d.transitionsSince(before), 0);
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
+}
+
+TEST(R2hFsm, SharingThenWithdrawalReturnsToWait) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Wait));
+  const double fzi = fsm.initialVerticalForce();
+
+  d.in.verticalForce = -0.9;
+  FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Wait", "Sharing", "Eq. 14"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_z^w"), -0.9);
+  EXPECT_DOUBLE_EQ(out.transition->value("f_z,i^w"), fzi);
+  EXPECT_DOUBLE_EQ(out.transition->value("nu_s*f_z,i^w"), 0.5 * fzi);
+  EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceStatic);  // no vibration for the human
+
+  // Inside the hysteresis band: stay in Sharing.
+  d.in.verticalForce = -1.5;
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceStatic);
+
+  // The human lets the weight back: Eq. 15.
+  d.in.verticalForce = -1.98;
+  out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Sharing", "Wait", "Eq. 15"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_z^w"), -1.98);
+  EXPECT_DOUBLE_EQ(out.transition->value("nu_w*f_z,i^w"), 0.98 * fzi);
+  EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
+
+  // A pull now does not release; sharing again does.
+  d.in.pullForce = 2.0;
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), R2hState::Wait);
+  d.in.pullForce = 0.0;
+  d.in.verticalForce = -0.5;
+  d.tick();
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+}
+
+TEST(R2hFsm, ReleaseOnThePullPartOfEq16ThenEnd) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.in.pullForce = 0.6;  // at ψ_p: not yet
+  d.tickFor(0.1);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.in.pullForce = 0.65;
+  FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Sharing", "Release", "Eq. 16"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_pull"), 0.65);
+  EXPECT_DOUBLE_EQ(out.transition->value("f_z^w"), -0.8);
+  EXPECT_EQ(out.grip.mode, GripMode::Open);
+
+  // Still gripping: Release until the grip is gone.
+  d.tickFor(0.1);
+  EXPECT_EQ(fsm.state(), R2hState::Release);
+  EXPECT_EQ(d.last.grip.mode, GripMode::Open);
+  d.in.gripForceReference = 0.0;
+  d.in.gripForce = 0.4;  // the fingers still open
+  out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Release", "End", "grip released"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_n,ref"), 0.0);
+  EXPECT_TRUE(fsm.finished());
+  EXPECT_EQ(out.grip.mode, GripMode::Open);
+}
+
+TEST(R2hFsm, ReleaseOnTheLiftPartOfEq16) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.in.verticalForce = 0.9;  // the human carries all and a bit: not over ψ_z
+  d.tickFor(0.1);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.in.verticalForce = 1.2;
+  const FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Sharing", "Release", "Eq. 16"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_z^w"), 1.2);
+  EXPECT_DOUBLE_EQ(out.transition->value("f_pull"), 0.0);
+  // End once the measured force is below the contact threshold.
+  d.in.gripForce = 0.01;
+  d.tick();
+  EXPECT_EQ(fsm.state(), R2hState::End);
+}
+
+TEST(R2hFsm, LiftFromWaitGoesThroughSharingFirst) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Wait));
+  const std::size_t before = d.events.size();
+  d.in.verticalForce = 1.5;  // fires Eq. 14, and Eq. 16 once in Sharing
+  d.tick();
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.tick();
+  EXPECT_EQ(fsm.state(), R2hState::Release);
+  ASSERT_EQ(d.transitionsSince(before), 2);
+  EXPECT_STREQ(d.events[before].guard, "Eq. 14");
+  EXPECT_STREQ(d.events[before + 1].guard, "Eq. 16");
+}
+
+TEST(R2hFsm, WithdrawalWinsOverAPullInSharing) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.in.verticalForce = -2.0;
+  d.in.pullForce = 3.0;
+  const FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_STREQ(out.transition->guard, "Eq. 15");
+  EXPECT_EQ(fsm.state(), R2hState::Wait);
+}
+
+TEST(R2hFsm, UndefinedPullDirectionCountsAsNoPull) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.in.pullDefined = false;
+  d.in.pullForce = 5.0;
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.in.verticalForce = 1.1;  // the lift part still works
+  d.tick();
+  EXPECT_EQ(fsm.state(), R2hState::Release);
+}
+
+TEST(R2hFsm, ParameterSnapshotSwapChangesTheThreshold) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Wait));
+  d.in.verticalForce = -1.2;  // 40 % shared
+  d.tickFor(0.1);
+  EXPECT_EQ(fsm.state(), R2hState::Wait);
+  ControlParameters p;
+  p.shareRatio = 0.7;
+  fsm.setParameters(p);
+  d.tick();
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  EXPECT_NEAR(d.events.back().value("nu_s*f_z,i^w"), 0.7 * fsm.initialVerticalForce(), 1e-12);
+}
+
+TEST(R2hFsm, ResetStartsOver) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::End));
+  fsm.reset();
+  EXPECT_EQ(fsm.state(), R2hState::Init);
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Pivoting);
+  EXPECT_TRUE(std::isnan(fsm.initialVerticalForce()));
+  d.in.gripForce = 4.0;
+  d.in.gripForceReference = 4.0;
+  EXPECT_EQ(d.tick().grip.mode, GripMode::Pivoting);
+}
+
+}  // namespace
+}  // namespace handover::core::fsm

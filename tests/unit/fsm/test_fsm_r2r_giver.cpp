@@ -1,0 +1,188 @@
+// R2R giver state machine (paper §3.3): record f_n,i and present in Init, the pull cue (Eq. 17),
+// the release ramp with the virtual sliding angle ϑ_g (Eq. 18): abort, cue and back to f_n,i on
+// the first attempt, a successful release on the second; and the precedence of "grip released".
+#include <gtest/gtest.h>
+
+#include "fsm_test_support.hpp"
+
+namespace handover::core::fsm {
+namespace {
+
+using testing::Driver;
+using testing::labelIs;
+
+TEST(R2rGiverFsm, InitRecordsTheGripForceThenPresents) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  d.idealGripper = true;
+  d.minGrip = 3.0;
+  d.in.contacts = 2;
+  d.in.presentDisplacement = Eigen::Vector3d(0.0, 0.15, 0.05);
+
+  FsmOutput out = d.tick();
+  EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
+  EXPECT_EQ(fsm.initPhase(), R2rGiverInitPhase::Settling);
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::Stop);
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.initPhase() == R2rGiverInitPhase::Presenting; }, 100));
+  EXPECT_DOUBLE_EQ(fsm.initialGripForce(), 3.0);  // f_n,i
+  out = d.tick();
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::Present);
+  EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.0, 0.15, 0.05)));
+  EXPECT_DOUBLE_EQ(out.arm.duration, 1.0);
+  EXPECT_NE(out.arm.motionId, 0u);
+  // A pull while presenting is not the cue yet.
+  d.in.pullForce = 2.0;
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), R2rGiverState::Init);
+  d.in.pullForce = 0.0;
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rGiverState::Wait; }, 600));
+  EXPECT_TRUE(labelIs(d.events.back(), "Init", "Wait", "presented"));
+  EXPECT_DOUBLE_EQ(d.events.back().value("f_n,i"), 3.0);
+  EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::Ready);
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
+}
+
+TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  d.minGrip = 3.0;
+  ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Wait));
+  const double fni = fsm.initialGripForce();
+  ASSERT_DOUBLE_EQ(fni, 3.0);
+
+  // Small pulls are not the cue.
+  d.in.pullForce = 0.6;
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), R2rGiverState::Wait);
+
+  // The receiver's cue: Eq. 17 → Release, ramp at 0.3 N/s, ϑ_g from 0.
+  d.in.pullForce = 0.7;
+  FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Wait", "Release", "Eq. 17"));
+  EXPECT_DOUBLE_EQ(out.transition->value("f_pull,g"), 0.7);
+  EXPECT_EQ(out.grip.mode, GripMode::ReleaseRamp);
+  EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);
+  d.in.pullForce = 0.1;
+
+  // First attempt: the receiver grasps too far from the CoG; as the grip drops below 2 N the
+  // virtual (κ·μ) observer sees slip at 0.1 rad/s.
+  const double releaseStart = d.now();
+  ASSERT_TRUE(d.tickUntil(
+      [&] {
+        d.in.virtualSlipVelocity = d.gripper.forceReference() < 2.0 ? 0.1 : 0.0;
+        return fsm.state() != R2rGiverState::Release;
+      },
+      10000));
+  const TransitionEvent abort = d.events.back();
+  EXPECT_TRUE(labelIs(abort, "Release", "Wait", "Eq. 18"));
+  EXPECT_GT(abort.value("theta_g"), 0.087);
+  EXPECT_LT(abort.value("theta_g"), 0.087 + 0.1 * 0.002 + 1e-9);
+  EXPECT_GT(abort.value("f_n"), 1.5);  // aborted with grip left
+  // ~3.3 s of ramp to 2 N, then 0.87 s of virtual slip.
+  EXPECT_NEAR(abort.time - releaseStart, 1.0 / 0.3 + 0.087 / 0.1, 0.02);
+  EXPECT_EQ(fsm.aborts(), 1);
+  EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::AbortCue);
+
+  // SA again and the forward-and-back cue towards the receiver; the pulls the cue causes are not
+  // taken as Eq. 17.
+  out = d.last;
+  EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
+  EXPECT_EQ(out.arm.kind, ArmMotionKind::Cue);
+  EXPECT_TRUE(out.arm.returnToStart);
+  EXPECT_DOUBLE_EQ(out.arm.duration, 0.2);
+  EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.01, 0.0, 0.0)));  // −retreat
+  d.in.virtualSlipVelocity = 0.0;
+  d.in.pullForce = 1.5;
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), R2rGiverState::Wait);
+  d.in.pullForce = 0.0;
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Recovered; }, 200));
+  EXPECT_EQ(d.arm.started(), 2);  // present + cue
+
+  // Back to the recorded grip f_n,i.
+  d.tick();
+  EXPECT_EQ(d.last.grip.mode, GripMode::FixedForce);
+  EXPECT_DOUBLE_EQ(d.last.grip.fixedForce, fni);
+  EXPECT_DOUBLE_EQ(d.gripper.forceReference(), fni);
+  EXPECT_EQ(d.last.arm.kind, ArmMotionKind::Stop);
+
+  // The receiver regrasped and cues again: second release, no virtual slip, grip reaches 0.
+  d.in.pullForce = 0.9;
+  d.tick();
+  ASSERT_EQ(fsm.state(), R2rGiverState::Release);
+  EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);  // reset on entering Release
+  d.in.pullForce = 0.0;
+  d.in.virtualSlipVelocity = 0.005;  // a little, far from ψ_ϑ over the ramp
+  const double secondStart = d.now();
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() != R2rGiverState::Release; }, 20000));
+  const TransitionEvent end = d.events.back();
+  EXPECT_TRUE(labelIs(end, "Release", "End", "grip released"));
+  EXPECT_NEAR(end.time - secondStart, (fni - 0.03) / 0.3, 0.01);  // measured < contact threshold
+  EXPECT_LT(std::abs(end.value("theta_g")), 0.087);
+  EXPECT_TRUE(fsm.finished());
+  EXPECT_EQ(fsm.aborts(), 1);
+  EXPECT_EQ(d.last.grip.mode, GripMode::Open);
+
+  std::vector<std::string> guards;
+  for (const TransitionEvent& e : d.events) guards.emplace_back(e.guard);
+  EXPECT_EQ(guards,
+            (std::vector<std::string>{"presented", "Eq. 17", "Eq. 18", "Eq. 17", "grip released"}));
+}
+
+TEST(R2rGiverFsm, GripReleasedWinsOverEq18OnTheSameTick) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Release));
+  d.idealGripper = false;
+  d.in.gripForce = 1.0;
+  d.in.gripForceReference = 0.8;
+  d.tickFor(0.1);
+  ASSERT_EQ(fsm.state(), R2rGiverState::Release);
+  d.in.virtualSlipVelocity = 100.0;  // ϑ_g = 0.2 rad in one tick
+  d.in.gripForce = 0.02;             // and the grip is gone on that tick
+  const FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_STREQ(out.transition->guard, "grip released");
+  EXPECT_EQ(fsm.state(), R2rGiverState::End);
+}
+
+TEST(R2rGiverFsm, VirtualAngleIntegratesOnlyInReleaseAndInBothDirections) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Wait));
+  d.in.virtualSlipVelocity = 1.0;  // in Wait: ignored
+  d.tickFor(0.5);
+  EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);
+  d.in.virtualSlipVelocity = -0.05;
+  d.in.pullForce = 1.0;
+  d.tick();
+  ASSERT_EQ(fsm.state(), R2rGiverState::Release);
+  d.in.pullForce = 0.0;
+  d.tickFor(1.0);
+  EXPECT_NEAR(fsm.virtualAngle(), -0.05, 1e-9);
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rGiverState::Wait; }, 2000));
+  EXPECT_LT(d.events.back().value("theta_g"), -0.087);  // |ϑ_g| (Eq. 18)
+}
+
+TEST(R2rGiverFsm, AbortCueIsIssuedAgainAfterAFaultStopsIt) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Release));
+  d.in.virtualSlipVelocity = 1.0;
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rGiverState::Wait; }, 200));
+  d.in.virtualSlipVelocity = 0.0;
+  d.tickFor(0.1);
+  const std::uint32_t first = fsm.activeMotionId();
+  d.in.valid = false;
+  d.tickFor(0.05);
+  EXPECT_EQ(d.arm.cancelled(), 1);
+  d.in.valid = true;
+  d.tick();
+  EXPECT_NE(fsm.activeMotionId(), first);
+  EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::AbortCue);
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Recovered; }, 250));
+}
+
+}  // namespace
+}  // namespace handover::core::fsm
