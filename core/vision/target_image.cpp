@@ -35,8 +35,9 @@ struct Header {
 void checkIntrinsics(const std::string& path, double px, double py, double u0, double v0,
                      unsigned int w, unsigned int h) {
   std::ostringstream s;
-  if (!std::isfinite(px) || !std::isfinite(py) || !(px > 0.0) || !(py > 0.0)) {
-    s << "focal lengths px=" << px << ", py=" << py << " are invalid; allowed: finite and > 0";
+  if (!std::isfinite(px) || !std::isfinite(py) || !(px >= 1.0) || !(py >= 1.0)) {
+    s << "focal lengths px=" << px << ", py=" << py << " are invalid; allowed: finite and >= 1 "
+      << "pixel";
     fail(path, s.str());
   }
   if (!std::isfinite(u0) || !std::isfinite(v0) || u0 < 0.0 || u0 > w || v0 < 0.0 || v0 > h) {
