@@ -114,6 +114,28 @@ double JsonFields::checkedNumber(const QJsonValue& value, const QString& key, do
   return number;
 }
 
+double JsonFields::optionalNumber(const QString& key, double min, double max,
+                                  double fallback) const {
+  return has(key) ? number(key, min, max) : fallback;
+}
+
+bool JsonFields::optionalBoolean(const QString& key, bool fallback) const {
+  return has(key) ? boolean(key) : fallback;
+}
+
+void JsonFields::rejectUnknownKeys(std::initializer_list<const char*> allowed) const {
+  for (auto it = object_.constBegin(); it != object_.constEnd(); ++it) {
+    bool known = false;
+    QString list;
+    for (const char* name : allowed) {
+      known = known || it.key() == QLatin1String(name);
+      if (!list.isEmpty()) list += QStringLiteral(", ");
+      list += QLatin1String(name);
+    }
+    if (!known) fail(it.key(), QStringLiteral("is not a known field; allowed: ") + list);
+  }
+}
+
 std::string JsonFields::string(const QString& key) const {
   const QJsonValue value = required(key, "a string");
   if (!value.isString()) {

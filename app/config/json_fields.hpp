@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QJsonValue>
 #include <QString>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,12 @@ class JsonFields {
   // The number at array[index] of the array under key, in [min, max].
   double arrayNumber(const QJsonArray& array, const QString& key, int index, double min,
                      double max) const;
+
+  // Optional fields: the default when absent, validated like the required ones when present.
+  double optionalNumber(const QString& key, double min, double max, double fallback) const;
+  bool optionalBoolean(const QString& key, bool fallback) const;
+  // Fails on a key not in `allowed` (a typo must not be silently ignored).
+  void rejectUnknownKeys(std::initializer_list<const char*> allowed) const;
 
   [[noreturn]] void fail(const QString& key, const QString& what) const;
 

@@ -1,1 +1,13 @@
-# handover_sim: the simulated world (filled below).
+# handover_sim: the simulated world — distributed soft contacts, the grasp plant, gripper, arm and
+# fingertip-sensor models behind the device ports, human partners, and the world that runs them.
+# It must never call the controller's models (core/contact, core/estimation).
+add_library(handover_sim STATIC
+  contact_patch.cpp
+  grasp_plant.cpp
+  gripper_model.cpp
+  arm_model.cpp
+  fingertip_sensor_model.cpp
+  human_partner.cpp
+  sim_world.cpp
+)
+target_link_libraries(handover_sim PUBLIC handover_drivers PRIVATE handover_warnings)

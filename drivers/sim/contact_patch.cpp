@@ -1,0 +1,187 @@
+// Distributed LuGre soft contact: element geometry, implicit bristle update, Coulomb sweep.
+#include "drivers/sim/contact_patch.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace handover::drivers::sim {
+namespace {
+
+// ⊥a = (−a_y, a_x): velocity of point a under a unit rotation.
+Vector2 perpendicular(const Vector2& a) {
+  return {-a.y(), a.x()};
+}
+double cross(const Vector2& a, const Vector2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+}  // namespace
+
+ContactPatch::ContactPatch(const PadProperties& properties) : properties_(properties) {
+  const int rings = std::max(properties.rings, 1);
+  const int sectors = std::max(properties.sectors, 4);
+  double totalWeight = 0.0;
+  for (int ring = 0; ring < rings; ++ring) {
+    const double inner = static_cast<double>(ring) / rings;
+    const double outer = static_cast<double>(ring + 1) / rings;
+    const double radius = 0.5 * (inner + outer);
+    const double area = std::numbers::pi * (outer * outer - inner * inner) / sectors;
+    // Mean of p̂(r) = (1 − r^k)^(1/k) over the ring, by a few sub-samples in r (the pressure falls
+    // steeply at the rim); offsets stagger from ring to ring to avoid radial alignment.
+    double pressure = 0.0;
+    constexpr int kSubSamples = 8;
+    double weight = 0.0;
+    for (int s = 0; s < kSubSamples; ++s) {
+      const double r = inner + (outer - inner) * (s + 0.5) / kSubSamples;
+      pressure += r * std::pow(std::max(0.0, 1.0 - std::pow(r, properties.pressureExponent)),
+                               1.0 / properties.pressureExponent);
+      weight += r;
+    }
+    pressure /= weight;
+    for (int sector = 0; sector < sectors; ++sector) {
+      const double angle = 2.0 * std::numbers::pi * (sector + 0.5 * (ring % 2)) / sectors;
+      unitOffsets_.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+      unitAreas_.push_back(area);
+      loadShares_.push_back(pressure * area);
+      totalWeight += pressure * area;
+    }
+  }
+  for (double& share : loadShares_) share /= totalWeight;
+  bristles_.assign(unitOffsets_.size(), Vector2::Zero());
+}
+
+void ContactPatch::resetBristles() {
+  for (Vector2& z : bristles_) z.setZero();
+  fingertipLoad_ = PadLoad{};
+}
+
+double ContactPatch::contactRadius(double normalForce) const {
+  if (!(normalForce > 0.0)) return 0.0;
+  return properties_.radiusScale * std::pow(normalForce, properties_.radiusExponent);
+}
+
+ContactPatch::Response ContactPatch::respond(double normalForce, const Vector2& velocity,
+                                             double angularRate, double h) const {
+  Response response;
+  const double rho = contactRadius(normalForce);
+  if (rho <= 0.0) return response;
+  const double rho2 = rho * rho;
+  for (std::size_t j = 0; j < unitOffsets_.size(); ++j) {
+    const Vector2 offset = rho * unitOffsets_[j];
+    const Vector2 lever = perpendicular(offset);
+    const Vector2 u = velocity + angularRate * lever;  // object surface w.r.t. pad at element j
+    const double area = unitAreas_[j] * rho2;
+    const double stiffness = properties_.bristleStiffnessPerArea * area;         // σ0 of element
+    const double coulomb = properties_.friction * normalForce * loadShares_[j];  // g of element
+    const double damping = properties_.viscousPerArea * area;
+    const double speed = u.norm();
+    const double divisor = 1.0 + h * stiffness * speed / coulomb;
+    const Vector2 z = (bristles_[j] + h * u) / divisor;
+    const Vector2 force = -(stiffness * z + damping * u);  // on the object
+    response.onObject.force += force;
+    response.onObject.torsion += cross(offset, force);
+    // ∂force/∂u with the divisor frozen: −(σ0·h/divisor + β·A)·I; u = v + ω·⊥r.
+    const double gain = stiffness * h / divisor + damping;
+    Eigen::Matrix<double, 2, 3> du;
+    du << 1.0, 0.0, lever.x(), 0.0, 1.0, lever.y();
+    const Eigen::Matrix<double, 2, 3> dForce = -gain * du;
+    response.jacobian.topRows<2>() += dForce;
+    response.jacobian.row(2) += offset.x() * dForce.row(1) - offset.y() * dForce.row(0);
+  }
+  return response;
+}
+
+void ContactPatch::commit(double normalForce, const Vector2& velocity, double angularRate,
+                          double h) {
+  fingertipLoad_ = PadLoad{};
+  const double rho = contactRadius(normalForce);
+  if (rho <= 0.0) {
+    resetBristles();  // out of contact: the bristles relax
+    return;
+  }
+  const double rho2 = rho * rho;
+  for (std::size_t j = 0; j < unitOffsets_.size(); ++j) {
+    const Vector2 offset = rho * unitOffsets_[j];
+    const Vector2 u = velocity + angularRate * perpendicular(offset);
+    const double area = unitAreas_[j] * rho2;
+    const double stiffness = properties_.bristleStiffnessPerArea * area;
+    const double coulomb = properties_.friction * normalForce * loadShares_[j];
+    const double damping = properties_.viscousPerArea * area;
+    const double divisor = 1.0 + h * stiffness * u.norm() / coulomb;
+    bristles_[j] = (bristles_[j] + h * u) / divisor;
+    const Vector2 onFinger = stiffness * bristles_[j] + damping * u;
+    fingertipLoad_.force += onFinger;
+    fingertipLoad_.torsion += cross(offset, onFinger);
+  }
+}
+
+bool ContactPatch::holds(double normalForce, const PadLoad& load) const {
+  const double rho = contactRadius(normalForce);
+  if (rho <= 0.0) return load.force.squaredNorm() == 0.0 && load.torsion == 0.0;
+  // Twist directions ξ = (v_x, v_y, ω·ρ) on the unit sphere (a Fibonacci lattice), plus the
+  // two pure rotations.
+  constexpr int kDirections = 600;
+  for (int i = -1; i <= kDirections; ++i) {
+    Vector2 velocity;
+    double angular;
+    if (i < 0 || i == kDirections) {
+      velocity.setZero();
+      angular = (i < 0 ? 1.0 : -1.0) / rho;
+    } else {
+      const double z = 1.0 - (2.0 * i + 1.0) / kDirections;
+      const double radius = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = i * std::numbers::pi * (3.0 - std::sqrt(5.0));
+      velocity = Vector2(radius * std::cos(phi), radius * std::sin(phi));
+      angular = z / rho;
+    }
+    const PadLoad friction = coulombLoad(normalForce, velocity, angular);
+    const double support = -(friction.force.dot(velocity) + friction.torsion * angular);
+    const double power = load.force.dot(velocity) + load.torsion * angular;
+    if (power > support) return false;
+  }
+  return true;
+}
+
+double ContactPatch::minimumNormalForce(const PadLoad& load, double maxForce) const {
+  if (!holds(maxForce, load)) return maxForce;
+  double lo = 0.0;
+  double hi = maxForce;
+  while (hi - lo > 1e-4 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    if (holds(mid, load)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return hi;
+}
+
+double ContactPatch::bristleEnergy(double normalForce) const {
+  const double rho = contactRadius(normalForce);
+  double energy = 0.0;
+  for (std::size_t j = 0; j < bristles_.size(); ++j) {
+    energy += 0.5 * properties_.bristleStiffnessPerArea * unitAreas_[j] * rho * rho *
+              bristles_[j].squaredNorm();
+  }
+  return energy;
+}
+
+PadLoad ContactPatch::coulombLoad(double normalForce, const Vector2& velocity,
+                                  double angularRate) const {
+  PadLoad load;
+  const double rho = contactRadius(normalForce);
+  if (rho <= 0.0) return load;
+  for (std::size_t j = 0; j < unitOffsets_.size(); ++j) {
+    const Vector2 offset = rho * unitOffsets_[j];
+    const Vector2 u = velocity + angularRate * perpendicular(offset);
+    const double speed = u.norm();
+    if (speed <= 0.0) continue;
+    const Vector2 force = -properties_.friction * normalForce * loadShares_[j] * u / speed;
+    load.force += force;
+    load.torsion += cross(offset, force);
+  }
+  return load;
+}
+
+}  // namespace handover::drivers::sim

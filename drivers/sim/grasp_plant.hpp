@@ -1,0 +1,121 @@
+// The physical grasp plant of the simulated world: one rigid object moving in the plane, held by
+// any number of parallel grippers (two distributed soft contacts each) and human hands (compliant,
+// friction-limited grasps), under gravity, the grippers' motion and external pushes. Implicit
+// Euler with a Newton solve per step, so the stiff bristles and the large viscous friction are
+// stable at millisecond steps. Independent of the controller's models.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "drivers/sim/contact_patch.hpp"
+#include "drivers/sim/planar.hpp"
+
+namespace handover::drivers::sim {
+
+struct RigidObject {
+  double mass = 0.29;             // kg
+  double inertia = 1e-3;          // kg·m², about the CoG and the plane normal
+  double width = 0.065;           // m, extent along the grasp axis (what the fingers squeeze)
+  Vector2 halfExtent{0.03, 0.1};  // m, half sizes in the plane (object frame), for contact reach
+};
+
+// Moment of inertia of a box (in-plane sizes a, b) or of a cylinder whose axis lies in the
+// plane (diameter d, length l), about the plane normal through the CoG.
+double boxInertia(double mass, double a, double b);
+double cylinderInertia(double mass, double diameter, double length);
+
+struct GripperBody {
+  PlanarPose pose;               // grasp frame (contact centre) in the plane
+  PlanarTwist twist;             // its velocity
+  double fingerWidth = 0.11;     // m, opening between the fingertip surfaces
+  double padStiffness = 4000.0;  // N/m, normal compliance of one fingertip pad
+  std::array<ContactPatch, 2> pads;
+  std::array<double, 2> normalForce{0.0, 0.0};  // N per finger (output)
+  PlanarTwist relativeTwist;  // object w.r.t. the gripper at the contact centre, grasp frame
+};
+
+struct HandGrasp {
+  bool active = false;
+  Vector2 objectPoint = Vector2::Zero();  // where the hand holds the object (object frame)
+  Vector2 anchor = Vector2::Zero();       // hand target position (plane)
+  Vector2 anchorVelocity = Vector2::Zero();
+  double anchorAngle = 0.0;               // hand target orientation of the object (rad)
+  double stiffness = 300.0;               // N/m
+  double damping = 8.0;                   // N·s/m
+  double rotationalStiffness = 3.0;       // N·m/rad: a hand holds an object's orientation firmly
+  double rotationalDamping = 0.05;        // N·m·s/rad
+  Vector2 feedforward = Vector2::Zero();  // N, force the hand applies on purpose (lift, pull)
+  double gripForce = 10.0;                // N, the hand's squeeze
+  double friction = 1.0;                  // μ of skin on the object
+  double torqueArm = 0.02;                // m: torque capacity = μ·grip·arm
+  Vector2 force = Vector2::Zero();        // output: force on the object (N)
+  double torque = 0.0;                    // output (N·m)
+  bool slipping = false;                  // output: the hand's grasp is at its friction limit
+};
+
+struct ExternalPush {
+  Vector2 force = Vector2::Zero();        // N on the object
+  Vector2 objectPoint = Vector2::Zero();  // application point (object frame)
+};
+
+class GraspPlant {
+ public:
+  static constexpr int kMaxNewtonIterations = 12;
+
+  explicit GraspPlant(const RigidObject& object);
+
+  const RigidObject& object() const { return object_; }
+  // Object pose: CoG position and orientation; twist of the CoG.
+  PlanarPose& objectPose() { return pose_; }
+  const PlanarPose& objectPose() const { return pose_; }
+  PlanarTwist& objectTwist() { return twist_; }
+  const PlanarTwist& objectTwist() const { return twist_; }
+
+  int addGripper(const PadProperties& pad, double padStiffness);
+  GripperBody& gripper(int index) { return grippers_[index]; }
+  const GripperBody& gripper(int index) const { return grippers_[index]; }
+  int gripperCount() const { return static_cast<int>(grippers_.size()); }
+
+  int addHand();
+  HandGrasp& hand(int index) { return hands_[index]; }
+  const HandGrasp& hand(int index) const { return hands_[index]; }
+
+  ExternalPush& push() { return push_; }
+
+  // Advance by h: grippers' poses and twists must already describe the end of the step.
+  void step(double h);
+
+  // Points of the object in the plane and back.
+  Vector2 toWorld(const Vector2& objectPoint) const;
+  Vector2 toObject(const Vector2& worldPoint) const;
+
+  // Energy bookkeeping for the passivity test: kinetic + gravitational + bristle elastic.
+  double mechanicalEnergy() const;
+  int lastNewtonIterations() const { return lastIterations_; }
+  bool frozen() const { return frozen_; }
+  // Stops the object (it hit the floor): it no longer moves.
+  void freeze() {
+    frozen_ = true;
+    twist_ = PlanarTwist{};
+  }
+
+ private:
+  struct Evaluation {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();  // (F_x, F_y, τ about CoG) on the object
+    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
+  };
+  Evaluation evaluate(const Eigen::Vector3d& velocity, double h, bool commit);
+  double gripperNormalForce(const GripperBody& gripper) const;
+
+  RigidObject object_;
+  PlanarPose pose_;
+  PlanarTwist twist_;
+  std::vector<GripperBody> grippers_;
+  std::vector<HandGrasp> hands_;
+  ExternalPush push_;
+  int lastIterations_ = 0;
+  bool frozen_ = false;
+};
+
+}  // namespace handover::drivers::sim

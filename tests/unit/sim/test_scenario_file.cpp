@@ -1,0 +1,153 @@
+// Scenario files: the shipped scenarios load, and every kind of bad field gets a message that
+// names the file, the field, the value and what is allowed.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <functional>
+
+#include "config/scenario_file.hpp"
+
+namespace handover::app {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+const QDir kResources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+
+ObjectDatabase objects() {
+  return ObjectDatabase::load(kResources.filePath(QStringLiteral("objects.json")));
+}
+
+TEST(ScenarioFile, ShippedScenariosLoad) {
+  const ObjectDatabase database = objects();
+  const QStringList files =
+      QDir(kResources.filePath(QStringLiteral("scenarios"))).entryList({QStringLiteral("*.json")});
+  ASSERT_GE(files.size(), 4);
+  for (const QString& file : files) {
+    const auto spec =
+        loadScenario(kResources.filePath(QStringLiteral("scenarios/") + file), database);
+    EXPECT_FALSE(spec.robots.empty()) << file.toStdString();
+  }
+  const auto a = loadScenario(
+      kResources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")), database);
+  EXPECT_EQ(a.task, drivers::sim::TaskKind::H2RThenR2H);
+  EXPECT_DOUBLE_EQ(a.object.mass, 0.29);
+  EXPECT_DOUBLE_EQ(a.robots[0].pad.friction, 0.85);
+  EXPECT_EQ(a.receiver.shares.size(), 2u);
+  EXPECT_EQ(a.receiver.withdrawals.size(), 1u);
+  EXPECT_TRUE(a.receiver.pull.upward);
+  const auto r2r =
+      loadScenario(kResources.filePath(QStringLiteral("scenarios/r2r_object_C.json")), database);
+  ASSERT_EQ(r2r.robots.size(), 2u);
+  EXPECT_DOUBLE_EQ(r2r.robots[1].pad.friction, 0.65);  // SIA5F fingertips on C
+  EXPECT_DOUBLE_EQ(r2r.robots[1].pad.radiusScale, 4.8e-3);
+  // The receiver's first grasp is 2.5 cm farther from the CoG than the 1 cm it can hold.
+  EXPECT_NEAR(std::abs(r2r.robots[0].graspPoint.x()), 0.035, 1e-12);
+}
+
+class ScenarioErrors : public ::testing::Test {
+ protected:
+  std::string errorOf(const std::function<void(QJsonObject&)>& edit) {
+    QFile source(kResources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")));
+    EXPECT_TRUE(source.open(QIODevice::ReadOnly));
+    QJsonObject root = QJsonDocument::fromJson(source.readAll()).object();
+    edit(root);
+    const QString path = directory_.filePath(QStringLiteral("scenario.json"));
+    QFile file(path);
+    EXPECT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(root).toJson());
+    file.close();
+    try {
+      loadScenario(path, objects());
+    } catch (const ConfigError& error) {
+      return error.what();
+    }
+    return "(no error)";
+  }
+  QTemporaryDir directory_;
+};
+
+QJsonObject robot0(const QJsonObject& root) {
+  return root["robots"].toArray()[0].toObject();
+}
+void setRobot0(QJsonObject& root, const QJsonObject& robot) {
+  QJsonArray robots = root["robots"].toArray();
+  robots[0] = robot;
+  root["robots"] = robots;
+}
+
+TEST_F(ScenarioErrors, EveryBadFieldIsNamed) {
+  EXPECT_THAT(
+      errorOf([](QJsonObject& r) { r["durtion"] = 3; }),
+      AllOf(HasSubstr("scenario.json"), HasSubstr("durtion"), HasSubstr("not a known field")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r.remove("task"); }),
+              AllOf(HasSubstr("task"), HasSubstr("missing")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r["task"] = "juggle"; }),
+              AllOf(HasSubstr("\"juggle\""), HasSubstr("\"r2r\"")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r["duration"] = "long"; }),
+              AllOf(HasSubstr("duration"), HasSubstr("expected a number")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r["duration"] = -1; }),
+              AllOf(HasSubstr("duration"), HasSubstr("out of range"), HasSubstr("[0.1, 3600]")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r["object"] = "Z"; }),
+              AllOf(HasSubstr("\"Z\""), HasSubstr("A, B, C, D, E")));
+  EXPECT_THAT(
+      errorOf([](QJsonObject& r) {
+        QJsonObject robot = robot0(r);
+        robot["robot"] = "sia5f";  // object A has no SIA5F friction entry
+        setRobot0(r, robot);
+      }),
+      AllOf(HasSubstr("robots[0].robot"), HasSubstr("no friction entry"), HasSubstr("iiwa")));
+  EXPECT_THAT(
+      errorOf([](QJsonObject& r) {
+        QJsonObject robot = robot0(r);
+        QJsonObject sensor = robot["sensor"].toObject();
+        sensor["force_noise"] = 9.0;
+        robot["sensor"] = sensor;
+        setRobot0(r, robot);
+      }),
+      AllOf(HasSubstr("robots[0].sensor.force_noise"), HasSubstr("9"), HasSubstr("[0, 5]")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject robot = robot0(r);
+                robot["grasp_point"] = QJsonArray{0.0, 0.5};
+                setRobot0(r, robot);
+              }),
+              AllOf(HasSubstr("robots[0].grasp_point"), HasSubstr("outside the object")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonArray robots = r["robots"].toArray();
+                robots.append(robots[0]);
+                r["robots"] = robots;
+              }),
+              AllOf(HasSubstr("robots"), HasSubstr("needs 1")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r.remove("human_giver"); }),
+              AllOf(HasSubstr("human_giver"), HasSubstr("needs a human giver")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject receiver = r["human_receiver"].toObject();
+                QJsonObject pull = receiver["pull"].toObject();
+                pull["direction"] = "sideways";
+                receiver["pull"] = pull;
+                r["human_receiver"] = receiver;
+              }),
+              AllOf(HasSubstr("human_receiver.pull.direction"), HasSubstr("\"up\" or \"out\"")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject receiver = r["human_receiver"].toObject();
+                QJsonArray shares = receiver["shares"].toArray();
+                QJsonObject share = shares[0].toObject();
+                share["time"] = 100.0;  // after the end of the scenario
+                shares[0] = share;
+                receiver["shares"] = shares;
+                r["human_receiver"] = receiver;
+              }),
+              AllOf(HasSubstr("human_receiver.shares[0].time"), HasSubstr("[0, 60]")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) { r["version"] = 7; }),
+              AllOf(HasSubstr("version"), HasSubstr("not supported")));
+}
+
+}  // namespace
+}  // namespace handover::app
