@@ -32,6 +32,25 @@ add_library(handover_visp INTERFACE)
 target_include_directories(handover_visp SYSTEM INTERFACE ${VISP_INCLUDE_DIRS})
 target_link_libraries(handover_visp INTERFACE ${VISP_LIBRARIES})
 
+# ViSP 3.5's vpArray2D.h declares its constructors and destructor as `vpArray2D<Type>(…)`, which
+# C++20 forbids (g++ 12 rejects every ViSP header that includes it). Without editing the system
+# or copying ViSP into the repo: derive a corrected header from the installed one at configure
+# time (only those declarations change) and put it before ViSP's include directory, for every
+# target that uses ViSP (they all link handover_visp).
+set(HANDOVER_VISP_COMPAT_DIR "${CMAKE_BINARY_DIR}/visp_cxx20")
+find_file(HANDOVER_VISP_ARRAY2D visp3/core/vpArray2D.h PATHS ${VISP_INCLUDE_DIRS} NO_DEFAULT_PATH)
+if(NOT HANDOVER_VISP_ARRAY2D)
+  message(FATAL_ERROR "visp3/core/vpArray2D.h not found in VISP_INCLUDE_DIRS=${VISP_INCLUDE_DIRS}")
+endif()
+file(READ "${HANDOVER_VISP_ARRAY2D}" _array2d)
+string(REPLACE "vpArray2D<Type>(" "vpArray2D(" _array2d "${_array2d}")
+string(REPLACE "~vpArray2D<Type>()" "~vpArray2D()" _array2d "${_array2d}")
+file(WRITE "${CMAKE_BINARY_DIR}/vpArray2D.h.in" "${_array2d}")
+configure_file("${CMAKE_BINARY_DIR}/vpArray2D.h.in"
+  "${HANDOVER_VISP_COMPAT_DIR}/visp3/core/vpArray2D.h" COPYONLY)  # rewritten only on change
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${HANDOVER_VISP_ARRAY2D}")
+target_include_directories(handover_visp SYSTEM BEFORE INTERFACE "${HANDOVER_VISP_COMPAT_DIR}")
+
 # The Debian QCustomPlot package only ships the "NONE" configuration: use it for every build type.
 set_target_properties(QCustomPlotQt6::QCustomPlotQt6 PROPERTIES
   MAP_IMPORTED_CONFIG_RELEASE NONE MAP_IMPORTED_CONFIG_DEBUG NONE
