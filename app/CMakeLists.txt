@@ -5,9 +5,11 @@ add_library(handover_app STATIC
   config/object_database.cpp
   config/scenario_file.cpp
   core_demo.cpp
+  runtime/telemetry.cpp
+  runtime/tick_task.cpp
 )
 target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handover_app PUBLIC handover_core handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)
+target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)
 
 add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")

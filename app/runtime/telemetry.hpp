@@ -1,0 +1,84 @@
+// One tick of the worker as a fixed-size record (DESIGN.md step 5): every signal the controller
+// saw, estimated and commanded, the loop's timing and, with a simulated source, the ground truth.
+// The worker pushes it into an SpscRing; the recorder and the GUI drain it. The column table names
+// every signal with its unit for CSV headers and plots.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace handover::app {
+
+constexpr int kMaxRobots = 2;
+
+struct RobotTelemetry {
+  // What the fingertip sensors reported this tick (the newest sample), sensor frames.
+  double wrench[2][6] = {};  // per finger: f_x, f_y, f_z (N), τ_x, τ_y, τ_z (N·m)
+  double sensorStamp = 0.0;  // s
+  std::uint32_t sensorSequence = 0;
+  std::uint8_t sensorStatus = 0;  // drivers::DeviceStatus
+  bool sampleFresh = false;       // a new, finite sample within the staleness limit
+  // Estimates (SPEC §1–2).
+  double fingerCor[2] = {};          // c̃ per finger
+  double gripForce = 0.0;            // f_n = Σ f_n,i (N)
+  double tangentialForce = 0.0;      // Σ f_t,i (N)
+  double torsion = 0.0;              // τ_n,0 − τ_n,1 (N·m)
+  double minGripForce = 0.0;         // f_nLS (N)
+  double slipVelocity = 0.0;         // ω (rad/s)
+  double virtualSlipVelocity = 0.0;  // ω_g (rad/s)
+  double virtualAngle = 0.0;         // ϑ_g (rad)
+  double verticalForce = 0.0;        // f_z^w (N)
+  double pullForce = 0.0;            // f_pull (N)
+  bool estimateValid = false;
+  // Decisions and commands.
+  std::uint8_t fsmState = 0;   // the machine's state enum
+  std::uint8_t gripMode = 0;   // core::GripMode applied
+  std::uint8_t armMotion = 0;  // core::fsm::ArmMotionKind
+  bool servoEnabled = false;
+  bool faultHold = false;
+  double gripReference = 0.0;  // N
+  double dynamicForce = 0.0;   // f_nd (N)
+  double servoError = 0.0;     // ‖e‖ (m)
+  // Devices.
+  double gripperWidth = 0.0;                        // m
+  double gripperMeasuredForce = 0.0;                // N
+  double armPosition[3] = {};                       // m, world
+  double armOrientation[4] = {1.0, 0.0, 0.0, 0.0};  // quaternion w, x, y, z (world from grasp)
+  // Ground truth (simulation only; NaN with real devices).
+  double trueGripForce = 0.0;     // N
+  double trueSlipSpeed = 0.0;     // m/s, object w.r.t. the fingers at the contact centre
+  double trueSlipRate = 0.0;      // rad/s
+  double trueMinGripForce = 0.0;  // N, the plant's own minimum grip for the current load
+                                  // (refreshed every 50 ms; sum of both fingers)
+  bool trueContact = false;       // both fingers touch the object
+};
+
+struct TelemetryRecord {
+  std::uint64_t tick = 0;
+  double time = 0.0;                   // s, source clock
+  std::uint32_t parameterVersion = 0;  // the snapshot this tick ran with
+  double period = 0.0;                 // s, measured since the previous tick
+  double execution = 0.0;              // s, time spent in the tick
+  bool overrun = false;
+  std::uint8_t robotCount = 1;
+  RobotTelemetry robots[kMaxRobots];
+  // World truth (simulation only).
+  double objectPosition[2] = {};  // m, plane
+  double objectAngle = 0.0;       // rad
+  bool dropped = false;
+  double giverHandForce = 0.0;     // N
+  double receiverHandForce = 0.0;  // N
+};
+
+struct TelemetryColumn {
+  std::string name;  // CSV header, e.g. "r0.grip_force"
+  std::string unit;  // "N", "rad/s", "1" …
+  double (*read)(const TelemetryRecord&, int robot) = nullptr;
+  int robot = -1;  // −1: a whole-record column
+};
+
+// Every column of a recording with `robotCount` robots, in a fixed order.
+std::vector<TelemetryColumn> telemetryColumns(int robotCount);
+
+}  // namespace handover::app
