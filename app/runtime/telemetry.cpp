@@ -37,6 +37,11 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_RECORD_COLUMN("object_dropped", "1", r.dropped),
       HANDOVER_RECORD_COLUMN("giver_hand_force", "N", r.giverHandForce),
       HANDOVER_RECORD_COLUMN("receiver_hand_force", "N", r.receiverHandForce),
+      HANDOVER_RECORD_COLUMN("giver_hand_support", "N", r.giverHandSupport),
+      HANDOVER_RECORD_COLUMN("receiver_hand_support", "N", r.receiverHandSupport),
+      HANDOVER_RECORD_COLUMN("giver_phase", "1", r.giverPhase),
+      HANDOVER_RECORD_COLUMN("receiver_phase", "1", r.receiverPhase),
+      HANDOVER_RECORD_COLUMN("object_weight", "N", r.objectWeight),
   };
   const std::vector<TelemetryColumn> perRobot{
       HANDOVER_ROBOT_COLUMN("f0_fx", "N", r.wrench[0][0]),
@@ -89,6 +94,9 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("true_slip_rate", "rad/s", r.trueSlipRate),
       HANDOVER_ROBOT_COLUMN("true_min_grip_force", "N", r.trueMinGripForce),
       HANDOVER_ROBOT_COLUMN("true_contact", "1", r.trueContact),
+      HANDOVER_ROBOT_COLUMN("true_support", "N", r.trueSupport),
+      HANDOVER_ROBOT_COLUMN("machine", "1", r.machine),
+      HANDOVER_ROBOT_COLUMN("hold_reason", "1", r.holdReason),
   };
   for (int robot = 0; robot < robotCount && robot < kMaxRobots; ++robot) {
     for (TelemetryColumn column : perRobot) {

@@ -52,6 +52,10 @@ struct RobotTelemetry {
   double trueMinGripForce = 0.0;  // N, the plant's own minimum grip for the current load
                                   // (refreshed every 50 ms; sum of both fingers)
   bool trueContact = false;       // both fingers touch the object
+  double trueSupport = 0.0;       // N, upward force this robot's fingers put on the object
+  std::uint8_t machine = 0;       // which state machine runs: 0 none, 1 H2R, 2 R2H,
+                                  // 3 R2R giver, 4 R2R receiver
+  std::uint8_t holdReason = 0;    // HoldReason while in a safe hold, 0 otherwise
 };
 
 struct TelemetryRecord {
@@ -69,6 +73,11 @@ struct TelemetryRecord {
   bool dropped = false;
   double giverHandForce = 0.0;     // N
   double receiverHandForce = 0.0;  // N
+  double giverHandSupport = 0.0;     // N, upward force of the giver's hand on the object
+  double receiverHandSupport = 0.0;  // N, upward force of the receiver's hand
+  std::uint8_t giverPhase = 0;     // drivers::sim::HumanGiver::Phase
+  std::uint8_t receiverPhase = 0;  // drivers::sim::HumanReceiver::Phase
+  double objectWeight = 0.0;       // N (truth: m·g)
 };
 
 struct TelemetryColumn {
