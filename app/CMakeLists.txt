@@ -7,6 +7,8 @@ add_library(handover_app STATIC
   core_demo.cpp
   runtime/telemetry.cpp
   runtime/tick_task.cpp
+  task/pose_servo.cpp
+  task/sim_handover_task.cpp
 )
 target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)

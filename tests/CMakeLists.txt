@@ -13,6 +13,7 @@ function(handover_add_gtest name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(integration)
 if(HANDOVER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -100,7 +100,11 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
   };
   for (int robot = 0; robot < robotCount && robot < kMaxRobots; ++robot) {
     for (TelemetryColumn column : perRobot) {
-      column.name = "r" + std::to_string(robot) + "." + column.name;
+      // Built piecewise: g++ 12 at -O3 warns falsely (-Wrestrict) on chained operator+.
+      std::string prefix = "r";
+      prefix += std::to_string(robot);
+      prefix += '.';
+      column.name.insert(0, prefix);
       column.robot = robot;
       columns.push_back(std::move(column));
     }

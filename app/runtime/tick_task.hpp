@@ -70,7 +70,7 @@ class TickTask {
   }
 
  protected:
-  void emit(const RuntimeEvent& event) noexcept {
+  void publishEvent(const RuntimeEvent& event) noexcept {
     if (sink_ != nullptr) sink_(sinkContext_, event);
   }
 

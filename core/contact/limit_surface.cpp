@@ -13,9 +13,11 @@ constexpr double kGridScale = 0.05;  // c̃ = kGridScale·(e^s − 1): dense nea
 constexpr int kNodes = 1024;
 constexpr double kNegativeInfinity = -std::numeric_limits<double>::infinity();
 
+// A negative normal force is sensor noise around zero (no contact), not an invalid input; a
+// negative tangential magnitude is.
 bool isFiniteLoad(const ContactLoad& load) {
   return std::isfinite(load.normalForce) && std::isfinite(load.tangentialForce) &&
-         std::isfinite(load.torsion) && load.normalForce >= 0.0 && load.tangentialForce >= 0.0;
+         std::isfinite(load.torsion) && load.tangentialForce >= 0.0;
 }
 
 }  // namespace

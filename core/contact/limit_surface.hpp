@@ -72,8 +72,8 @@ struct ContactLoad {
 enum class ContactStatus : std::uint8_t {
   Loaded,        // in contact with a load: every field below is computed
   NoLoad,        // in contact, f_t = τ = 0: CoR undefined (previous kept), f_nLS = 0, y = 0
-  NoContact,     // f_n below the contact threshold: the contact contributes nothing
-  InvalidInput,  // non-finite or negative input: fields zero, CoR kept; callers must hold
+  NoContact,     // f_n below the contact threshold (or negative: noise): contributes nothing
+  InvalidInput,  // non-finite input or negative f_t: fields zero, CoR kept; callers must hold
 };
 
 // The LS state of one contact for one measured load (SPEC §1, Eqs. 8–11). Documented results:

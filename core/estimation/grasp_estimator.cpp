@@ -32,6 +32,7 @@ void GraspEstimator::reset() {
   observer_.reset();
   virtualObserver_.reset();
   estimate_ = GraspEstimate{};
+  guardStarted_ = false;
 }
 
 const GraspEstimate& GraspEstimator::step(const Wrench& finger0, const Wrench& finger1,
@@ -73,6 +74,16 @@ const GraspEstimate& GraspEstimator::step(const Wrench& finger0, const Wrench& f
 
   e.graspLoad = objectLoadInGraspFrame(finger0, finger1, parameters_.fingerOffset);
   e.world = worldLoad(e.graspLoad, worldFromGrasp);
+  if (e.world.force.allFinite()) {
+    const double alpha = (parameters_.guardFilterTime > 0.0 && guardStarted_)
+                             ? 1.0 - std::exp(-period / parameters_.guardFilterTime)
+                             : 1.0;
+    e.guardLoad.force += alpha * (e.world.force - e.guardLoad.force);
+    e.guardLoad.verticalForce += alpha * (e.world.verticalForce - e.guardLoad.verticalForce);
+    e.guardLoad.pullForce += alpha * (e.world.pullForce - e.guardLoad.pullForce);
+    e.guardLoad.pullDefined = e.world.pullDefined;
+    guardStarted_ = true;
+  }
 
   e.fault = EstimateFault::None;
   if (!finite) {

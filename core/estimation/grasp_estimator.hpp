@@ -18,6 +18,8 @@ struct GraspEstimatorParameters {
   double staticMargin = 1.0;          // m_s: f_nLS = m_s·(f_nLS,0 + f_nLS,1)
   double virtualFrictionScale = 0.9;  // κ: μ_virtual = κ·μ (R2R giver, Eq. 18)
   double fingerOffset = 0.05;         // distance between the contact centres (m)
+  double guardFilterTime = 0.025;     // s, first-order low-pass of f_z^w and f_pull for the guards
+                                      // (0: none): 0.2 N sensor noise must not fire Eqs. 14–20
   SlipObserverParameters observer;
 };
 
@@ -46,7 +48,8 @@ struct GraspEstimate {
   bool insideLimitSurface = true;          // both loaded contacts inside their LS
   int contacts = 0;                        // fingers in contact
   Wrench graspLoad;                        // object load in the grasp frame
-  WorldLoad world;                         // f_z^w, f_pull
+  WorldLoad world;                         // f_z^w, f_pull of this sample
+  WorldLoad guardLoad;  // the same low-passed (guardFilterTime): what the guards read
   bool valid = false;
   EstimateFault fault = EstimateFault::None;
 };
@@ -70,6 +73,7 @@ class GraspEstimator {
   SlipObserver observer_;
   SlipObserver virtualObserver_;
   GraspEstimate estimate_;
+  bool guardStarted_ = false;
 };
 
 }  // namespace handover::core

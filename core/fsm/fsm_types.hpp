@@ -104,14 +104,16 @@ struct ArmDirective {
 
 // Magnitudes of the arm motions and timings the paper leaves open (not yet in the schema).
 struct FsmMotionParameters {
-  double cueDistance = 0.01;       // m, each haptic cue (out and back)
-  double cueDuration = 0.2;        // s, each way
-  double moveBackDistance = 0.02;  // m, H2R MoveBack
-  double moveBackDuration = 0.3;   // s
-  double regraspDuration = 1.0;    // s, for regraspDistance (2.5 cm/s)
-  double presentDuration = 1.0;    // s, R2R giver presentation
-  double settleTime = 0.1;         // s, |ω| < ψ_ω this long = "load stable"
-  double pivotMinDuration = 1.0;   // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
+  double cueDistance = 0.01;         // m, each haptic cue (out and back)
+  double cueDuration = 0.2;          // s, each way
+  double moveBackDistance = 0.02;    // m, H2R MoveBack
+  double moveBackDuration = 0.3;     // s
+  double regraspDuration = 1.0;      // s, for regraspDistance (2.5 cm/s)
+  double presentDuration = 1.0;      // s, R2R giver presentation
+  double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
+  double contactConfirmTime = 0.03;  // s the grasp contact must hold before it counts: with
+                                     // 0.2 N sensor noise a single sample over 0.5 N is no contact
+  double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
 };
 
 // One named value that fired a guard. Names are string literals.

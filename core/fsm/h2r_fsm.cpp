@@ -30,6 +30,7 @@ void H2rFsm::reset() {
   state_ = H2rState::Init;
   moveBack_.clear();
   settle_.reset();
+  contact_.reset();
 }
 
 void H2rFsm::enter(H2rState next, const FsmInputs& in, FsmOutput& out, const char* guard,
@@ -40,6 +41,7 @@ void H2rFsm::enter(H2rState next, const FsmInputs& in, FsmOutput& out, const cha
   state_ = next;
   moveBack_.clear();
   settle_.reset();
+  contact_.reset();
 }
 
 FsmOutput H2rFsm::step(const FsmInputs& in) noexcept {
@@ -75,7 +77,8 @@ void H2rFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       }
       break;
     case H2rState::Grasp:
-      if (graspContactEstablished(in.contacts, in.gripForce, p.minGripForce)) {
+      if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
+                          in.period, motion_.contactConfirmTime)) {
         enter(H2rState::MoveBack, in, out, "contact at min grip force",
               {{"f_n", in.gripForce},
                {"contacts", static_cast<double>(in.contacts)},

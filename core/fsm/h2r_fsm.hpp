@@ -50,6 +50,7 @@ class H2rFsm {
   H2rState state_ = H2rState::Init;
   detail::RelativeMotionTracker moveBack_;
   detail::SettleTimer settle_;
+  detail::SettleTimer contact_;  // the grasp contact held for contactConfirmTime
 };
 
 }  // namespace handover::core::fsm

@@ -35,6 +35,7 @@ void R2rReceiverFsm::reset() {
 void R2rReceiverFsm::enterInitPhase(R2rReceiverInitPhase phase) {
   initPhase_ = phase;
   settle_.reset();
+  contact_.reset();
   motionTracker_.clear();
 }
 
@@ -45,6 +46,7 @@ void R2rReceiverFsm::enter(R2rReceiverState next, const FsmInputs& in, FsmOutput
                                      static_cast<std::uint8_t>(next), guard, values);
   state_ = next;
   settle_.reset();
+  contact_.reset();
   motionTracker_.clear();
 }
 
@@ -84,7 +86,8 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
           }
           break;
         case R2rReceiverInitPhase::Closing:
-          if (graspContactEstablished(in.contacts, in.gripForce, p.minGripForce)) {
+          if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
+                              in.period, motion_.contactConfirmTime)) {
             enterInitPhase(R2rReceiverInitPhase::Securing);
           }
           break;

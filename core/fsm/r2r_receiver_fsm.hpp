@@ -61,6 +61,7 @@ class R2rReceiverFsm {
   R2rReceiverState state_ = R2rReceiverState::Init;
   R2rReceiverInitPhase initPhase_ = R2rReceiverInitPhase::Servoing;
   detail::SettleTimer settle_;
+  detail::SettleTimer contact_;  // the grasp contact held for contactConfirmTime
   detail::RelativeMotionTracker motionTracker_;
   int regrasps_ = 0;
 };

@@ -35,6 +35,7 @@ constexpr std::array kBindings{
     ParameterBinding{"fsm.slip_velocity_threshold", &ControlParameters::slipVelocityThreshold},
     ParameterBinding{"fsm.regrasp_distance", &ControlParameters::regraspDistance},
     ParameterBinding{"sensor.force_noise", &ControlParameters::forceNoise},
+    ParameterBinding{"sensor.guard_filter_time", &ControlParameters::guardFilterTime},
 };
 
 }  // namespace
@@ -79,6 +80,7 @@ GraspEstimatorParameters graspEstimatorParameters(const ControlParameters& p, do
   e.staticMargin = p.staticMargin;
   e.virtualFrictionScale = p.virtualFrictionScale;
   e.fingerOffset = fingerOffset;
+  e.guardFilterTime = p.guardFilterTime;
   e.observer = slipObserverParameters(p);
   return e;
 }

@@ -45,6 +45,7 @@ struct ControlParameters {
   double regraspDistance = 0.025;        // m, R2R receiver Regrasp
   // sensing
   double forceNoise = 0.2;  // N, fingertip force error (for the ν_w − ν_s check)
+  double guardFilterTime = 0.025;  // s, low-pass of f_z^w and f_pull read by the guards
 };
 
 struct ParameterBinding {

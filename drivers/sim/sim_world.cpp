@@ -106,7 +106,7 @@ void SimWorld::substep() {
   time_ += h;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& robot = robots_[i];
-    if (i == 1 && !scenario_.partnerGripProfile.empty()) {
+    if (i == 1 && partnerScripted_ && !scenario_.partnerGripProfile.empty()) {
       GripperCommand scripted;
       scripted.kind = GripperCommand::Kind::Force;
       scripted.forceReference = partnerGripReference(time_);

@@ -57,6 +57,8 @@ class SimWorld {
 
   // The R2H receiver's timeline starts (the robot presents the object).
   void startReceiver();
+  // Whether the scenario's partner grip profile drives robot 1 (true until a controller does).
+  void setPartnerScripted(bool scripted) { partnerScripted_ = scripted; }
   const HumanGiver* giver() const { return giver_.get(); }
   const HumanReceiver* receiver() const { return receiver_.get(); }
 
@@ -85,6 +87,7 @@ class SimWorld {
   double time_ = 0.0;
   double pending_ = 0.0;
   double startHeight_ = 0.0;
+  bool partnerScripted_ = true;
   WorldTruth truth_;
 };
 

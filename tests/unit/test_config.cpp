@@ -184,7 +184,7 @@ TEST_F(ConfigFiles, SchemaErrorsNameFileKeyValueAndRange) {
                 entries.removeLast();
                 r["parameters"] = entries;
               }),
-              AllOf(HasSubstr("sensor.force_noise"), HasSubstr("is missing")));
+              AllOf(HasSubstr("sensor.guard_filter_time"), HasSubstr("is missing")));
   EXPECT_THAT(schemaError([](QJsonObject& r) { r["version"] = 2; }),
               AllOf(HasSubstr("version"), HasSubstr("not supported")));
   EXPECT_THAT(schemaError([](QJsonObject& r) { r.remove("parameters"); }),

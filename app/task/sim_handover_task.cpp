@@ -1,0 +1,458 @@
+// One tick of the handover controller on the simulated world (DESIGN.md "One tick").
+#include "task/sim_handover_task.hpp"
+
+#include <cmath>
+
+namespace handover::app {
+namespace {
+
+using drivers::DeviceStatus;
+namespace sim = drivers::sim;
+
+bool finiteWrench(const core::Wrench& w) {
+  return w.force.allFinite() && w.torque.allFinite();
+}
+
+sim::PlanarPose planarPose(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d r = sim::worldFromPlane().transpose() * pose.linear();
+  const Eigen::Vector3d p = sim::worldFromPlane().transpose() * pose.translation();
+  return {sim::Vector2(p.x(), p.y()), std::atan2(r(1, 0), r(0, 0))};
+}
+
+// −y_pull: from the partner toward this robot (the FSM's "backward").
+Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
+  Eigen::Vector3d y = worldFromGrasp.col(1);
+  y.z() = 0.0;
+  const double n = y.norm();
+  return n > 1e-9 ? Eigen::Vector3d(-y / n) : Eigen::Vector3d(0.0, 0.0, 0.0);
+}
+
+}  // namespace
+
+const char* machineKindName(MachineKind kind) {
+  switch (kind) {
+    case MachineKind::None:
+      return "none";
+    case MachineKind::H2R:
+      return "H2R";
+    case MachineKind::R2H:
+      return "R2H";
+    case MachineKind::R2RGiver:
+      return "R2R giver";
+    case MachineKind::R2RReceiver:
+      return "R2R receiver";
+  }
+  return "unknown";
+}
+
+SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
+                                 const core::ControlParameters& parameters,
+                                 std::shared_ptr<const core::LimitSurfaceCurves> curves,
+                                 SimTaskOptions options)
+    : scenario_(scenario),
+      parameters_(parameters),
+      curves_(std::move(curves)),
+      options_(options),
+      world_(scenario) {
+  robotCount_ = std::min<int>(static_cast<int>(scenario.robots.size()), kMaxRobots);
+  for (int i = 0; i < robotCount_; ++i) {
+    const sim::RobotSpec& spec = scenario.robots[i];
+    Robot& robot = robots_[i];
+    robot.estimator = std::make_unique<core::GraspEstimator>(
+        *curves_,
+        core::graspEstimatorParameters(parameters, spec.pad.friction, spec.pad.radiusScale,
+                                       spec.pad.viscousPerArea, scenario.object.width));
+    graspPoints_[i] = spec.graspPoint;
+  }
+  switch (scenario.task) {
+    case sim::TaskKind::H2R:
+    case sim::TaskKind::H2RThenR2H:
+      robots_[0].machine = MachineKind::H2R;
+      break;
+    case sim::TaskKind::R2H:
+      robots_[0].machine = MachineKind::R2H;
+      break;
+    case sim::TaskKind::R2R:
+      robots_[0].machine = MachineKind::R2RReceiver;
+      if (robotCount_ > 1) robots_[1].machine = MachineKind::R2RGiver;
+      world_.setPartnerScripted(false);  // the giver's own controller drives it
+      break;
+  }
+  adopt(parameters, 0);
+  for (int i = 0; i < robotCount_; ++i) {
+    Robot& robot = robots_[i];
+    if (scenario.robots[i].startsHolding) robot.grip.reset(scenario.robots[i].initialGrip);
+    if (robot.machine == MachineKind::H2R || robot.machine == MachineKind::R2RReceiver) {
+      robot.servo.start(0.0, world_.armModel(i).pose(), graspTarget(i),
+                        parameters.servoTrajectoryTime);
+    }
+  }
+}
+
+void SimHandoverTask::adopt(const core::ControlParameters& parameters,
+                            std::uint32_t version) noexcept {
+  parameters_ = parameters;
+  parameterVersion_ = version;
+  for (int i = 0; i < robotCount_; ++i) {
+    Robot& robot = robots_[i];
+    const sim::RobotSpec& spec = scenario_.robots[i];
+    robot.estimator->setParameters(
+        core::graspEstimatorParameters(parameters, spec.pad.friction, spec.pad.radiusScale,
+                                       spec.pad.viscousPerArea, scenario_.object.width));
+    core::GripControllerParameters grip = core::gripControllerParameters(parameters);
+    grip.maxForce = std::min(grip.maxForce, spec.gripper.maxForce);  // the device's own limit
+    robot.grip.setParameters(grip);
+    robot.h2r.setParameters(parameters);
+    robot.r2h.setParameters(parameters);
+    robot.giver.setParameters(parameters);
+    robot.receiver.setParameters(parameters);
+  }
+}
+
+void SimHandoverTask::command(const WorkerCommand& command) noexcept {
+  switch (command.kind) {
+    case WorkerCommand::Kind::Start:
+      stopped_ = false;
+      break;
+    case WorkerCommand::Kind::Stop:
+      stopped_ = true;
+      break;
+    case WorkerCommand::Kind::Hold:
+      operatorHold_ = true;
+      break;
+    case WorkerCommand::Kind::Resume:
+      if (!emergencyStop_) operatorHold_ = false;
+      break;
+    case WorkerCommand::Kind::EmergencyStop:
+      emergencyStop_ = true;
+      break;
+  }
+}
+
+bool SimHandoverTask::tasksEnded() const {
+  for (int i = 0; i < robotCount_; ++i) {
+    if (!robots_[i].ended) return false;
+  }
+  return true;
+}
+
+bool SimHandoverTask::finished() const noexcept {
+  return stopped_ || emergencyStop_ || world_.time() >= scenario_.duration ||
+         world_.truth().dropped;
+}
+
+sim::PlanarPose SimHandoverTask::graspTarget(int index) const {
+  const sim::GraspPlant& plant = world_.plant();
+  return {plant.toWorld(graspPoints_[index]),
+          plant.objectPose().angle + scenario_.robots[index].graspAngle};
+}
+
+void SimHandoverTask::setHold(int index, HoldReason reason) noexcept {
+  Robot& robot = robots_[index];
+  if (robot.hold == reason) return;
+  RuntimeEvent event;
+  event.time = world_.time();
+  event.robot = static_cast<std::uint8_t>(index);
+  event.kind = reason == HoldReason::None ? RuntimeEvent::Kind::HoldCleared
+                                          : RuntimeEvent::Kind::HoldEntered;
+  event.reason = reason == HoldReason::None ? robot.hold : reason;
+  robot.hold = reason;
+  publishEvent(event);
+}
+
+core::fsm::FsmOutput SimHandoverTask::stepMachine(Robot& robot,
+                                                  const core::fsm::FsmInputs& inputs) noexcept {
+  switch (robot.machine) {
+    case MachineKind::H2R:
+      return robot.h2r.step(inputs);
+    case MachineKind::R2H:
+      return robot.r2h.step(inputs);
+    case MachineKind::R2RGiver:
+      return robot.giver.step(inputs);
+    case MachineKind::R2RReceiver:
+      return robot.receiver.step(inputs);
+    case MachineKind::None:
+      break;
+  }
+  core::fsm::FsmOutput hold;
+  hold.grip.mode = core::GripMode::Hold;
+  return hold;
+}
+
+void SimHandoverTask::stepRobot(int index, const TickContext& context,
+                                RobotTelemetry& out) noexcept {
+  Robot& robot = robots_[index];
+  const double now = world_.time();
+  const drivers::FingertipSample sample = world_.sensors(index).latest();
+  const drivers::GripperState gripper = world_.gripper(index).state();
+  const drivers::ArmState arm = world_.arm(index).state();
+
+  // Watchdog: a silent sensor, a device fault, deadline misses, the operator.
+  robot.staleTicks = (sample.sequence != robot.lastSequence) ? 0 : robot.staleTicks + 1;
+  robot.lastSequence = sample.sequence;
+  const bool finite = finiteWrench(sample.fingers[0]) && finiteWrench(sample.fingers[1]);
+  robot.nonFiniteTicks = finite ? 0 : robot.nonFiniteTicks + 1;
+  HoldReason reason = HoldReason::None;
+  if (emergencyStop_) {
+    reason = HoldReason::EmergencyStop;
+  } else if (operatorHold_) {
+    reason = HoldReason::Operator;
+  } else if (gripper.status != DeviceStatus::Ok || arm.status != DeviceStatus::Ok ||
+             (sample.status != DeviceStatus::Ok && sample.status != DeviceStatus::Stale)) {
+    reason = HoldReason::DeviceFault;
+  } else if (robot.staleTicks > options_.staleTicks && now > 0.05) {
+    reason = HoldReason::SensorSilent;
+  } else if (context.deadlineMissStreak >= options_.deadlineMissLimit) {
+    reason = HoldReason::DeadlineMisses;
+  } else if (robot.nonFiniteTicks > options_.staleTicks) {
+    reason = HoldReason::NonFiniteInput;
+  }
+  setHold(index, reason);
+  const bool holding = robot.hold != HoldReason::None;
+
+  // Estimate (SPEC §1–2): the finger offset is the gripper's measured opening.
+  const Eigen::Matrix3d worldFromGrasp = arm.pose.linear();
+  core::GraspEstimatorParameters estimatorParameters = robot.estimator->parameters();
+  estimatorParameters.fingerOffset = gripper.width;
+  robot.estimator->setParameters(estimatorParameters);
+  const core::GraspEstimate& e =
+      robot.estimator->step(sample.fingers[0], sample.fingers[1], worldFromGrasp, context.period);
+
+  // The servo (stand-in for the camera pipeline) follows the grasp pose from the truth.
+  const sim::PlanarPose pose = planarPose(arm.pose);
+  PoseServo::Output servo;
+  if (robot.servo.active()) {
+    servo = robot.servo.step(now, pose, graspTarget(index), parameters_.servoGain);
+  }
+
+  core::fsm::FsmInputs in;
+  in.time = now;
+  in.period = context.period;
+  in.valid = !holding && e.valid && robot.staleTicks <= options_.staleTicks && finite;
+  in.verticalForce = e.guardLoad.verticalForce;
+  in.pullForce = e.guardLoad.pullForce;
+  in.pullDefined = e.guardLoad.pullDefined;
+  in.gripForce = e.gripForce;
+  in.gripForceReference = robot.grip.forceReference();
+  in.contacts = e.contacts;
+  in.slipVelocity = e.slipVelocity;
+  in.virtualSlipVelocity = e.virtualSlipVelocity;
+  in.visionValid = robot.servo.active();
+  in.servoTrajectoryEnded = servo.trajectoryEnded;
+  in.servoErrorNorm = servo.errorNorm;
+  in.completedMotionId = arm.completedMotionId;
+  in.retreatDirection = retreatDirection(worldFromGrasp);
+  if (robot.machine == MachineKind::R2RReceiver) {
+    // Toward the centre of gravity along the object (the known new grasp configuration).
+    const sim::Vector2 towardCog =
+        sim::rotation2(world_.plant().objectPose().angle) * (-graspPoints_[index]).normalized();
+    in.regraspDirection =
+        sim::worldFromPlane() * Eigen::Vector3d(towardCog.x(), towardCog.y(), 0.0);
+  }
+  core::fsm::FsmOutput decision = stepMachine(robot, in);
+  if (decision.transition) {
+    RuntimeEvent event;
+    event.kind = RuntimeEvent::Kind::Transition;
+    event.time = now;
+    event.robot = static_cast<std::uint8_t>(index);
+    event.transition = *decision.transition;
+    publishEvent(event);
+    // The R2R receiver's regrasp slides the fingers 2.5 cm toward the CoG: its grasp point moves.
+    if (robot.machine == MachineKind::R2RReceiver &&
+        decision.transition->toState ==
+            static_cast<std::uint8_t>(core::fsm::R2rReceiverState::Init) &&
+        decision.transition->fromState ==
+            static_cast<std::uint8_t>(core::fsm::R2rReceiverState::Regrasp)) {
+      graspPoints_[index] = world_.plant().toObject(world_.armModel(index).pose().position);
+    }
+    if (robot.machine == MachineKind::R2H &&
+        decision.transition->toState == static_cast<std::uint8_t>(core::fsm::R2hState::Wait)) {
+      world_.startReceiver();  // the receiver's timeline starts when the object is presented
+    }
+  }
+
+  // Act: grip force reference (SPEC §3) and arm motion.
+  const core::GripDirective directive =
+      holding ? core::GripDirective{core::GripMode::Hold, 0.0} : decision.grip;
+  const core::GripCommand grip = robot.grip.step(
+      directive, {e.minGripForce, e.slipVelocity, e.freePivotForce, in.valid}, context.period);
+  drivers::GripperCommand gripperCommand;
+  gripperCommand.kind =
+      grip.open ? drivers::GripperCommand::Kind::Open : drivers::GripperCommand::Kind::Force;
+  gripperCommand.forceReference = grip.forceReference;
+  world_.gripper(index).command(gripperCommand);
+
+  drivers::ArmCommand armCommand;
+  if (!holding && !decision.faultHold) {
+    if (decision.arm.kind == core::fsm::ArmMotionKind::Servo && robot.servo.active()) {
+      const Eigen::Vector3d linear =
+          sim::worldFromPlane() *
+          Eigen::Vector3d(servo.twist.linear.x(), servo.twist.linear.y(), 0.0);
+      const Eigen::Vector3d angular =
+          sim::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, servo.twist.angular);
+      armCommand.kind = drivers::ArmCommand::Kind::Twist;
+      armCommand.twist << linear, angular;
+    } else if (decision.arm.isRelativeMotion()) {
+      armCommand.kind = drivers::ArmCommand::Kind::RelativeMotion;
+      armCommand.displacement = decision.arm.displacement;
+      armCommand.duration = decision.arm.duration;
+      armCommand.returnToStart = decision.arm.returnToStart;
+      armCommand.motionId = decision.arm.motionId;
+      robot.sentMotionId = decision.arm.motionId;
+    }
+  }
+  world_.arm(index).command(armCommand);
+  if (!decision.servoEnabled && robot.servo.active() && robot.machine == MachineKind::H2R &&
+      robot.h2r.state() != core::fsm::H2rState::Init &&
+      robot.h2r.state() != core::fsm::H2rState::Grasp) {
+    robot.servo.stop();
+  }
+
+  // Machine hand-over and the end of the task.
+  switch (robot.machine) {
+    case MachineKind::H2R:
+      if (robot.h2r.finished()) {
+        if (robot.holdingSince < 0.0) robot.holdingSince = now;
+        const bool giverGone =
+            world_.giver() == nullptr || world_.giver()->phase() == sim::HumanGiver::Phase::Gone;
+        if (scenario_.task == sim::TaskKind::H2RThenR2H) {
+          if (giverGone && now - robot.holdingSince >= options_.carryPause) {
+            robot.machine = MachineKind::R2H;  // carry, then present the object (paper §4.2)
+            robot.r2h.reset();
+          }
+        } else {
+          robot.ended = giverGone;
+        }
+      }
+      break;
+    case MachineKind::R2H:
+      robot.ended = robot.r2h.finished();
+      break;
+    case MachineKind::R2RGiver:
+      robot.ended = robot.giver.finished();
+      break;
+    case MachineKind::R2RReceiver:
+      robot.ended = robot.receiver.finished();
+      break;
+    case MachineKind::None:
+      robot.ended = true;
+      break;
+  }
+
+  // Truth the controller never reads: the plant's own minimum grip, refreshed at a low rate.
+  const sim::GripperBody& body = world_.plant().gripper(index);
+  if (now >= robot.nextTrueMinimumAt) {
+    robot.nextTrueMinimumAt = now + options_.trueMinimumInterval;
+    robot.trueMinimum = body.normalForce[0] > 0.0 ? 2.0 * body.pads[0].minimumNormalForce(
+                                                              body.pads[0].fingertipLoad(), 100.0)
+                                                  : 0.0;
+  }
+
+  // Telemetry.
+  for (int finger = 0; finger < 2; ++finger) {
+    for (int axis = 0; axis < 3; ++axis) {
+      out.wrench[finger][axis] = sample.fingers[finger].force[axis];
+      out.wrench[finger][axis + 3] = sample.fingers[finger].torque[axis];
+    }
+    out.fingerCor[finger] = e.fingers[finger].limitSurface.cor;
+  }
+  out.sensorStamp = sample.stamp;
+  out.sensorSequence = sample.sequence;
+  out.sensorStatus = static_cast<std::uint8_t>(sample.status);
+  out.sampleFresh = robot.staleTicks == 0 && finite;
+  out.gripForce = e.gripForce;
+  out.tangentialForce = e.tangentialForce;
+  out.torsion = e.fingers[0].load.torsion - e.fingers[1].load.torsion;
+  out.minGripForce = e.minGripForce;
+  out.slipVelocity = e.slipVelocity;
+  out.virtualSlipVelocity = e.virtualSlipVelocity;
+  out.virtualAngle = robot.giver.virtualAngle();
+  out.verticalForce = e.guardLoad.verticalForce;
+  out.pullForce = e.guardLoad.pullForce;
+  out.estimateValid = e.valid;
+  switch (robot.machine) {
+    case MachineKind::H2R:
+      out.fsmState = static_cast<std::uint8_t>(robot.h2r.state());
+      break;
+    case MachineKind::R2H:
+      out.fsmState = static_cast<std::uint8_t>(robot.r2h.state());
+      break;
+    case MachineKind::R2RGiver:
+      out.fsmState = static_cast<std::uint8_t>(robot.giver.state());
+      break;
+    case MachineKind::R2RReceiver:
+      out.fsmState = static_cast<std::uint8_t>(robot.receiver.state());
+      break;
+    case MachineKind::None:
+      out.fsmState = 0;
+      break;
+  }
+  out.machine = static_cast<std::uint8_t>(robot.machine);
+  out.holdReason = static_cast<std::uint8_t>(robot.hold);
+  out.gripMode = static_cast<std::uint8_t>(grip.mode);
+  out.armMotion = static_cast<std::uint8_t>(decision.arm.kind);
+  out.servoEnabled = decision.servoEnabled;
+  out.faultHold = decision.faultHold || holding;
+  out.gripReference = grip.forceReference;
+  out.dynamicForce = grip.dynamicForce;
+  out.servoError = servo.errorNorm;
+  out.gripperWidth = gripper.width;
+  out.gripperMeasuredForce = gripper.measuredForce;
+  const Eigen::Quaterniond q(arm.pose.linear());
+  out.armPosition[0] = arm.pose.translation().x();
+  out.armPosition[1] = arm.pose.translation().y();
+  out.armPosition[2] = arm.pose.translation().z();
+  out.armOrientation[0] = q.w();
+  out.armOrientation[1] = q.x();
+  out.armOrientation[2] = q.y();
+  out.armOrientation[3] = q.z();
+  out.trueMinGripForce = robot.trueMinimum;
+}
+
+void SimHandoverTask::fillTruth(TelemetryRecord& record) noexcept {
+  const sim::WorldTruth& truth = world_.truth();
+  record.objectPosition[0] = truth.objectPose.position.x();
+  record.objectPosition[1] = truth.objectPose.position.y();
+  record.objectAngle = truth.objectPose.angle;
+  record.dropped = truth.dropped;
+  record.objectWeight = world_.plant().object().mass * sim::kGravity;
+  record.giverHandForce = truth.giverHandForce;
+  record.receiverHandForce = truth.receiverHandForce;
+  record.giverHandSupport = 0.0;
+  record.receiverHandSupport = 0.0;
+  // Hands are added in the order giver, receiver (SimWorld).
+  int hand = 0;
+  if (world_.giver() != nullptr) {
+    record.giverHandSupport = world_.plant().hand(hand++).force.y();
+    record.giverPhase = static_cast<std::uint8_t>(world_.giver()->phase());
+  }
+  if (world_.receiver() != nullptr) {
+    record.receiverHandSupport = world_.plant().hand(hand).force.y();
+    record.receiverPhase = static_cast<std::uint8_t>(world_.receiver()->phase());
+  }
+  for (int i = 0; i < robotCount_; ++i) {
+    const sim::RobotTruth& r = truth.robots[i];
+    RobotTelemetry& out = record.robots[i];
+    out.trueGripForce = r.gripForce;
+    out.trueSlipSpeed = r.slip.linear.norm();
+    out.trueSlipRate = r.slip.angular;
+    out.trueContact = r.inContact;
+    const sim::GripperBody& body = world_.plant().gripper(i);
+    const Eigen::Matrix2d rotation = sim::rotation2(body.pose.angle);
+    const sim::Vector2 onFingers =
+        rotation * (body.pads[0].fingertipLoad().force + body.pads[1].fingertipLoad().force);
+    out.trueSupport = -onFingers.y();
+  }
+}
+
+void SimHandoverTask::tick(const TickContext& context, TelemetryRecord& record) noexcept {
+  record.tick = context.tick;
+  record.time = world_.time();
+  record.parameterVersion = parameterVersion_;
+  record.robotCount = static_cast<std::uint8_t>(robotCount_);
+  for (int i = 0; i < robotCount_; ++i) stepRobot(i, context, record.robots[i]);
+  world_.step(context.period);
+  fillTruth(record);
+}
+
+}  // namespace handover::app

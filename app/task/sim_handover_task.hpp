@@ -1,0 +1,92 @@
+// The handover task on the simulated world: each tick reads the robots' ports, runs the grasp
+// estimator, the active state machine and the grip controller for every robot, sends the
+// commands, and steps the world in lockstep. The two R2R robots are independent controllers that
+// only meet through the plant. Also the safe hold (sensor silent, device fault, deadline misses,
+// operator hold, e-stop) and the telemetry record of every tick.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "contact/limit_surface.hpp"
+#include "control/grip_controller.hpp"
+#include "drivers/sim/sim_world.hpp"
+#include "estimation/grasp_estimator.hpp"
+#include "fsm/handover_fsm.hpp"
+#include "runtime/tick_task.hpp"
+#include "task/pose_servo.hpp"
+
+namespace handover::app {
+
+enum class MachineKind : std::uint8_t { None, H2R, R2H, R2RGiver, R2RReceiver };
+const char* machineKindName(MachineKind kind);
+
+struct SimTaskOptions {
+  int staleTicks = 5;                // no new fingertip sample for this many ticks: sensor silent
+  int deadlineMissLimit = 5;         // a streak this long: safe hold
+  double carryPause = 2.0;           // s in Holding before an H2R+R2H run presents the object
+  double trueMinimumInterval = 0.1;  // s between evaluations of the plant's true minimum grip
+};
+
+class SimHandoverTask : public TickTask {
+ public:
+  SimHandoverTask(const drivers::sim::ScenarioSpec& scenario,
+                  const core::ControlParameters& parameters,
+                  std::shared_ptr<const core::LimitSurfaceCurves> curves,
+                  SimTaskOptions options = {});
+
+  void tick(const TickContext& context, TelemetryRecord& record) noexcept override;
+  void adopt(const core::ControlParameters& parameters, std::uint32_t version) noexcept override;
+  void command(const WorkerCommand& command) noexcept override;
+  bool finished() const noexcept override;
+  double time() const noexcept override { return world_.time(); }
+
+  drivers::sim::SimWorld& world() { return world_; }
+  const drivers::sim::SimWorld& world() const { return world_; }
+  MachineKind machine(int robot) const { return robots_[robot].machine; }
+  HoldReason holdReason(int robot) const { return robots_[robot].hold; }
+  // Every machine reached its final state.
+  bool tasksEnded() const;
+
+ private:
+  struct Robot {
+    MachineKind machine = MachineKind::None;
+    std::unique_ptr<core::GraspEstimator> estimator;
+    core::GripController grip;
+    core::fsm::H2rFsm h2r;
+    core::fsm::R2hFsm r2h;
+    core::fsm::R2rGiverFsm giver;
+    core::fsm::R2rReceiverFsm receiver;
+    PoseServo servo;
+    std::uint32_t lastSequence = 0;
+    int staleTicks = 0;
+    int nonFiniteTicks = 0;
+    HoldReason hold = HoldReason::None;
+    std::uint32_t sentMotionId = 0;
+    double trueMinimum = 0.0;
+    double nextTrueMinimumAt = 0.0;
+    double holdingSince = -1.0;
+    bool ended = false;
+  };
+
+  void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;
+  core::fsm::FsmOutput stepMachine(Robot& robot, const core::fsm::FsmInputs& inputs) noexcept;
+  void setHold(int index, HoldReason reason) noexcept;
+  drivers::sim::PlanarPose graspTarget(int index) const;
+  void fillTruth(TelemetryRecord& record) noexcept;
+
+  drivers::sim::ScenarioSpec scenario_;
+  core::ControlParameters parameters_;
+  std::shared_ptr<const core::LimitSurfaceCurves> curves_;
+  SimTaskOptions options_;
+  drivers::sim::SimWorld world_;
+  std::array<Robot, kMaxRobots> robots_;
+  int robotCount_ = 0;
+  bool stopped_ = false;
+  bool operatorHold_ = false;
+  bool emergencyStop_ = false;
+  std::uint32_t parameterVersion_ = 0;
+  std::array<drivers::sim::Vector2, kMaxRobots> graspPoints_{};  // current grasp, object frame
+};
+
+}  // namespace handover::app

@@ -1,0 +1,4 @@
+# End-to-end tests: every shipped scenario through the task controller on the simulated world.
+add_executable(explore_e2e explore_e2e.cpp)
+target_link_libraries(explore_e2e PRIVATE handover_app handover_warnings)
+target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")

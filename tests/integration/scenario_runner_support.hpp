@@ -1,0 +1,60 @@
+// Shared by the end-to-end tests: run a shipped scenario in lockstep through the task controller
+// and collect its records' summary and its events.
+#pragma once
+
+#include <QDir>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/object_database.hpp"
+#include "config/parameter_schema.hpp"
+#include "config/scenario_file.hpp"
+#include "task/sim_handover_task.hpp"
+
+namespace handover::app::testing {
+
+struct ScenarioRun {
+  std::vector<RuntimeEvent> events;
+  std::vector<TelemetryRecord> records;  // decimated: every `keepEvery`-th tick
+  bool dropped = false;
+  double endTime = 0.0;
+};
+
+inline drivers::sim::ScenarioSpec shippedScenario(const std::string& name) {
+  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const auto objects = ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
+  return loadScenario(
+      resources.filePath(QStringLiteral("scenarios/") + QString::fromStdString(name)), objects);
+}
+
+inline core::ControlParameters defaultParameters() {
+  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  return ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
+}
+
+inline ScenarioRun runScenario(const drivers::sim::ScenarioSpec& spec,
+                               const core::ControlParameters& parameters, int keepEvery = 10) {
+  static const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  ScenarioRun run;
+  SimHandoverTask task(spec, parameters, curves);
+  task.setEventSink(
+      [](void* context, const RuntimeEvent& event) {
+        static_cast<ScenarioRun*>(context)->events.push_back(event);
+        return true;
+      },
+      &run);
+  TickContext context;
+  context.period = 1.0 / parameters.loopRate;
+  TelemetryRecord record;
+  while (!task.finished()) {
+    task.tick(context, record);
+    if (context.tick % keepEvery == 0) run.records.push_back(record);
+    ++context.tick;
+  }
+  run.dropped = task.world().truth().dropped;
+  run.endTime = task.time();
+  return run;
+}
+
+}  // namespace handover::app::testing
