@@ -49,7 +49,7 @@ void readSensor(const JsonFields& f, sim::FingertipSensorParameters& s) {
 
 sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
   f.rejectUnknownKeys({"robot", "grasp_point", "grasp_angle", "start_offset", "starts_holding",
-                       "initial_grip", "pad", "gripper", "sensor"});
+                       "initial_grip", "pad", "gripper", "arm", "sensor"});
   sim::RobotSpec robot;
   robot.robot = f.string(QStringLiteral("robot"));
   const ObjectFriction* friction = object.frictionFor(robot.robot);
@@ -111,6 +111,21 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
         g.optionalNumber(QStringLiteral("command_rate"), 1.0, 1000.0, robot.gripper.commandRate);
     robot.gripper.forceLoopGain =
         g.optionalNumber(QStringLiteral("force_loop_gain"), 1e-5, 0.1, robot.gripper.forceLoopGain);
+  }
+  if (f.has(QStringLiteral("arm"))) {
+    const JsonFields a = f.child(QStringLiteral("arm"));
+    a.rejectUnknownKeys({"compliant", "stiffness", "rotational_stiffness", "damping_ratio",
+                         "max_speed", "max_acceleration"});
+    sim::ArmCompliance& c = robot.compliance;
+    c.enabled = a.optionalBoolean(QStringLiteral("compliant"), c.enabled);
+    c.stiffness = a.optionalNumber(QStringLiteral("stiffness"), 100.0, 1e6, c.stiffness);
+    c.rotationalStiffness =
+        a.optionalNumber(QStringLiteral("rotational_stiffness"), 1.0, 1e4, c.rotationalStiffness);
+    c.dampingRatio = a.optionalNumber(QStringLiteral("damping_ratio"), 0.1, 5.0, c.dampingRatio);
+    robot.arm.maxLinearSpeed =
+        a.optionalNumber(QStringLiteral("max_speed"), 0.01, 3.0, robot.arm.maxLinearSpeed);
+    robot.arm.maxLinearAcceleration = a.optionalNumber(QStringLiteral("max_acceleration"), 0.1,
+                                                       50.0, robot.arm.maxLinearAcceleration);
   }
   if (f.has(QStringLiteral("sensor"))) readSensor(f.child(QStringLiteral("sensor")), robot.sensor);
   return robot;

@@ -62,6 +62,13 @@ PlanarTwist ArmModel::commandedTwist(double t) const {
   return {};
 }
 
+void ArmModel::setMeasured(const PlanarPose& pose, const PlanarTwist& twist) {
+  state_.pose = worldPose(pose);
+  const Eigen::Matrix3d r = worldFromPlane();
+  state_.twist.head<3>() = r * Eigen::Vector3d(twist.linear.x(), twist.linear.y(), 0.0);
+  state_.twist.tail<3>() = r * Eigen::Vector3d(0.0, 0.0, twist.angular);
+}
+
 void ArmModel::step(double t, double h) {
   if (motionPending_) {
     motionStart_ = t - h;

@@ -26,9 +26,12 @@ class ArmModel : public ArmPort {
   // Advance by h to time t.
   void step(double t, double h);
 
+  // The commanded (reference) pose and twist the arm's controller tracks.
   const PlanarPose& pose() const { return pose_; }
   const PlanarTwist& twist() const { return twist_; }
   void setStatus(DeviceStatus status) { state_.status = status; }
+  // What the robot measures of its end effector (a compliant arm deflects under contact forces).
+  void setMeasured(const PlanarPose& pose, const PlanarTwist& twist);
 
  private:
   PlanarTwist commandedTwist(double t) const;

@@ -19,12 +19,16 @@ GraspPlant::GraspPlant(const RigidObject& object) : object_(object) {}
 int GraspPlant::addGripper(const PadProperties& pad, double padStiffness) {
   GripperBody body{.pose = {},
                    .twist = {},
+                   .reference = {},
+                   .referenceTwist = {},
+                   .compliance = {},
                    .fingerWidth = object_.width + 0.04,
                    .padStiffness = padStiffness,
                    .pads = {ContactPatch(pad), ContactPatch(pad)},
                    .normalForce = {0.0, 0.0},
                    .relativeTwist = {}};
   grippers_.push_back(std::move(body));
+  column_.push_back(-1);
   return static_cast<int>(grippers_.size()) - 1;
 }
 
@@ -52,21 +56,47 @@ double GraspPlant::gripperNormalForce(const GripperBody& gripper) const {
   return compression > 0.0 ? gripper.padStiffness * compression : 0.0;
 }
 
-GraspPlant::Evaluation GraspPlant::evaluate(const Eigen::Vector3d& velocity, double h,
-                                            bool commit) {
-  Evaluation e;
-  const Vector2 v(velocity.x(), velocity.y());
-  const double omega = velocity.z();
-  e.force.y() -= object_.mass * kGravity;
+int GraspPlant::unknowns() const {
+  int n = 3;
+  for (int c : column_) n = std::max(n, c + 3);
+  return n;
+}
 
-  for (GripperBody& gripper : grippers_) {
+void GraspPlant::evaluate(const StateVector& velocity, double h, bool commit, Evaluation& e) {
+  const int n = static_cast<int>(velocity.size());
+  e.force.setZero(n);
+  e.jacobian.setZero(n, n);
+  const Vector2 v(velocity(0), velocity(1));
+  const double omega = velocity(2);
+  e.force(1) -= object_.mass * kGravity;
+
+  for (std::size_t g = 0; g < grippers_.size(); ++g) {
+    GripperBody& gripper = grippers_[g];
+    const int column = column_[g];
+    // The gripper's twist: an unknown when its arm is compliant, the arm's command otherwise.
+    PlanarTwist gripperTwist = gripper.referenceTwist;
+    if (column >= 0) {
+      gripperTwist.linear = Vector2(velocity(column), velocity(column + 1));
+      gripperTwist.angular = velocity(column + 2);
+    }
     const Eigen::Matrix2d r = rotation2(gripper.pose.angle);
     const Vector2 lever = gripper.pose.position - pose_.position;  // CoG → contact centre
     // Object surface velocity at the contact centre relative to the gripper, in the grasp frame.
-    const Vector2 relativeWorld = v + omega * perpendicular(lever) - gripper.twist.linear;
+    const Vector2 relativeWorld = v + omega * perpendicular(lever) - gripperTwist.linear;
     const Vector2 relative = r.transpose() * relativeWorld;
-    const double relativeRate = omega - gripper.twist.angular;
-    if (commit) gripper.relativeTwist = {relative, relativeRate};
+    const double relativeRate = omega - gripperTwist.angular;
+    if (commit) {
+      gripper.relativeTwist = {relative, relativeRate};
+      gripper.twist = gripperTwist;
+    }
+    // ∂(relative, rate)/∂(gripper twist), and (force, torsion) in the grasp frame → on the
+    // gripper (reversed, about its contact centre).
+    Eigen::Matrix3d gripperMap = Eigen::Matrix3d::Zero();
+    gripperMap.topLeftCorner<2, 2>() = -r.transpose();
+    gripperMap(2, 2) = -1.0;
+    Eigen::Matrix3d toGripper = Eigen::Matrix3d::Zero();
+    toGripper.topLeftCorner<2, 2>() = -r;
+    toGripper(2, 2) = -1.0;
     // ∂(relative, relativeRate)/∂(v, ω)
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     a.topLeftCorner<2, 2>() = r.transpose();
@@ -77,8 +107,8 @@ GraspPlant::Evaluation GraspPlant::evaluate(const Eigen::Vector3d& velocity, dou
     b.topLeftCorner<2, 2>() = r;
     b.block<1, 2>(2, 0) = Eigen::RowVector2d(-lever.y(), lever.x()) * r;
     b(2, 2) = 1.0;
+    const double normal = gripperNormalForce(gripper);
     for (int finger = 0; finger < 2; ++finger) {
-      const double normal = gripperNormalForce(gripper);
       ContactPatch& pad = gripper.pads[finger];
       if (commit) {
         gripper.normalForce[finger] = normal;
@@ -88,8 +118,35 @@ GraspPlant::Evaluation GraspPlant::evaluate(const Eigen::Vector3d& velocity, dou
       const ContactPatch::Response response = pad.respond(normal, relative, relativeRate, h);
       const Eigen::Vector3d local(response.onObject.force.x(), response.onObject.force.y(),
                                   response.onObject.torsion);
-      e.force += b * local;
-      e.jacobian += b * response.jacobian * a;
+      e.force.head<3>() += b * local;
+      e.jacobian.topLeftCorner<3, 3>() += b * response.jacobian * a;
+      if (column >= 0) {
+        e.force.segment<3>(column) += toGripper * local;
+        e.jacobian.block<3, 3>(0, column) += b * response.jacobian * gripperMap;
+        e.jacobian.block<3, 3>(column, 0) += toGripper * response.jacobian * a;
+        e.jacobian.block<3, 3>(column, column) += toGripper * response.jacobian * gripperMap;
+      }
+    }
+    if (column >= 0) {
+      // The arm's impedance pulls the gripper toward the commanded pose (end of the step).
+      const ArmCompliance& c = gripper.compliance;
+      const double damping = 2.0 * c.dampingRatio * std::sqrt(c.stiffness * c.mass);
+      const double rotationalDamping =
+          2.0 * c.dampingRatio * std::sqrt(c.rotationalStiffness * c.inertia);
+      const Vector2 stretch =
+          gripper.reference.position - (gripper.pose.position + h * gripperTwist.linear);
+      const Vector2 spring =
+          c.stiffness * stretch + damping * (gripper.referenceTwist.linear - gripperTwist.linear);
+      const double twist = std::remainder(
+          gripper.reference.angle - (gripper.pose.angle + h * gripperTwist.angular), 2.0 * M_PI);
+      e.force(column) += spring.x();
+      e.force(column + 1) += spring.y();
+      e.force(column + 2) +=
+          c.rotationalStiffness * twist +
+          rotationalDamping * (gripper.referenceTwist.angular - gripperTwist.angular);
+      e.jacobian(column, column) -= c.stiffness * h + damping;
+      e.jacobian(column + 1, column + 1) -= c.stiffness * h + damping;
+      e.jacobian(column + 2, column + 2) -= c.rotationalStiffness * h + rotationalDamping;
     }
   }
 
@@ -143,52 +200,87 @@ GraspPlant::Evaluation GraspPlant::evaluate(const Eigen::Vector3d& velocity, dou
       }
       continue;
     }
-    e.force.x() += demand.x();
-    e.force.y() += demand.y();
-    e.force.z() += torque;
+    e.force(0) += demand.x();
+    e.force(1) += demand.y();
+    e.force(2) += torque;
     // Jacobian (with the saturation factor frozen): ∂demand/∂(v, ω) = −gain·[I, ⊥arm].
     Eigen::Matrix<double, 2, 3> dPoint;
     dPoint << 1.0, 0.0, -arm.y(), 0.0, 1.0, arm.x();
     const Eigen::Matrix<double, 2, 3> dDemand = -forceScale * gain * dPoint;
-    e.jacobian.topRows<2>() += dDemand;
-    e.jacobian.row(2) += arm.x() * dDemand.row(1) - arm.y() * dDemand.row(0);
+    e.jacobian.block<2, 3>(0, 0) += dDemand;
+    e.jacobian.block<1, 3>(2, 0) += arm.x() * dDemand.row(1) - arm.y() * dDemand.row(0);
     e.jacobian(2, 2) -= torqueScale * torqueGain;
   }
 
   if (push_.force.squaredNorm() > 0.0) {
     const Vector2 arm = rotation2(pose_.angle) * push_.objectPoint;
-    e.force.x() += push_.force.x();
-    e.force.y() += push_.force.y();
-    e.force.z() += cross2(arm, push_.force);
+    e.force(0) += push_.force.x();
+    e.force(1) += push_.force.y();
+    e.force(2) += cross2(arm, push_.force);
   }
-  return e;
 }
 
 void GraspPlant::step(double h) {
-  if (frozen_) {
-    evaluate(Eigen::Vector3d::Zero(), h, true);  // sensors still see the contacts
-    return;
+  // Which grippers are bodies of their own this step (compliant arms), and where their
+  // unknowns start; a rigid gripper is exactly where its arm puts it.
+  int next = 3;
+  for (std::size_t g = 0; g < grippers_.size(); ++g) {
+    GripperBody& gripper = grippers_[g];
+    const bool compliant = gripper.compliance.enabled && next < kMaxUnknowns;
+    column_[g] = compliant ? next : -1;
+    if (compliant) {
+      next += 3;
+    } else {
+      gripper.pose = gripper.reference;
+      gripper.twist = gripper.referenceTwist;
+    }
   }
-  const Eigen::Vector3d mass(object_.mass, object_.mass, object_.inertia);
-  const Eigen::Vector3d previous(twist_.linear.x(), twist_.linear.y(), twist_.angular);
-  Eigen::Vector3d velocity = previous;
-  // Residual r(V) = M·(V − V₀)/h − F(V) = 0, Newton with the contacts' Jacobian.
+  const int n = next;
+  StateVector mass(n);
+  StateVector previous(n);
+  mass.head<3>() << object_.mass, object_.mass, object_.inertia;
+  previous.head<3>() << twist_.linear.x(), twist_.linear.y(), twist_.angular;
+  for (std::size_t g = 0; g < grippers_.size(); ++g) {
+    const int c = column_[g];
+    if (c < 0) continue;
+    const GripperBody& gripper = grippers_[g];
+    mass.segment<3>(c) << gripper.compliance.mass, gripper.compliance.mass,
+        gripper.compliance.inertia;
+    previous.segment<3>(c) << gripper.twist.linear.x(), gripper.twist.linear.y(),
+        gripper.twist.angular;
+  }
+  StateVector velocity = previous;
+  // Residual r(V) = M·(V − V₀)/h − F(V) = 0, Newton with the contacts' Jacobian. A frozen
+  // (dropped) object is held at rest: its rows become V = 0.
   lastIterations_ = 0;
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    const Evaluation e = evaluate(velocity, h, false);
-    const Eigen::Vector3d residual = mass.cwiseProduct(velocity - previous) / h - e.force;
-    Eigen::Matrix3d derivative = -e.jacobian;
+    evaluate(velocity, h, false, evaluation_);
+    StateVector residual = mass.cwiseProduct(velocity - previous) / h - evaluation_.force;
+    StateMatrix derivative = -evaluation_.jacobian;
     derivative.diagonal() += mass / h;
-    const Eigen::Vector3d delta = derivative.partialPivLu().solve(residual);
+    if (frozen_) {
+      derivative.topRows(3).setZero();
+      derivative.topLeftCorner(3, 3).setIdentity();
+      residual.head<3>() = velocity.head<3>();
+    }
+    const StateVector delta = derivative.partialPivLu().solve(residual);
     velocity -= delta;
     lastIterations_ = iteration + 1;
-    if (std::abs(delta.x()) + std::abs(delta.y()) < 1e-12 && std::abs(delta.z()) < 1e-10) break;
+    bool converged = std::abs(delta(0)) + std::abs(delta(1)) < 1e-12 && std::abs(delta(2)) < 1e-10;
+    for (int c = 3; c < n; ++c) converged = converged && std::abs(delta(c)) < 1e-9;
+    if (converged) break;
   }
-  evaluate(velocity, h, true);
+  evaluate(velocity, h, true, evaluation_);
   twist_.linear = velocity.head<2>();
-  twist_.angular = velocity.z();
+  twist_.angular = velocity(2);
   pose_.position += h * twist_.linear;
   pose_.angle += h * twist_.angular;
+  for (std::size_t g = 0; g < grippers_.size(); ++g) {
+    if (column_[g] < 0) continue;
+    GripperBody& gripper = grippers_[g];
+    gripper.pose.position += h * gripper.twist.linear;
+    gripper.pose.angle += h * gripper.twist.angular;
+  }
 }
 
 double GraspPlant::mechanicalEnergy() const {

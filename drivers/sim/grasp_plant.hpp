@@ -25,9 +25,24 @@ struct RigidObject {
 double boxInertia(double mass, double a, double b);
 double cylinderInertia(double mass, double diameter, double length);
 
+// How an arm holds its gripper: a Cartesian impedance to the arm's commanded pose (robot arms in
+// contact are compliant: two position-controlled grippers on one rigid object would otherwise
+// squeeze it with unbounded internal forces).
+struct ArmCompliance {
+  bool enabled = true;
+  double stiffness = 3000.0;           // N/m
+  double rotationalStiffness = 30.0;   // N·m/rad
+  double dampingRatio = 0.7;
+  double mass = 1.0;                   // kg, effective end-effector mass
+  double inertia = 0.01;               // kg·m², effective about the plane normal
+};
+
 struct GripperBody {
-  PlanarPose pose;               // grasp frame (contact centre) in the plane
+  PlanarPose pose;               // grasp frame (contact centre) in the plane: where it is
   PlanarTwist twist;             // its velocity
+  PlanarPose reference;          // where the arm commands it (end of the step)
+  PlanarTwist referenceTwist;    // and how fast
+  ArmCompliance compliance;
   double fingerWidth = 0.11;     // m, opening between the fingertip surfaces
   double padStiffness = 4000.0;  // N/m, normal compliance of one fingertip pad
   std::array<ContactPatch, 2> pads;
@@ -101,11 +116,19 @@ class GraspPlant {
   }
 
  private:
+  // Unknowns of the implicit step: the object's twist, then each compliant gripper's twist.
+  static constexpr int kMaxCompliantGrippers = 2;
+  static constexpr int kMaxUnknowns = 3 * (1 + kMaxCompliantGrippers);
+  using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxUnknowns, 1>;
+  using StateMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxUnknowns, kMaxUnknowns>;
   struct Evaluation {
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();  // (F_x, F_y, τ about CoG) on the object
-    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
+    StateVector force;    // generalised forces: (F_x, F_y, τ about CoG) on the object, then on
+                          // each compliant gripper (about its contact centre)
+    StateMatrix jacobian;  // ∂force/∂twists
   };
-  Evaluation evaluate(const Eigen::Vector3d& velocity, double h, bool commit);
+  void evaluate(const StateVector& velocity, double h, bool commit, Evaluation& e);
+  int unknowns() const;
   double gripperNormalForce(const GripperBody& gripper) const;
 
   RigidObject object_;
@@ -114,6 +137,8 @@ class GraspPlant {
   std::vector<GripperBody> grippers_;
   std::vector<HandGrasp> hands_;
   ExternalPush push_;
+  std::vector<int> column_;  // per gripper: first unknown of its twist, −1 when rigid
+  Evaluation evaluation_;
   int lastIterations_ = 0;
   bool frozen_ = false;
 };

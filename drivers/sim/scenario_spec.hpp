@@ -11,6 +11,7 @@
 #include "drivers/sim/arm_model.hpp"
 #include "drivers/sim/contact_patch.hpp"
 #include "drivers/sim/fingertip_sensor_model.hpp"
+#include "drivers/sim/grasp_plant.hpp"
 #include "drivers/sim/gripper_model.hpp"
 
 namespace handover::drivers::sim {
@@ -33,6 +34,7 @@ struct RobotSpec {
   double padStiffness = 4000.0;  // N/m per fingertip
   GripperModelParameters gripper;
   ArmModelParameters arm;
+  ArmCompliance compliance;  // how the arm holds the gripper (Cartesian impedance)
   FingertipSensorParameters sensor;
   Vector2 graspPoint{0.0, 0.03};  // m, where this robot grasps, object frame (CoG at origin)
   double graspAngle = -1.5707963267948966;  // rad, grasp frame angle in the plane

@@ -57,6 +57,8 @@ SimWorld::SimWorld(const ScenarioSpec& scenario)
     }
     GripperBody& body = plant_.gripper(robot.body);
     body.pose = pose;
+    body.reference = pose;
+    body.compliance = spec.compliance;
     body.fingerWidth = width;
     robots_.push_back(std::move(robot));
   }
@@ -114,8 +116,8 @@ void SimWorld::substep() {
     }
     robot.arm->step(time_, h);
     GripperBody& body = plant_.gripper(robot.body);
-    body.pose = robot.arm->pose();
-    body.twist = robot.arm->twist();
+    body.reference = robot.arm->pose();  // the arm commands; a compliant gripper follows
+    body.referenceTwist = robot.arm->twist();
     robot.gripper->step(time_, h, truth_.robots[i].gripForce);
     body.fingerWidth = robot.gripper->width();
   }
@@ -130,6 +132,9 @@ void SimWorld::substep() {
   updateTruth();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     robots_[i].sensors->record(time_, truth_.robots[i].fingertipWrench);
+    // The robot measures where its gripper really is (joint encoders), not where it was sent.
+    const GripperBody& body = plant_.gripper(robots_[i].body);
+    robots_[i].arm->setMeasured(body.pose, body.twist);
   }
 }
 
