@@ -1,31 +1,54 @@
 // The column table of the telemetry record.
 #include "runtime/telemetry.hpp"
 
+#include <limits>
+#include <type_traits>
+
 namespace handover::app {
 namespace {
 
 using Record = TelemetryRecord;
 using Robot = RobotTelemetry;
 
-#define HANDOVER_RECORD_COLUMN(name, unit, expression)                        \
-  TelemetryColumn {                                                           \
-    name, unit, [](const Record& r, int) -> double { return expression; }, -1 \
+// Stores a recorded value into a field of any arithmetic type (flags: non-zero is true). An
+// integer value outside the field's range (or not finite) stores 0, so a reader that reads the
+// field back sees the mismatch.
+template <typename Field>
+void assignField(Field& field, double value) {
+  if constexpr (std::is_same_v<Field, bool>) {
+    field = value != 0.0;
+  } else if constexpr (std::is_integral_v<Field>) {
+    const bool fits = value >= static_cast<double>(std::numeric_limits<Field>::min()) &&
+                      value < static_cast<double>(std::numeric_limits<Field>::max()) + 1.0;
+    field = fits ? static_cast<Field>(value) : Field{0};
+  } else {
+    field = value;
   }
-#define HANDOVER_ROBOT_COLUMN(name, unit, expression)   \
-  TelemetryColumn {                                     \
-    name, unit,                                         \
-        [](const Record& record, int index) -> double { \
-          const Robot& r = record.robots[index];        \
-          return expression;                            \
-        },                                              \
-        0                                               \
+}
+
+#define HANDOVER_RECORD_COLUMN(name, unit, expression)                         \
+  TelemetryColumn {                                                            \
+    name, unit, [](const Record& r, int) -> double { return expression; }, -1, \
+        [](Record& r, int, double value) { assignField(expression, value); }   \
+  }
+#define HANDOVER_ROBOT_COLUMN(name, unit, expression)    \
+  TelemetryColumn {                                      \
+    name, unit,                                          \
+        [](const Record& record, int index) -> double {  \
+          const Robot& r = record.robots[index];         \
+          return expression;                             \
+        },                                               \
+        0, [](Record& record, int index, double value) { \
+          Robot& r = record.robots[index];               \
+          assignField(expression, value);                \
+        }                                                \
   }
 
 }  // namespace
 
 std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
   std::vector<TelemetryColumn> columns{
-      HANDOVER_RECORD_COLUMN("tick", "1", static_cast<double>(r.tick)),
+      HANDOVER_RECORD_COLUMN("tick", "1", r.tick),
       HANDOVER_RECORD_COLUMN("time", "s", r.time),
       HANDOVER_RECORD_COLUMN("parameter_version", "1", r.parameterVersion),
       HANDOVER_RECORD_COLUMN("loop_period", "s", r.period),
@@ -97,6 +120,20 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("true_support", "N", r.trueSupport),
       HANDOVER_ROBOT_COLUMN("machine", "1", r.machine),
       HANDOVER_ROBOT_COLUMN("hold_reason", "1", r.holdReason),
+      HANDOVER_ROBOT_COLUMN("input_valid", "1", r.inputValid),
+      HANDOVER_ROBOT_COLUMN("vision_valid", "1", r.visionValid),
+      HANDOVER_ROBOT_COLUMN("servo_trajectory_ended", "1", r.servoTrajectoryEnded),
+      HANDOVER_ROBOT_COLUMN("arm_motion_id", "1", r.armMotionId),
+      HANDOVER_ROBOT_COLUMN("completed_motion_id", "1", r.completedMotionId),
+      HANDOVER_ROBOT_COLUMN("retreat_x", "1", r.retreatDirection[0]),
+      HANDOVER_ROBOT_COLUMN("retreat_y", "1", r.retreatDirection[1]),
+      HANDOVER_ROBOT_COLUMN("retreat_z", "1", r.retreatDirection[2]),
+      HANDOVER_ROBOT_COLUMN("regrasp_x", "1", r.regraspDirection[0]),
+      HANDOVER_ROBOT_COLUMN("regrasp_y", "1", r.regraspDirection[1]),
+      HANDOVER_ROBOT_COLUMN("regrasp_z", "1", r.regraspDirection[2]),
+      HANDOVER_ROBOT_COLUMN("present_dx", "m", r.presentDisplacement[0]),
+      HANDOVER_ROBOT_COLUMN("present_dy", "m", r.presentDisplacement[1]),
+      HANDOVER_ROBOT_COLUMN("present_dz", "m", r.presentDisplacement[2]),
   };
   for (int robot = 0; robot < robotCount && robot < kMaxRobots; ++robot) {
     for (TelemetryColumn column : perRobot) {

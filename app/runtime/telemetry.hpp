@@ -56,6 +56,16 @@ struct RobotTelemetry {
   std::uint8_t machine = 0;       // which state machine runs: 0 none, 1 H2R, 2 R2H,
                                   // 3 R2R giver, 4 R2R receiver
   std::uint8_t holdReason = 0;    // HoldReason while in a safe hold, 0 otherwise
+  // The FsmInputs of this tick that do not follow from the wrenches and the arm orientation
+  // (recorded so that app/recording/replay can drive a fresh machine with them).
+  bool inputValid = false;              // FsmInputs::valid (fresh, finite samples, no fault)
+  bool visionValid = false;             // FsmInputs::visionValid
+  bool servoTrajectoryEnded = false;    // FsmInputs::servoTrajectoryEnded
+  std::uint32_t armMotionId = 0;        // the relative motion commanded this tick (0: none)
+  std::uint32_t completedMotionId = 0;  // FsmInputs::completedMotionId (ArmState)
+  double retreatDirection[3] = {};      // FsmInputs::retreatDirection (unit, world)
+  double regraspDirection[3] = {};      // FsmInputs::regraspDirection (unit, world)
+  double presentDisplacement[3] = {};   // FsmInputs::presentDisplacement (m, world)
 };
 
 struct TelemetryRecord {
@@ -71,13 +81,13 @@ struct TelemetryRecord {
   double objectPosition[2] = {};  // m, plane
   double objectAngle = 0.0;       // rad
   bool dropped = false;
-  double giverHandForce = 0.0;     // N
-  double receiverHandForce = 0.0;  // N
+  double giverHandForce = 0.0;       // N
+  double receiverHandForce = 0.0;    // N
   double giverHandSupport = 0.0;     // N, upward force of the giver's hand on the object
   double receiverHandSupport = 0.0;  // N, upward force of the receiver's hand
-  std::uint8_t giverPhase = 0;     // drivers::sim::HumanGiver::Phase
-  std::uint8_t receiverPhase = 0;  // drivers::sim::HumanReceiver::Phase
-  double objectWeight = 0.0;       // N (truth: m·g)
+  std::uint8_t giverPhase = 0;       // drivers::sim::HumanGiver::Phase
+  std::uint8_t receiverPhase = 0;    // drivers::sim::HumanReceiver::Phase
+  double objectWeight = 0.0;         // N (truth: m·g)
 };
 
 struct TelemetryColumn {
@@ -85,6 +95,8 @@ struct TelemetryColumn {
   std::string unit;  // "N", "rad/s", "1" …
   double (*read)(const TelemetryRecord&, int robot) = nullptr;
   int robot = -1;  // −1: a whole-record column
+  // Stores a value read back from a recording (integers and flags converted from the double).
+  void (*write)(TelemetryRecord&, int robot, double value) = nullptr;
 };
 
 // Every column of a recording with `robotCount` robots, in a fixed order.

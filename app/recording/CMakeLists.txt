@@ -1,0 +1,15 @@
+# handover_recording: recording runs (CSV + JSON sidecar, threaded recorder), reading them back,
+# and replaying their sensor signals through a fresh estimator, state machine and grip controller.
+add_library(handover_recording STATIC
+  recording_format.cpp
+  recording_writer.cpp
+  recorder.cpp
+  recording_reader.cpp
+)
+target_include_directories(handover_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# QT_NO_KEYWORDS: runtime/tick_task.hpp has a member function emit(), which Qt's `emit` macro
+# would erase in any file that includes both.
+target_compile_definitions(handover_recording PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}"
+  QT_NO_KEYWORDS)
+target_link_libraries(handover_recording PUBLIC handover_app handover_fsm Qt6::Core
+  PRIVATE handover_warnings)
