@@ -5,6 +5,7 @@ add_library(handover_recording STATIC
   recording_writer.cpp
   recorder.cpp
   recording_reader.cpp
+  replay.cpp
 )
 target_include_directories(handover_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # QT_NO_KEYWORDS: runtime/tick_task.hpp has a member function emit(), which Qt's `emit` macro

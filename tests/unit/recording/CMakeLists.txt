@@ -5,3 +5,5 @@ handover_add_gtest(test_recording
   LIBS handover_recording)
 # Qt's `emit` macro would clash with TickTask::emit() (runtime/tick_task.hpp).
 target_compile_definitions(test_recording PRIVATE QT_NO_KEYWORDS)
+handover_add_gtest(test_recording_replay SOURCES test_replay.cpp LIBS handover_recording)
+target_compile_definitions(test_recording_replay PRIVATE QT_NO_KEYWORDS)

@@ -1,0 +1,418 @@
+// Replaying a recording open loop: per robot a RobotController fed with the recorded sensor
+// signals, arm motions completed after the time the recorded arm took for the same motion, and
+// the comparison of replayed with recorded transitions.
+#include "recording/replay.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <tuple>
+
+namespace handover::app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Eigen::Matrix3d worldFromGrasp(const RobotTelemetry& robot) {
+  Eigen::Quaterniond q(robot.armOrientation[0], robot.armOrientation[1], robot.armOrientation[2],
+                       robot.armOrientation[3]);
+  const double norm = q.norm();
+  if (!(norm > 1e-9) || !std::isfinite(norm)) return Eigen::Matrix3d::Identity();
+  q.coeffs() /= norm;
+  return q.toRotationMatrix();
+}
+
+core::Wrench fingerWrench(const RobotTelemetry& robot, int finger) {
+  core::Wrench w;
+  const double* v = robot.wrench[finger];
+  w.force = Eigen::Vector3d(v[0], v[1], v[2]);
+  w.torque = Eigen::Vector3d(v[3], v[4], v[5]);
+  return w;
+}
+
+Eigen::Vector3d vector3(const double (&v)[3]) {
+  return {v[0], v[1], v[2]};
+}
+
+// A recorded relative arm motion: the row its id was first commanded and the row the arm first
+// reported it complete (−1: never).
+struct RecordedMotion {
+  long issueRow = 0;
+  long completeRow = -1;
+  std::uint8_t kind = 0;
+  std::uint32_t id = 0;
+};
+
+std::vector<RecordedMotion> recordedMotions(const std::vector<TelemetryRecord>& records,
+                                            int robot) {
+  std::vector<RecordedMotion> motions;
+  for (std::size_t row = 0; row < records.size(); ++row) {
+    const RobotTelemetry& r = records[row].robots[robot];
+    if (r.completedMotionId != 0) {
+      for (RecordedMotion& m : motions) {
+        if (m.id == r.completedMotionId && m.completeRow < 0)
+          m.completeRow = static_cast<long>(row);
+      }
+    }
+    if (r.armMotionId != 0) {
+      const bool known = std::any_of(motions.begin(), motions.end(), [&](const RecordedMotion& m) {
+        return m.id == r.armMotionId;
+      });
+      if (!known) motions.push_back({static_cast<long>(row), -1, r.armMotion, r.armMotionId});
+    }
+  }
+  return motions;
+}
+
+// The replayed arm: the k-th replayed relative motion takes as many rows as the k-th recorded
+// one (same kind), else its nominal duration (twice for a cue). A motion no longer commanded
+// before it completed was stopped: it never completes (as a real arm).
+class ReplayArm {
+ public:
+  ReplayArm(std::vector<RecordedMotion> recorded, double period)
+      : recorded_(std::move(recorded)), period_(period) {}
+
+  std::uint32_t completedAt(long row) {
+    if (runningId_ != 0 && completeRow_ >= 0 && row >= completeRow_) {
+      completed_ = runningId_;
+      runningId_ = 0;
+    }
+    return completed_;
+  }
+
+  void command(const core::fsm::ArmDirective& arm, long row) {
+    if (!arm.isRelativeMotion() || arm.motionId == 0) {
+      runningId_ = 0;
+      return;
+    }
+    if (arm.motionId == runningId_ || arm.motionId == completed_) return;
+    runningId_ = arm.motionId;
+    const std::size_t k = issued_++;
+    if (k < recorded_.size() && recorded_[k].kind == static_cast<std::uint8_t>(arm.kind)) {
+      const RecordedMotion& m = recorded_[k];
+      completeRow_ = m.completeRow < 0 ? -1 : row + (m.completeRow - m.issueRow);
+    } else {
+      const double duration = arm.duration * (arm.returnToStart ? 2.0 : 1.0);
+      completeRow_ = row + 1 + static_cast<long>(std::ceil(duration / period_ - 1e-9));
+    }
+  }
+
+ private:
+  std::vector<RecordedMotion> recorded_;
+  double period_;
+  std::size_t issued_ = 0;
+  std::uint32_t runningId_ = 0;
+  long completeRow_ = -1;
+  std::uint32_t completed_ = 0;
+};
+
+std::string formatTime(double t) {
+  if (std::isnan(t)) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", t);
+  return buffer;
+}
+
+}  // namespace
+
+const char* machineKindName(MachineKind kind) {
+  switch (kind) {
+    case MachineKind::H2r:
+      return kMachineH2r;
+    case MachineKind::R2h:
+      return kMachineR2h;
+    case MachineKind::R2rGiver:
+      return kMachineR2rGiver;
+    case MachineKind::R2rReceiver:
+      return kMachineR2rReceiver;
+    case MachineKind::None:
+      break;
+  }
+  return "none";
+}
+
+MachineKind machineKindFromName(const std::string& name) {
+  for (const MachineKind kind :
+       {MachineKind::H2r, MachineKind::R2h, MachineKind::R2rGiver, MachineKind::R2rReceiver}) {
+    if (name == machineKindName(kind)) return kind;
+  }
+  return MachineKind::None;
+}
+
+const char* comparisonStatusName(TransitionComparison::Status status) {
+  switch (status) {
+    case TransitionComparison::Status::Same:
+      return "same";
+    case TransitionComparison::Status::Moved:
+      return "moved";
+    case TransitionComparison::Status::Appeared:
+      return "appeared";
+    case TransitionComparison::Status::Disappeared:
+      return "disappeared";
+  }
+  return "unknown";
+}
+
+RobotController::RobotController(const core::LimitSurfaceCurves& curves,
+                                 const core::ControlParameters& parameters,
+                                 const core::fsm::FsmMotionParameters& motion,
+                                 const RobotRunInfo& robot)
+    : parameters_(parameters),
+      motion_(motion),
+      estimator_(curves, core::graspEstimatorParameters(parameters, robot.mu, robot.delta,
+                                                        robot.viscousPerArea, robot.fingerOffset)),
+      grip_(core::gripControllerParameters(parameters)) {
+  grip_.reset(robot.initialGripReference);
+}
+
+void RobotController::selectMachine(MachineKind kind) {
+  if (kind == kind_) return;
+  kind_ = kind;
+  switch (kind) {
+    case MachineKind::H2r:
+      machine_.emplace<core::fsm::H2rFsm>(parameters_, motion_);
+      break;
+    case MachineKind::R2h:
+      machine_.emplace<core::fsm::R2hFsm>(parameters_, motion_);
+      break;
+    case MachineKind::R2rGiver:
+      machine_.emplace<core::fsm::R2rGiverFsm>(parameters_, motion_);
+      break;
+    case MachineKind::R2rReceiver:
+      machine_.emplace<core::fsm::R2rReceiverFsm>(parameters_, motion_);
+      break;
+    case MachineKind::None:
+      machine_.emplace<std::monostate>();
+      break;
+  }
+}
+
+bool RobotController::finished() const {
+  return std::visit(
+      [](const auto& m) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
+          return false;
+        } else {
+          return m.finished();
+        }
+      },
+      machine_);
+}
+
+core::fsm::FsmOutput RobotController::step(RobotTelemetry& robot, double time, double period) {
+  const core::GraspEstimate& e = estimator_.step(fingerWrench(robot, 0), fingerWrench(robot, 1),
+                                                 worldFromGrasp(robot), period);
+  core::fsm::FsmInputs in;
+  in.time = time;
+  in.period = period;
+  in.valid = robot.inputValid && e.valid;
+  in.verticalForce = e.world.verticalForce;
+  in.pullForce = e.world.pullForce;
+  in.pullDefined = e.world.pullDefined;
+  in.gripForce = e.gripForce;
+  in.gripForceReference = grip_.forceReference();
+  in.contacts = e.contacts;
+  in.slipVelocity = e.slipVelocity;
+  in.virtualSlipVelocity = e.virtualSlipVelocity;
+  in.visionValid = robot.visionValid;
+  in.servoTrajectoryEnded = robot.servoTrajectoryEnded;
+  in.servoErrorNorm = robot.servoError;
+  in.completedMotionId = robot.completedMotionId;
+  in.retreatDirection = vector3(robot.retreatDirection);
+  in.regraspDirection = vector3(robot.regraspDirection);
+  in.presentDisplacement = vector3(robot.presentDisplacement);
+
+  double virtualAngle = 0.0;
+  std::uint8_t state = 0;
+  core::fsm::FsmOutput out = std::visit(
+      [&](auto& m) -> core::fsm::FsmOutput {
+        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
+          core::fsm::FsmOutput hold;  // no machine: keep the grip, arm stopped
+          return hold;
+        } else {
+          core::fsm::FsmOutput o = m.step(in);
+          state = static_cast<std::uint8_t>(m.state());
+          if constexpr (std::is_same_v<std::decay_t<decltype(m)>, core::fsm::R2rGiverFsm>) {
+            virtualAngle = m.virtualAngle();
+          }
+          return o;
+        }
+      },
+      machine_);
+
+  const core::GripControlInput gripInput{e.minGripForce, e.slipVelocity, e.freePivotForce,
+                                         in.valid};
+  const core::GripCommand command = grip_.step(out.grip, gripInput, period);
+
+  robot.fingerCor[0] = e.fingers[0].limitSurface.cor;
+  robot.fingerCor[1] = e.fingers[1].limitSurface.cor;
+  robot.gripForce = e.gripForce;
+  robot.tangentialForce = e.tangentialForce;
+  robot.torsion = e.fingers[0].load.torsion - e.fingers[1].load.torsion;
+  robot.minGripForce = e.minGripForce;
+  robot.slipVelocity = e.slipVelocity;
+  robot.virtualSlipVelocity = e.virtualSlipVelocity;
+  robot.virtualAngle = virtualAngle;
+  robot.verticalForce = e.world.verticalForce;
+  robot.pullForce = e.world.pullForce;
+  robot.estimateValid = e.valid;
+  robot.fsmState = state;
+  robot.gripMode = static_cast<std::uint8_t>(command.mode);
+  robot.armMotion = static_cast<std::uint8_t>(out.arm.kind);
+  robot.armMotionId = out.arm.motionId;
+  robot.servoEnabled = out.servoEnabled;
+  robot.faultHold = out.faultHold;
+  robot.gripReference = command.forceReference;
+  robot.dynamicForce = command.dynamicForce;
+  robot.machine = static_cast<std::uint8_t>(kind_);
+  return out;
+}
+
+ReplayOptions recordedReplayOptions(const Recording& recording) {
+  return {recording.parameters(), recording.metadata().motion};
+}
+
+ReplayResult replayRecording(const Recording& recording, const ReplayOptions& options) {
+  const RunMetadata& metadata = recording.metadata();
+  if (recording.records.empty()) {
+    throw RecordingError(recording.csvPath.toStdString() + ": no rows to replay");
+  }
+  ReplayResult result;
+  result.recordedTransitions = recording.transitions();
+  result.notes.push_back(
+      "open loop: the recorded plant and partner do not react to the replayed commands; after "
+      "the first transition that moves, the replayed signals are still the recorded ones");
+  for (const core::ParameterBinding& b : core::parameterBindings()) {
+    const double before = recording.parameters().*b.member;
+    const double after = options.parameters.*b.member;
+    if (before != after) {
+      char line[160];
+      std::snprintf(line, sizeof line, "parameter %.*s: %g -> %g", static_cast<int>(b.key.size()),
+                    b.key.data(), before, after);
+      result.notes.emplace_back(line);
+    }
+  }
+  for (const std::string& warning : recording.warnings) {
+    result.notes.push_back("recording: " + warning);
+  }
+
+  const core::LimitSurfaceCurves curves(options.parameters.pressureExponent);
+  const double period = metadata.period;
+  std::vector<std::unique_ptr<RobotController>> controllers;
+  std::vector<ReplayArm> arms;
+  for (int i = 0; i < metadata.robotCount; ++i) {
+    const RobotRunInfo& info = metadata.robots[static_cast<std::size_t>(i)];
+    if (info.machines.empty()) {
+      throw RecordingError(recording.sidecarPath.toStdString() + ": robots[" + std::to_string(i) +
+                           "].machines is empty: nothing to replay");
+    }
+    controllers.push_back(
+        std::make_unique<RobotController>(curves, options.parameters, options.motion, info));
+    controllers.back()->selectMachine(machineKindFromName(info.machines.front()));
+    arms.emplace_back(recordedMotions(recording.records, i), period);
+  }
+
+  result.records.reserve(recording.records.size());
+  for (std::size_t row = 0; row < recording.records.size(); ++row) {
+    TelemetryRecord record = recording.records[row];
+    for (int i = 0; i < metadata.robotCount; ++i) {
+      RobotTelemetry& robot = record.robots[i];
+      // The recorded active machine decides when "h2r+r2h" moves on to R2H.
+      const auto recordedKind = static_cast<MachineKind>(robot.machine);
+      if (recordedKind != MachineKind::None && recordedKind <= MachineKind::R2rReceiver) {
+        controllers[static_cast<std::size_t>(i)]->selectMachine(recordedKind);
+      }
+      robot.completedMotionId =
+          arms[static_cast<std::size_t>(i)].completedAt(static_cast<long>(row));
+      const core::fsm::FsmOutput out =
+          controllers[static_cast<std::size_t>(i)]->step(robot, record.time, period);
+      arms[static_cast<std::size_t>(i)].command(out.arm, static_cast<long>(row));
+      if (out.transition)
+        result.replayedTransitions.push_back(recordedTransition(*out.transition, i));
+    }
+    result.records.push_back(record);
+  }
+
+  // Pair the n-th recorded and the n-th replayed occurrence of each (robot, machine, from, to).
+  using Key = std::tuple<int, std::string, std::string, std::string>;
+  std::map<Key, std::vector<const RecordedEvent*>> recorded;
+  std::map<Key, std::vector<const RecordedEvent*>> replayed;
+  for (const RecordedEvent& e : result.recordedTransitions) {
+    recorded[{e.robot, e.machine, e.from, e.to}].push_back(&e);
+  }
+  for (const RecordedEvent& e : result.replayedTransitions) {
+    replayed[{e.robot, e.machine, e.from, e.to}].push_back(&e);
+  }
+  std::map<Key, bool> keys;
+  for (const auto& [key, list] : recorded) keys[key] = true;
+  for (const auto& [key, list] : replayed) keys[key] = true;
+  for (const auto& [key, unused] : keys) {
+    const auto& a = recorded[key];
+    const auto& b = replayed[key];
+    for (std::size_t n = 0; n < std::max(a.size(), b.size()); ++n) {
+      TransitionComparison c;
+      c.robot = std::get<0>(key);
+      c.machine = std::get<1>(key);
+      c.from = std::get<2>(key);
+      c.to = std::get<3>(key);
+      c.occurrence = static_cast<int>(n);
+      c.recordedTime = n < a.size() ? a[n]->time : kNaN;
+      c.replayedTime = n < b.size() ? b[n]->time : kNaN;
+      c.guard = n < b.size() ? b[n]->guard : a[n]->guard;
+      c.shift = c.replayedTime - c.recordedTime;
+      if (n >= b.size()) {
+        c.status = TransitionComparison::Status::Disappeared;
+        ++result.disappeared;
+      } else if (n >= a.size()) {
+        c.status = TransitionComparison::Status::Appeared;
+        ++result.appeared;
+      } else if (std::abs(c.shift) < 0.5 * period) {
+        c.status = TransitionComparison::Status::Same;
+      } else {
+        c.status = TransitionComparison::Status::Moved;
+        ++result.moved;
+      }
+      result.comparison.push_back(c);
+    }
+  }
+  const auto firstTime = [](const TransitionComparison& c) {
+    return std::isnan(c.recordedTime)   ? c.replayedTime
+           : std::isnan(c.replayedTime) ? c.recordedTime
+                                        : std::min(c.recordedTime, c.replayedTime);
+  };
+  std::stable_sort(result.comparison.begin(), result.comparison.end(),
+                   [&](const TransitionComparison& x, const TransitionComparison& y) {
+                     return firstTime(x) < firstTime(y);
+                   });
+  return result;
+}
+
+std::string formatReplayReport(const ReplayResult& result) {
+  std::string out = "Replay report\n";
+  for (const std::string& note : result.notes) out += "  note: " + note + "\n";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "  transitions: %zu recorded, %zu replayed; %d moved, %d appeared, %d "
+                "disappeared\n",
+                result.recordedTransitions.size(), result.replayedTransitions.size(), result.moved,
+                result.appeared, result.disappeared);
+  out += line;
+  out +=
+      "  robot machine        transition            guard              recorded   replayed  "
+      "   shift  status\n";
+  for (const TransitionComparison& c : result.comparison) {
+    const std::string transition = c.from + " -> " + c.to;
+    const std::string shift = std::isnan(c.shift) ? std::string("-") : formatTime(c.shift);
+    std::snprintf(line, sizeof line, "  %5d %-14s %-21s %-18s %8s s %8s s %8s s  %s\n", c.robot,
+                  c.machine.c_str(), transition.c_str(), c.guard.c_str(),
+                  formatTime(c.recordedTime).c_str(), formatTime(c.replayedTime).c_str(),
+                  shift.c_str(), comparisonStatusName(c.status));
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace handover::app
