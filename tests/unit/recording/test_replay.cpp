@@ -211,5 +211,107 @@ TEST_F(R2hReplay, ReplayOfATruncatedRecordingStillRunsAndSaysSo) {
   EXPECT_TRUE(noted);
 }
 
+// H2R: the vision inputs (trajectory ended, ‖e‖, vision valid) and the arm's completion of the
+// MoveBack motion come from the recording. The recorded arm takes 0.35 s for a 0.3 s motion.
+constexpr int kMoveBackTicks = 175;
+
+QString makeH2rRecording(const QTemporaryDir& dir) {
+  RunMetadata metadata = testing::testMetadata(1);
+  metadata.task = "h2r";
+  metadata.parameters = core::ControlParameters{};
+  metadata.period = kPeriod;
+  metadata.robots[0].machines = {kMachineH2r};
+  metadata.robots[0].initialGripReference = 0.0;
+  const QString csv = dir.filePath("h2r.csv");
+  RecordingWriter writer(csv, metadata);
+  const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
+  RobotController controller(curves, metadata.parameters, metadata.motion, metadata.robots[0]);
+  controller.selectMachine(MachineKind::H2r);
+  double reference = 0.0;
+  std::uint32_t running = 0;
+  std::uint32_t completed = 0;
+  int runningTicks = 0;
+  double moveBackStart = -1.0;
+  for (int i = 0; i < static_cast<int>(2.0 / kPeriod); ++i) {
+    TelemetryRecord record;
+    record.tick = static_cast<std::uint64_t>(i);
+    record.time = i * kPeriod;
+    RobotTelemetry& robot = record.robots[0];
+    robot.machine = static_cast<std::uint8_t>(MachineKind::H2r);
+    // The giver lets go 0.2 s after the robot starts moving back.
+    const double t = record.time;
+    const double share = moveBackStart < 0.0 ? 0.0 : ramp(t, moveBackStart + 0.2, 0.2);
+    syntheticSensors(robot, t, reference);
+    if (reference > 0.0) {  // carried share of the weight only, no pull
+      const double carried = kWeight * share;
+      robot.wrench[0][0] = -0.5 * carried;
+      robot.wrench[1][0] = 0.5 * carried;
+      robot.wrench[0][1] = robot.wrench[1][1] = 0.0;
+      robot.wrench[0][5] = 0.5 * carried * 0.001;
+      robot.wrench[1][5] = -robot.wrench[0][5];
+    }
+    robot.visionValid = true;
+    robot.servoTrajectoryEnded = t >= 0.5;
+    robot.servoError = std::max(0.0005, 0.004 - 0.004 * t);
+    robot.completedMotionId = completed;
+    const core::fsm::FsmOutput out = controller.step(robot, t, kPeriod);
+    reference = robot.gripReference;
+    if (out.arm.isRelativeMotion() && out.arm.motionId != running &&
+        out.arm.motionId != completed) {
+      running = out.arm.motionId;
+      runningTicks = 0;
+      moveBackStart = t;
+    }
+    if (running != 0 && ++runningTicks >= kMoveBackTicks) {
+      completed = running;
+      running = 0;
+    }
+    writer.append(record);
+    if (out.transition) {
+      RuntimeEvent event;
+      event.kind = RuntimeEvent::Kind::Transition;
+      event.time = t;
+      event.transition = *out.transition;
+      writer.appendEvent(event);
+    }
+  }
+  writer.finish(true);
+  return csv;
+}
+
+TEST(H2rReplay, VisionAndArmInputsComeFromTheRecording) {
+  QTemporaryDir dir;
+  const Recording recording = readRecording(makeH2rRecording(dir));
+  const std::vector<RecordedEvent> t = recording.transitions();
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].to, "Grasp");
+  EXPECT_EQ(t[1].to, "MoveBack");
+  EXPECT_EQ(t[2].to, "Holding");
+  EXPECT_NEAR(t[0].time, 0.5, 2 * kPeriod);
+  EXPECT_GE(t[2].time - t[1].time, kMoveBackTicks * kPeriod - 1e-9);
+
+  const ReplayResult same = replayRecording(recording, recordedReplayOptions(recording));
+  ASSERT_EQ(same.comparison.size(), 3u);
+  for (const TransitionComparison& c : same.comparison) {
+    EXPECT_EQ(c.status, TransitionComparison::Status::Same) << c.to;
+  }
+
+  // A tighter ε_v waits for ‖e‖ < 0.001 m: 0.25 s later on the recorded error ramp.
+  ReplayOptions tighter = recordedReplayOptions(recording);
+  tighter.parameters.servoTolerance = 0.001;
+  const ReplayResult later = replayRecording(recording, tighter);
+  const TransitionComparison* grasp = find(later, "Grasp");
+  ASSERT_NE(grasp, nullptr);
+  EXPECT_EQ(grasp->status, TransitionComparison::Status::Moved);
+  EXPECT_NEAR(grasp->shift, 0.25, 2 * kPeriod);
+  // The replayed MoveBack still takes as long as the recorded arm took.
+  const TransitionComparison* moveBack = find(later, "MoveBack");
+  const TransitionComparison* holding = find(later, "Holding");
+  ASSERT_NE(moveBack, nullptr);
+  ASSERT_NE(holding, nullptr);
+  ASSERT_FALSE(std::isnan(holding->replayedTime));
+  EXPECT_GE(holding->replayedTime - moveBack->replayedTime, kMoveBackTicks * kPeriod - 1e-9);
+}
+
 }  // namespace
 }  // namespace handover::app
