@@ -407,6 +407,17 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   out.armOrientation[2] = q.y();
   out.armOrientation[3] = q.z();
   out.trueMinGripForce = robot.trueMinimum;
+  // The state machine's inputs, so that a replay can feed them again.
+  out.inputValid = in.valid;
+  out.visionValid = in.visionValid;
+  out.servoTrajectoryEnded = in.servoTrajectoryEnded;
+  out.armMotionId = decision.arm.isRelativeMotion() ? decision.arm.motionId : 0;
+  out.completedMotionId = in.completedMotionId;
+  for (int axis = 0; axis < 3; ++axis) {
+    out.retreatDirection[axis] = in.retreatDirection[axis];
+    out.regraspDirection[axis] = in.regraspDirection[axis];
+    out.presentDisplacement[axis] = in.presentDisplacement[axis];
+  }
 }
 
 void SimHandoverTask::fillTruth(TelemetryRecord& record) noexcept {
