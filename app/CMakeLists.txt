@@ -11,6 +11,9 @@ add_library(handover_app STATIC
 target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)
 
+# The realtime worker loop (handover_runtime).
+add_subdirectory(runtime)
+
 add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
 target_link_libraries(handover-studio PRIVATE handover_app handover_ui handover_warnings)
