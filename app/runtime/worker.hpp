@@ -57,6 +57,11 @@ struct ParameterSnapshot {
   std::uint32_t version = 0;
 };
 
+// Use (GUI): Worker worker(task, options); worker.publishParameters(p, 1); worker.start();
+// then from a 30–60 Hz timer: drain telemetry(0)/events(0), read statistics(); on buttons:
+// postCommand({Kind::Hold}); on exit: stop(). Headless: options.mode = Lockstep and
+// runUntilFinished() on the calling thread (the same loop, no thread). In lockstep the
+// statistics' period is the wall time between ticks; the task and the records see the nominal one.
 class Worker {
  public:
   static constexpr int kMaxConsumers = 4;
