@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -55,6 +56,7 @@ class ScriptedTask : public TickTask {
   std::array<WorkerCommand::Kind, kLog> commands{};
   std::array<std::uint64_t, kLog> commandTicks{};  // ticks run before the command arrived
   std::size_t adoptCount = 0;
+  std::atomic<std::size_t> adoptions{0};  // adoptCount, readable while the worker runs
   std::uint32_t lastVersion = 0;
   std::uint64_t firstAdoptTick = ~0ull;
   std::uint64_t tornSnapshots = 0;
@@ -87,6 +89,7 @@ class ScriptedTask : public TickTask {
     if (adoptCount > 0 && version <= lastVersion) ++versionRegressions;
     if (adoptCount == 0) firstAdoptTick = ticks;
     ++adoptCount;
+    adoptions.store(adoptCount, std::memory_order_relaxed);
     lastVersion = version;
   }
 

@@ -146,20 +146,33 @@ TEST(WorkerParameters, NeverTornWhilePublishedFromAnotherThread) {
   options.telemetryCapacity = 64;  // mostly dropping: only the snapshots matter here
   options.eventCapacity = 64;
   Worker worker(*task, options);
+  worker.publishParameters(testing::parametersForVersion(1), 1);  // adopted at tick 0
   worker.start();
-  constexpr std::uint32_t kPublications = 100000;
-  std::thread publisher([&worker] {
-    for (std::uint32_t version = 1; version <= kPublications; ++version)
+  // Publish without pause until the worker has adopted 1000 snapshots while they were being
+  // written (on a loaded machine the two threads may share a core and rarely overlap: 1 s).
+  std::atomic<std::uint32_t> lastPublished{0};
+  std::thread publisher([&worker, &lastPublished, &task] {
+    const auto until = Clock::now() + std::chrono::seconds(1);
+    std::uint32_t version = 2;
+    for (;; ++version) {
       worker.publishParameters(testing::parametersForVersion(version), version);
+      if (version % 256 == 0 && version >= 20000 &&
+          (task->adoptions.load(std::memory_order_relaxed) >= 1000 || Clock::now() > until))
+        break;
+    }
+    lastPublished.store(version);
   });
   publisher.join();
+  const std::uint32_t last = lastPublished.load();
   // Let the worker see the last one.
   const auto limit = Clock::now() + std::chrono::seconds(10);
-  while (worker.statistics().parameterVersion != kPublications && Clock::now() < limit)
+  while (worker.statistics().parameterVersion != last && Clock::now() < limit)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   worker.stop();
 
-  EXPECT_EQ(task->lastVersion, kPublications);
+  std::printf("%zu snapshots adopted of %u published in %llu ticks\n", task->adoptCount, last,
+              static_cast<unsigned long long>(task->ticks));
+  EXPECT_EQ(task->lastVersion, last);
   EXPECT_GT(task->adoptCount, 1u);
   EXPECT_EQ(task->tornSnapshots, 0u);
   EXPECT_EQ(task->versionRegressions, 0u);
