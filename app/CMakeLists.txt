@@ -14,6 +14,8 @@ target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)
 
 add_subdirectory(recording)
+# The realtime worker loop (handover_runtime).
+add_subdirectory(runtime)
 
 add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
