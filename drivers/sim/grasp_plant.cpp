@@ -291,6 +291,16 @@ double GraspPlant::mechanicalEnergy() const {
     for (int finger = 0; finger < 2; ++finger) {
       energy += gripper.pads[finger].bristleEnergy(gripper.normalForce[finger]);
     }
+    if (gripper.compliance.enabled) {
+      // A compliant gripper's kinetic energy and its arm spring's (to the commanded pose).
+      const ArmCompliance& c = gripper.compliance;
+      const double twist = std::remainder(gripper.reference.angle - gripper.pose.angle, 2.0 * M_PI);
+      energy +=
+          0.5 * c.mass * gripper.twist.linear.squaredNorm() +
+          0.5 * c.inertia * gripper.twist.angular * gripper.twist.angular +
+          0.5 * c.stiffness * (gripper.reference.position - gripper.pose.position).squaredNorm() +
+          0.5 * c.rotationalStiffness * twist * twist;
+    }
   }
   return energy;
 }

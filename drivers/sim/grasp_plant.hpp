@@ -30,18 +30,18 @@ double cylinderInertia(double mass, double diameter, double length);
 // squeeze it with unbounded internal forces).
 struct ArmCompliance {
   bool enabled = true;
-  double stiffness = 3000.0;           // N/m
-  double rotationalStiffness = 30.0;   // N·m/rad
+  double stiffness = 3000.0;          // N/m
+  double rotationalStiffness = 30.0;  // N·m/rad
   double dampingRatio = 0.7;
-  double mass = 1.0;                   // kg, effective end-effector mass
-  double inertia = 0.01;               // kg·m², effective about the plane normal
+  double mass = 1.0;      // kg, effective end-effector mass
+  double inertia = 0.01;  // kg·m², effective about the plane normal
 };
 
 struct GripperBody {
-  PlanarPose pose;               // grasp frame (contact centre) in the plane: where it is
-  PlanarTwist twist;             // its velocity
-  PlanarPose reference;          // where the arm commands it (end of the step)
-  PlanarTwist referenceTwist;    // and how fast
+  PlanarPose pose;             // grasp frame (contact centre) in the plane: where it is
+  PlanarTwist twist;           // its velocity
+  PlanarPose reference;        // where the arm commands it (end of the step)
+  PlanarTwist referenceTwist;  // and how fast
   ArmCompliance compliance;
   double fingerWidth = 0.11;     // m, opening between the fingertip surfaces
   double padStiffness = 4000.0;  // N/m, normal compliance of one fingertip pad
@@ -105,7 +105,8 @@ class GraspPlant {
   Vector2 toWorld(const Vector2& objectPoint) const;
   Vector2 toObject(const Vector2& worldPoint) const;
 
-  // Energy bookkeeping for the passivity test: kinetic + gravitational + bristle elastic.
+  // Energy bookkeeping for the passivity test: kinetic + gravitational + bristle elastic, and
+  // for compliant grippers their kinetic energy and the arm spring's.
   double mechanicalEnergy() const;
   int lastNewtonIterations() const { return lastIterations_; }
   bool frozen() const { return frozen_; }
@@ -123,8 +124,8 @@ class GraspPlant {
   using StateMatrix =
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxUnknowns, kMaxUnknowns>;
   struct Evaluation {
-    StateVector force;    // generalised forces: (F_x, F_y, τ about CoG) on the object, then on
-                          // each compliant gripper (about its contact centre)
+    StateVector force;     // generalised forces: (F_x, F_y, τ about CoG) on the object, then on
+                           // each compliant gripper (about its contact centre)
     StateMatrix jacobian;  // ∂force/∂twists
   };
   void evaluate(const StateVector& velocity, double h, bool commit, Evaluation& e);

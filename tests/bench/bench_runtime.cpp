@@ -44,7 +44,7 @@ class SyntheticTask : public TickTask {
     if (ticks_ % 500 == 0) {
       RuntimeEvent event;
       event.time = time_;
-      emit(event);
+      publishEvent(event);
     }
     ++ticks_;
     time_ += context.period;

@@ -139,8 +139,8 @@ inline bool driveH2r(Driver<H2rFsm>& d, const H2rFsm& m, H2rState target) {
   if (!d.tickUntil([&] { return m.state() == H2rState::Grasp; }, 10)) return false;
   if (target == H2rState::Grasp) return true;
   d.in.contacts = 2;
-  d.in.gripForce = 0.55;
-  if (!d.tickUntil([&] { return m.state() == H2rState::MoveBack; }, 10)) return false;
+  d.in.gripForce = 0.55;  // held for contactConfirmTime (30 ms = 15 ticks)
+  if (!d.tickUntil([&] { return m.state() == H2rState::MoveBack; }, 30)) return false;
   if (target == H2rState::MoveBack) return true;
   d.in.slipVelocity = 0.0;
   d.in.gripForce = 3.0;

@@ -260,7 +260,7 @@ TEST(FsmFaults, H2rObjectLostStopsTheArmAndNeverClosesFurther) {
   EXPECT_DOUBLE_EQ(out.grip.fixedForce, 0.5);
   EXPECT_EQ(fsm.state(), H2rState::Grasp);
   d.in.visionValid = true;
-  d.tick();
+  d.tickFor(0.04);  // the contact must hold for contactConfirmTime
   EXPECT_EQ(fsm.state(), H2rState::MoveBack);
 
   // After the grasp the camera no longer matters.

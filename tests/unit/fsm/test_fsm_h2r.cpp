@@ -62,11 +62,17 @@ TEST(H2rFsm, FullSequenceWithDirectivesAndEvents) {
   d.tickFor(0.05);
   EXPECT_EQ(fsm.state(), H2rState::Grasp);
 
-  // Contact at the minimum grip force: servo off, SA dynamic, move back.
+  // Contact at the minimum grip force, held for contactConfirmTime (a single noisy sample over
+  // 0.5 N is no contact): servo off, SA dynamic, move back.
   d.in.gripForce = 0.52;
   d.in.slipVelocity = 0.3;  // the human still moves the object
-  out = d.tick();
+  int confirming = 0;
+  do {
+    out = d.tick();
+    ++confirming;
+  } while (!out.transition && confirming < 100);
   ASSERT_TRUE(out.transition);
+  EXPECT_NEAR(confirming * 0.002, 0.03, 0.0021);
   EXPECT_TRUE(labelIs(*out.transition, "Grasp", "MoveBack", "contact at min grip force"));
   EXPECT_DOUBLE_EQ(out.transition->value("f_n"), 0.52);
   EXPECT_DOUBLE_EQ(out.transition->value("contacts"), 2.0);

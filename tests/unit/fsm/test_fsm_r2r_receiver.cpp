@@ -30,7 +30,9 @@ TEST(R2rReceiverFsm, InitServosClosesSecuresAndCues) {
 
   d.in.contacts = 2;
   d.in.gripForce = 0.5;
-  out = d.tick();
+  out = d.tick();  // one sample is not yet a contact (contactConfirmTime)
+  EXPECT_EQ(fsm.initPhase(), R2rReceiverInitPhase::Closing);
+  for (int i = 0; i < 30 && fsm.initPhase() == R2rReceiverInitPhase::Closing; ++i) out = d.tick();
   EXPECT_EQ(fsm.initPhase(), R2rReceiverInitPhase::Securing);
   EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
   EXPECT_FALSE(out.servoEnabled);
