@@ -58,8 +58,13 @@ void HumanGiver::update(double t, double h, GraspPlant& plant, double robotGrip)
       tremor;
   hand.anchorVelocity = (anchor - hand.anchor) / h;
   hand.anchor = anchor;
-  hand.anchorAngle =
-      restAngle_ + smoothStep(t, spec_.rotationTime, spec_.rotationDuration) * spec_.rotationAngle;
+  // The turn while the robot approaches goes out to rotationAngle and back over its duration.
+  const double turn =
+      (spec_.rotationTime >= 0.0 && t > spec_.rotationTime &&
+       t < spec_.rotationTime + spec_.rotationDuration)
+          ? std::sin(std::numbers::pi * (t - spec_.rotationTime) / spec_.rotationDuration)
+          : 0.0;
+  hand.anchorAngle = restAngle_ + turn * turn * spec_.rotationAngle;
 
   switch (phase_) {
     case Phase::Presenting:
@@ -203,8 +208,12 @@ void HumanReceiver::update(double t, double h, GraspPlant& plant, bool robotHold
     if (pullStartedAt_ < 0.0) pullStartedAt_ = t;
     const Vector2 direction = spec_.pull.upward ? Vector2(0.0, 1.0) : Vector2(1.0, 0.0);
     if (robotHolds && phase_ != Phase::Holding) {
-      hand.feedforward = Vector2(0.0, shareFraction_ * weight) +
-                         spec_.pull.force * ramp(t, latest, spec_.pull.rampTime) * direction;
+      // Taking the object: the receiver first comes to carry all of its weight (over the first
+      // half of the ramp time), then pulls (over the ramp time after that).
+      const double half = 0.5 * spec_.pull.rampTime;
+      const double carried = shareFraction_ + (1.0 - shareFraction_) * ramp(t, latest, half);
+      const double pulled = ramp(t, latest + half, spec_.pull.rampTime);
+      hand.feedforward = Vector2(0.0, carried * weight) + spec_.pull.force * pulled * direction;
       phase_ = Phase::Pulling;
     } else {
       // The robot let go: the receiver takes the whole weight and carries the object away.

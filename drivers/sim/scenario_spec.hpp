@@ -57,7 +57,7 @@ struct HumanGiverSpec {
   double tremorAmplitude = 0.0005;  // m
   double tremorFrequency = 8.0;     // Hz
   double rotationTime = -1.0;       // s (< 0: none): turn the object while the robot approaches
-  double rotationAngle = 0.0;       // rad
+  double rotationAngle = 0.0;       // rad, the peak of the turn: out and back over its duration
   double rotationDuration = 1.0;    // s
   double moveTime = -1.0;           // s (< 0: none): move just before the grasp
   Vector2 moveDisplacement{0.0, 0.0};

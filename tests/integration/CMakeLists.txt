@@ -2,3 +2,6 @@
 add_executable(explore_e2e explore_e2e.cpp)
 target_link_libraries(explore_e2e PRIVATE handover_app handover_warnings)
 target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
+
+handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app)
+set_tests_properties(${test_end_to_end_TESTS} PROPERTIES TIMEOUT 600)

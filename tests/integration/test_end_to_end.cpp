@@ -1,0 +1,174 @@
+// End to end on the simulated world: every shipped scenario through the task controller (grasp
+// estimator, state machines, grip controller, arm motions) against the physical plant and the
+// partner models, asserting the qualitative facts of SPEC §7 with tolerances stated here.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "scenario_runner_support.hpp"
+
+namespace handover::app {
+namespace {
+
+namespace sim = drivers::sim;
+using testing::ScenarioRun;
+
+std::vector<std::string> transitionsOf(const ScenarioRun& run, int robot) {
+  std::vector<std::string> list;
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind == RuntimeEvent::Kind::Transition && e.robot == robot) {
+      list.push_back(std::string(e.transition.machine) + ":" + e.transition.from + ">" +
+                     e.transition.to);
+    }
+  }
+  return list;
+}
+
+double transitionTime(const ScenarioRun& run, const char* machine, const char* to, int nth = 0) {
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind == RuntimeEvent::Kind::Transition && std::string(e.transition.machine) == machine &&
+        std::string(e.transition.to) == to && nth-- == 0) {
+      return e.time;
+    }
+  }
+  return NAN;
+}
+
+template <typename Predicate>
+double firstTime(const ScenarioRun& run, double after, Predicate predicate) {
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time >= after && predicate(r)) return r.time;
+  }
+  return NAN;
+}
+
+double meanOver(const ScenarioRun& run, double from, double to,
+                double (*signal)(const TelemetryRecord&)) {
+  double sum = 0.0;
+  int n = 0;
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time >= from && r.time < to) {
+      sum += signal(r);
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : NAN;
+}
+
+struct HandoverFacts {
+  double cue = NAN;               // H2R MoveBack entered
+  double giverReleased = NAN;     // the human giver's hand is off the object
+  double holdingGrip = NAN;       // robot's grip in Holding (N)
+  double holdingShear = NAN;      // its tangential load (N)
+  double pullStart = NAN;         // the R2H receiver starts pulling
+  double robotReleased = NAN;     // the robot's true grip below the contact threshold
+  double supportAtRelease = NAN;  // the receiver's upward force then, per weight
+};
+
+HandoverFacts factsOf(const ScenarioRun& run) {
+  HandoverFacts f;
+  f.cue = transitionTime(run, "H2R", "MoveBack");
+  f.giverReleased = firstTime(run, f.cue, [](const TelemetryRecord& r) {
+    return r.giverPhase == static_cast<std::uint8_t>(sim::HumanGiver::Phase::Gone);
+  });
+  const double r2hStart = transitionTime(run, "R2H", "Wait");
+  f.holdingGrip = meanOver(run, r2hStart - 2.5, r2hStart - 0.5,
+                           [](const TelemetryRecord& r) { return r.robots[0].gripForce; });
+  f.holdingShear = meanOver(run, r2hStart - 2.5, r2hStart - 0.5,
+                            [](const TelemetryRecord& r) { return r.robots[0].tangentialForce; });
+  f.pullStart = firstTime(run, r2hStart, [](const TelemetryRecord& r) {
+    return r.receiverPhase == static_cast<std::uint8_t>(sim::HumanReceiver::Phase::Pulling);
+  });
+  f.robotReleased =
+      firstTime(run, transitionTime(run, "R2H", "Release"),
+                [](const TelemetryRecord& r) { return r.robots[0].trueGripForce < 0.03; });
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time >= f.robotReleased) {
+      f.supportAtRelease = r.receiverHandSupport / r.objectWeight;
+      break;
+    }
+  }
+  return f;
+}
+
+ScenarioRun runShipped(const std::string& file, double duration) {
+  sim::ScenarioSpec spec = testing::shippedScenario(file);
+  spec.duration = duration;  // the handovers are over well before the file's 60 s
+  return testing::runScenario(spec, testing::defaultParameters(), 1);
+}
+
+const std::vector<std::string> kH2rThenR2h{
+    "H2R:Init>Grasp",   "H2R:Grasp>MoveBack",  "H2R:MoveBack>Holding",
+    "R2H:Init>Wait",    "R2H:Wait>Sharing",    "R2H:Sharing>Wait",
+    "R2H:Wait>Sharing", "R2H:Sharing>Release", "R2H:Release>End"};
+
+class H2rThenR2h : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(H2rThenR2h, PaperSequenceWithSafePassingAndRelease) {
+  const ScenarioRun run = runShipped(GetParam(), 27.0);
+  // The FSM sequence of paper §4.2: the receiver shares, withdraws (back to Wait by Eq. 15),
+  // shares again and pulls (Eq. 16); the touches before never start Sharing.
+  EXPECT_EQ(transitionsOf(run, 0), kH2rThenR2h);
+  EXPECT_FALSE(run.dropped);
+  const HandoverFacts f = factsOf(run);
+  // Passing (cue → full load on the robot) ≈ 400 ms in the paper: within 0.2–0.8 s.
+  EXPECT_GT(f.giverReleased - f.cue, 0.2);
+  EXPECT_LT(f.giverReleased - f.cue, 0.8);
+  // Release ≈ 360 ms after the pull cue in the paper: within 0.2–0.8 s.
+  EXPECT_GT(f.robotReleased - f.pullStart, 0.2);
+  EXPECT_LT(f.robotReleased - f.pullStart, 0.8);
+  // No premature release: the receiver carries at least 90% of the weight when the robot opens.
+  EXPECT_GT(f.supportAtRelease, 0.9);
+  // After the release the receiver holds the object.
+  EXPECT_EQ(run.records.back().receiverPhase,
+            static_cast<std::uint8_t>(sim::HumanReceiver::Phase::Holding));
+  // The first Sharing comes with the first share (6 s into the receiver's timeline), not with
+  // the touches before it.
+  EXPECT_GT(transitionTime(run, "R2H", "Sharing") - transitionTime(run, "R2H", "Wait"), 5.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rThenR2h,
+                         ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
+                                           "h2r_r2h_object_C.json"));
+
+TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
+  const HandoverFacts full = factsOf(runShipped("h2r_r2h_object_A.json", 12.0));
+  const HandoverFacts empty = factsOf(runShipped("h2r_r2h_object_B.json", 12.0));
+  // Paper §4.2 / SPEC §7: after H2R, A: f_t ≈ 3.1 N, f_n ≈ 5 N; B: f_t ≈ 1 N, f_n ≈ 2.4 N.
+  EXPECT_NEAR(full.holdingShear, 2.85, 0.6);
+  EXPECT_NEAR(empty.holdingShear, 1.0, 0.4);
+  EXPECT_GT(full.holdingGrip, 2.5);
+  EXPECT_LT(full.holdingGrip, 10.0);
+  EXPECT_GT(empty.holdingGrip, 1.0);
+  EXPECT_LT(empty.holdingGrip, 4.0);
+  EXPECT_GT(full.holdingGrip, 1.5 * empty.holdingGrip);
+}
+
+TEST(EndToEnd, RobotToRobotGiverReleasesOnTheCueAndTheReceiverKeepsTheObject) {
+  const ScenarioRun run = runShipped("r2r_object_C.json", 45.0);
+  const std::vector<std::string> giver = transitionsOf(run, 1);
+  const std::vector<std::string> receiver = transitionsOf(run, 0);
+  ASSERT_GE(giver.size(), 3u);
+  EXPECT_EQ(giver.front(), "R2R giver:Init>Wait");
+  EXPECT_NE(std::find(giver.begin(), giver.end(), "R2R giver:Wait>Release"), giver.end());
+  EXPECT_EQ(giver.back(), "R2R giver:Release>End");
+  ASSERT_FALSE(receiver.empty());
+  EXPECT_EQ(receiver.front(), "R2R receiver:Init>Wait");
+  EXPECT_EQ(receiver.back(), "R2R receiver:Wait>End");
+  EXPECT_FALSE(run.dropped);
+  // The giver's release ramp: its grip reference falls at 0.3 N/s (SPEC §3).
+  const double release = transitionTime(run, "R2R giver", "Release");
+  const auto referenceAt = [&](double t) {
+    return meanOver(run, t, t + 0.01,
+                    [](const TelemetryRecord& r) { return r.robots[1].gripReference; });
+  };
+  EXPECT_NEAR((referenceAt(release + 1.0) - referenceAt(release + 11.0)) / 10.0, 0.3, 0.01);
+  // The receiver ends holding with both fingers.
+  EXPECT_TRUE(run.records.back().robots[0].trueContact);
+}
+
+}  // namespace
+}  // namespace handover::app
