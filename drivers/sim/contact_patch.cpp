@@ -48,6 +48,31 @@ ContactPatch::ContactPatch(const PadProperties& properties) : properties_(proper
   }
   for (double& share : loadShares_) share /= totalWeight;
   bristles_.assign(unitOffsets_.size(), Vector2::Zero());
+  // Unit support of the element pattern, H(ξ) = Σ w_j·|v + (ω·ρ)·⊥r̂_j|, for twist directions
+  // ξ = (v, ω·ρ) on a Fibonacci lattice of the unit sphere plus the two pure rotations.
+  constexpr int kDirections = 600;
+  for (int i = -1; i <= kDirections; ++i) {
+    Vector2 velocity;
+    double rate;
+    if (i < 0 || i == kDirections) {
+      velocity.setZero();
+      rate = (i < 0) ? 1.0 : -1.0;
+    } else {
+      const double z = 1.0 - (2.0 * i + 1.0) / kDirections;
+      const double radius = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = i * std::numbers::pi * (3.0 - std::sqrt(5.0));
+      velocity = Vector2(radius * std::cos(phi), radius * std::sin(phi));
+      rate = z;
+    }
+    double support = 0.0;
+    for (std::size_t j = 0; j < unitOffsets_.size(); ++j) {
+      support += loadShares_[j] *
+                 (velocity + rate * Vector2(-unitOffsets_[j].y(), unitOffsets_[j].x())).norm();
+    }
+    supportVelocity_.push_back(velocity);
+    supportRate_.push_back(rate);
+    supportValue_.push_back(support);
+  }
 }
 
 void ContactPatch::resetBristles() {
@@ -118,26 +143,12 @@ void ContactPatch::commit(double normalForce, const Vector2& velocity, double an
 bool ContactPatch::holds(double normalForce, const PadLoad& load) const {
   const double rho = contactRadius(normalForce);
   if (rho <= 0.0) return load.force.squaredNorm() == 0.0 && load.torsion == 0.0;
-  // Twist directions ξ = (v_x, v_y, ω·ρ) on the unit sphere (a Fibonacci lattice), plus the
-  // two pure rotations.
-  constexpr int kDirections = 600;
-  for (int i = -1; i <= kDirections; ++i) {
-    Vector2 velocity;
-    double angular;
-    if (i < 0 || i == kDirections) {
-      velocity.setZero();
-      angular = (i < 0 ? 1.0 : -1.0) / rho;
-    } else {
-      const double z = 1.0 - (2.0 * i + 1.0) / kDirections;
-      const double radius = std::sqrt(std::max(0.0, 1.0 - z * z));
-      const double phi = i * std::numbers::pi * (3.0 - std::sqrt(5.0));
-      velocity = Vector2(radius * std::cos(phi), radius * std::sin(phi));
-      angular = z / rho;
-    }
-    const PadLoad friction = coulombLoad(normalForce, velocity, angular);
-    const double support = -(friction.force.dot(velocity) + friction.torsion * angular);
-    const double power = load.force.dot(velocity) + load.torsion * angular;
-    if (power > support) return false;
+  // L·ξ ≤ h(ξ) for every twist direction ξ = (v, ω·ρ): h scales as μ·f_n times the unit
+  // support H(ξ) of the element pattern (precomputed), because the pattern scales with ρ.
+  const double scale = properties_.friction * normalForce;
+  for (std::size_t i = 0; i < supportVelocity_.size(); ++i) {
+    const double power = load.force.dot(supportVelocity_[i]) + load.torsion * supportRate_[i] / rho;
+    if (power > scale * supportValue_[i]) return false;
   }
   return true;
 }

@@ -64,7 +64,8 @@ class ContactPatch {
 
   // Whether friction alone can hold `load` (the load the world puts on the fingertip, pad frame)
   // at this normal force: the load must lie inside the patch's own limit surface, tested
-  // against its support function h(ξ) = Σ μ·dN_j·|u_j(ξ)| over a fixed set of twist directions.
+  // against its support function h(ξ) = Σ μ·dN_j·|u_j(ξ)| over a fixed set of twist directions
+  // (600 on the unit sphere of (v, ω·ρ), precomputed: h scales with f_n and ρ).
   bool holds(double normalForce, const PadLoad& load) const;
   // The smallest normal force that holds `load` (bisection on holds()); the plant's true
   // minimum grip force for one fingertip. Returns maxForce if even that does not hold.
@@ -77,10 +78,13 @@ class ContactPatch {
 
  private:
   PadProperties properties_;
-  std::vector<Vector2> unitOffsets_;  // element centres on the unit disc
-  std::vector<double> unitAreas_;     // element areas on the unit disc
-  std::vector<double> loadShares_;    // share of f_n carried by each element (sums to 1)
-  std::vector<Vector2> bristles_;     // z per element (m), pad frame
+  std::vector<Vector2> unitOffsets_;      // element centres on the unit disc
+  std::vector<double> unitAreas_;         // element areas on the unit disc
+  std::vector<double> loadShares_;        // share of f_n carried by each element (sums to 1)
+  std::vector<Vector2> bristles_;         // z per element (m), pad frame
+  std::vector<Vector2> supportVelocity_;  // twist directions (v, ω·ρ) for holds()
+  std::vector<double> supportRate_;
+  std::vector<double> supportValue_;  // H(ξ): the unit pattern's support per direction
   PadLoad fingertipLoad_;
 };
 
