@@ -5,6 +5,7 @@ add_library(handover_app STATIC
   config/object_database.cpp
   config/scenario_file.cpp
   core_demo.cpp
+  headless/run_metrics.cpp
   runtime/telemetry.cpp
   runtime/tick_task.cpp
   task/pose_servo.cpp

@@ -2,3 +2,6 @@
 add_executable(explore_e2e explore_e2e.cpp)
 target_link_libraries(explore_e2e PRIVATE handover_app handover_warnings)
 target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
+
+# The SPEC §8 score on synthetic record streams.
+handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_app)

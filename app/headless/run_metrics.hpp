@@ -1,0 +1,156 @@
+// The score of one simulated handover run (SPEC §8): an online accumulator fed every telemetry
+// record and runtime event, with fixed memory, that yields per-phase success, failure kind and
+// figures (times, latency, premature releases, grip, margin, slip, observer error).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drivers/sim/scenario_spec.hpp"
+#include "runtime/telemetry.hpp"
+#include "runtime/tick_task.hpp"
+
+namespace handover::app {
+
+enum class FailureKind : std::uint8_t { None, Drop, Timeout, PrematureRelease, Fault };
+// "drop", "timeout", "premature_release", "fault"; nullptr for None.
+const char* failureKindName(FailureKind kind);
+
+// One handover inside a run: H2R (the human gives to robot 0), R2H (robot 0 gives to the human),
+// R2R (robot 1 gives to robot 0).
+enum class HandoverPhase : std::uint8_t { H2R, R2H, R2R };
+const char* handoverPhaseName(HandoverPhase phase);  // "h2r", "r2h", "r2r"
+
+// Thresholds of the score (SPEC §1 contact threshold, §8 criteria).
+struct ScoreThresholds {
+  double contactForce = 0.03;    // N: a grip below this is released (SPEC §1)
+  double holdTime = 0.1;         // s the receiver must hold after the giver's full release
+  double carriedFraction = 0.9;  // of the weight the partner must carry at a release
+};
+
+// A robot's figures within one phase. NaN where not defined (e.g. no tick qualified).
+struct RobotScore {
+  int robot = -1;                 // index; −1: the phase has no robot in this role
+  double peakGripForce = 0.0;     // N, max measured f_n over the phase
+  double finalGripForce = 0.0;    // N, measured f_n at the phase's last tick
+  double minGripMargin = 0.0;     // 1, min (f_n − f_n,min)/f_n while holding alone (truth)
+  double peakSlipAngle = 0.0;     // rad, max |∫ true slip rate| within one grasp
+  double peakSlipDistance = 0.0;  // m, max ∫ true slip speed within one grasp
+  double observerRmsError = 0.0;  // rad/s, RMS(ω − true slip rate) in contact
+  double observerSamples = 0.0;   // ticks in the RMS
+};
+
+struct PhaseScore {
+  HandoverPhase phase = HandoverPhase::H2R;
+  bool started = false;
+  bool success = false;
+  FailureKind failure = FailureKind::None;
+  double startTime = 0.0;         // s
+  double endTime = 0.0;           // s, the phase's last tick
+  double successTime = 0.0;       // s, the giver's full release of a confirmed success (NaN)
+  double totalTime = 0.0;         // s, start → success (or → end)
+  double transferTime = 0.0;      // s, receiver's first contact → giver's full release (NaN)
+  double releaseLatency = 0.0;    // s, cue → giver's full release (NaN)
+  double cueTime = 0.0;           // s (NaN)
+  double releaseTime = 0.0;       // s, giver's full release (NaN)
+  int prematureReleases = 0;      // releases while the partner carried < 90 % of the weight
+  double supportAtRelease = 0.0;  // 1, partner's support / weight at the last release (NaN)
+  int faultHolds = 0;             // safe holds entered by a robot of the phase
+  int aborts = 0;                 // R2R: giver Release → Wait (Eq. 18)
+  int regrasps = 0;               // R2R: receiver Wait → Regrasp (Eq. 19)
+  bool dropped = false;
+  RobotScore receiver;  // H2R, R2R: robot 0
+  RobotScore giver;     // R2H: robot 0; R2R: robot 1
+};
+
+// One logged transition of the run (the strings are the machines' literals).
+struct TransitionEntry {
+  double time = 0.0;  // s
+  int robot = 0;
+  const char* machine = "";
+  const char* from = "";
+  const char* to = "";
+  const char* guard = "";
+};
+
+struct MetricValue {
+  std::string key;     // "h2r.transfer_time_s" …
+  double value = 0.0;  // NaN when not defined in this run
+};
+
+class RunMetrics {
+ public:
+  static constexpr int kMaxPhases = 2;
+  static constexpr std::size_t kMaxTransitions = 256;
+
+  explicit RunMetrics(drivers::sim::TaskKind task, ScoreThresholds thresholds = {});
+
+  void reset();
+  // Events of a tick come before its record (the task publishes them while it ticks).
+  void onEvent(const RuntimeEvent& event) noexcept;
+  void onRecord(const TelemetryRecord& record) noexcept;
+  // Closes the open phase at the last record; idempotent. Call it before reading the results.
+  void finish() noexcept;
+
+  drivers::sim::TaskKind task() const { return task_; }
+  int phaseCount() const { return phaseCount_; }
+  const PhaseScore& phase(int index) const { return phases_[index].score; }
+  // Every phase succeeded; otherwise the failure of the first phase that failed.
+  bool success() const;
+  FailureKind failure() const;
+  double duration() const { return lastTime_; }  // s, the last record's time
+
+  const std::vector<TransitionEntry>& transitions() const { return transitions_; }
+  int droppedTransitions() const { return droppedTransitions_; }
+
+  // Every figure as "<phase>.<name>_<unit>" (see README "Headless runs and reports").
+  std::vector<MetricValue> metrics() const;
+
+ private:
+  // Where a participant's signals come from.
+  enum class Party : std::uint8_t { HumanGiver, HumanReceiver, Robot0, Robot1 };
+
+  struct RobotAccumulator {
+    bool inContact = false;
+    double slipAngle = 0.0;
+    double slipDistance = 0.0;
+    double observerSquares = 0.0;
+  };
+
+  struct PhaseAccumulator {
+    PhaseScore score;
+    Party giver = Party::HumanGiver;
+    Party receiver = Party::Robot0;
+    bool active = false;
+    bool closed = false;
+    bool haveGiverGrip = false;
+    bool giverGripping = false;
+    double contactStart = 0.0;  // NaN while the receiver is not in contact (before the release)
+    double heldSince = 0.0;     // NaN: receiver contact after the release, for the hold time
+    bool released = false;
+    bool confirmed = false;
+    std::uint8_t holdReason[kMaxRobots] = {};
+    RobotAccumulator robots[kMaxRobots];
+  };
+
+  void startPhase(PhaseAccumulator& phase, const TelemetryRecord& record) noexcept;
+  void updatePhase(PhaseAccumulator& phase, const TelemetryRecord& record, double dt) noexcept;
+  void updateRobot(PhaseAccumulator& phase, RobotScore& score, const TelemetryRecord& record,
+                   bool partnerHolds, double dt) noexcept;
+  void closePhase(PhaseAccumulator& phase) noexcept;
+  PhaseAccumulator* phaseOfMachine(const char* machine) noexcept;
+  bool phaseRunsNow(const PhaseAccumulator& phase, const TelemetryRecord& record) const noexcept;
+
+  drivers::sim::TaskKind task_;
+  ScoreThresholds thresholds_;
+  int phaseCount_ = 0;
+  PhaseAccumulator phases_[kMaxPhases];
+  std::vector<TransitionEntry> transitions_;
+  int droppedTransitions_ = 0;
+  bool haveRecord_ = false;
+  double lastTime_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace handover::app
