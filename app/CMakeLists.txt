@@ -5,6 +5,7 @@ add_library(handover_app STATIC
   config/object_database.cpp
   config/scenario_file.cpp
   core_demo.cpp
+  headless/headless_runner.cpp
   headless/run_metrics.cpp
   runtime/telemetry.cpp
   runtime/tick_task.cpp
@@ -12,6 +13,7 @@ add_library(handover_app STATIC
   task/sim_handover_task.cpp
 )
 target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(handover_app PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)
 
 add_executable(handover-studio main.cpp)

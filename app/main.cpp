@@ -1,5 +1,5 @@
-// Entry point of Handover Studio. Until the runtime and GUI land, it runs the core
-// demonstration (the default) or loads and validates the configuration files.
+// Entry point of Handover Studio. Until the GUI lands, it runs the core demonstration (the
+// default), or with --headless the scenario runner (app/headless/headless_runner.hpp).
 #include <QCoreApplication>
 #include <QDir>
 #include <QString>
@@ -11,6 +11,7 @@
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "core_demo.hpp"
+#include "headless/headless_runner.hpp"
 
 #ifndef HANDOVER_RESOURCE_DIR
 #error "HANDOVER_RESOURCE_DIR must be defined by the build"
@@ -20,6 +21,8 @@ namespace {
 
 void printUsage() {
   std::cout << "usage: handover-studio [--demo] [--resources DIR] [--set key=value ...]\n"
+               "       handover-studio --headless --scenario FILE [options]"
+               " (see --headless --help)\n"
                "\n"
                "  --demo            print the grip force the control core computes for each\n"
                "                    Table 1 object under a few loads (the default)\n"
@@ -37,6 +40,10 @@ int main(int argc, char** argv) {
   QString resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
   std::vector<std::string> assignments;
   const QStringList arguments = QCoreApplication::arguments();
+  if (arguments.contains(QStringLiteral("--headless"))) {
+    return handover::app::runHeadless(arguments.mid(1), QStringLiteral(HANDOVER_RESOURCE_DIR),
+                                      std::cout, std::cerr);
+  }
   for (int i = 1; i < arguments.size(); ++i) {
     const QString& argument = arguments[i];
     if (argument == QStringLiteral("--help") || argument == QStringLiteral("-h")) {

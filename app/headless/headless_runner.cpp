@@ -1,0 +1,494 @@
+// The headless runner: options, the lockstep run loop, batch statistics, the summary on stdout
+// and the JSON report (written to a temporary file and renamed, so it is never half-written).
+#include "headless/headless_runner.hpp"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <thread>
+
+#include "config/json_fields.hpp"
+#include "config/object_database.hpp"
+#include "config/parameter_schema.hpp"
+#include "config/scenario_file.hpp"
+#include "task/sim_handover_task.hpp"
+
+#ifndef HANDOVER_VERSION
+#define HANDOVER_VERSION "unknown"
+#endif
+
+namespace handover::app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kBatchTimingJitter = 0.2;  // s, receiver events, when the scenario has none
+constexpr int kMaxSeeds = 100000;
+constexpr int kMaxJobs = 2;
+
+RunObserverFactory& observerFactory() {
+  static RunObserverFactory factory;
+  return factory;
+}
+
+[[noreturn]] void usageError(const QString& message) {
+  throw ConfigError(message.toStdString());
+}
+
+// Student t quantile t_{0.975, df}.
+double studentT975(int df) {
+  static constexpr double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                     2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                     2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                     2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) return kNaN;
+  if (df <= 30) return table[df - 1];
+  if (df <= 40) return 2.021;
+  if (df <= 60) return 2.000;
+  if (df <= 120) return 1.980;
+  return 1.960;
+}
+
+QJsonValue jsonNumber(double value) {
+  return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonValue jsonFailure(FailureKind kind) {
+  const char* name = failureKindName(kind);
+  return name != nullptr ? QJsonValue(QString::fromLatin1(name)) : QJsonValue(QJsonValue::Null);
+}
+
+std::string formatValue(double value) {
+  if (!std::isfinite(value)) return "—";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+std::string outcome(const RunResult& run) {
+  if (run.success) return "success";
+  std::string text = std::string("failed: ") + failureKindName(run.failure);
+  for (const PhaseScore& phase : run.phases) {
+    if (!phase.success) {
+      text += std::string(" (") + handoverPhaseName(phase.phase) + ")";
+      break;
+    }
+  }
+  return text;
+}
+
+void parseInteger(const QStringList& arguments, int& i, const QString& option, long long min,
+                  long long max, long long& value) {
+  if (i + 1 >= arguments.size()) usageError(option + QStringLiteral(": a value is missing"));
+  const QString text = arguments[++i];
+  bool ok = false;
+  value = text.toLongLong(&ok);
+  if (!ok || value < min || value > max) {
+    usageError(option + QStringLiteral(": \"") + text +
+               QStringLiteral("\" is not an integer in [") + QString::number(min) +
+               QStringLiteral(", ") + QString::number(max) + QStringLiteral("]"));
+  }
+}
+
+QString parseText(const QStringList& arguments, int& i, const QString& option) {
+  if (i + 1 >= arguments.size() || arguments[i + 1].isEmpty()) {
+    usageError(option + QStringLiteral(": a value is missing"));
+  }
+  return arguments[++i];
+}
+
+// FILE as given, or resources/scenarios/FILE when only that exists.
+QString resolveScenario(const QString& path, const QString& resources) {
+  if (QFileInfo::exists(path)) return path;
+  const QString shipped = QDir(resources).filePath(QStringLiteral("scenarios/") + path);
+  return QFileInfo::exists(shipped) ? shipped : path;
+}
+
+QJsonObject runJson(const RunResult& run) {
+  QJsonObject object;
+  object[QStringLiteral("scenario")] = QString::fromStdString(run.scenario);
+  object[QStringLiteral("seed")] = static_cast<qint64>(run.seed);
+  object[QStringLiteral("success")] = run.success;
+  object[QStringLiteral("failure")] = jsonFailure(run.failure);
+  object[QStringLiteral("simulated_time_s")] = jsonNumber(run.simulatedTime);
+  object[QStringLiteral("wall_time_s")] = jsonNumber(run.wallTime);
+  QJsonArray phases;
+  for (const PhaseScore& phase : run.phases) {
+    QJsonObject p;
+    p[QStringLiteral("phase")] = QString::fromLatin1(handoverPhaseName(phase.phase));
+    p[QStringLiteral("started")] = phase.started;
+    p[QStringLiteral("success")] = phase.success;
+    p[QStringLiteral("failure")] = jsonFailure(phase.failure);
+    p[QStringLiteral("start_time_s")] = jsonNumber(phase.started ? phase.startTime : kNaN);
+    p[QStringLiteral("end_time_s")] = jsonNumber(phase.started ? phase.endTime : kNaN);
+    phases.append(p);
+  }
+  object[QStringLiteral("phases")] = phases;
+  QJsonObject metrics;
+  for (const MetricValue& metric : run.metrics) {
+    metrics[QString::fromStdString(metric.key)] = jsonNumber(metric.value);
+  }
+  object[QStringLiteral("metrics")] = metrics;
+  QJsonArray transitions;
+  for (const TransitionEntry& t : run.transitions) {
+    QJsonObject entry;
+    entry[QStringLiteral("time")] = t.time;
+    entry[QStringLiteral("robot")] = t.robot;
+    entry[QStringLiteral("machine")] = QString::fromUtf8(t.machine);
+    entry[QStringLiteral("from")] = QString::fromUtf8(t.from);
+    entry[QStringLiteral("to")] = QString::fromUtf8(t.to);
+    entry[QStringLiteral("guard")] = QString::fromUtf8(t.guard);
+    transitions.append(entry);
+  }
+  object[QStringLiteral("transitions")] = transitions;
+  object[QStringLiteral("transitions_dropped")] = run.droppedTransitions;
+  return object;
+}
+
+}  // namespace
+
+void setRunObserverFactory(RunObserverFactory factory) {
+  observerFactory() = std::move(factory);
+}
+
+bool runObserverAvailable() {
+  return static_cast<bool>(observerFactory());
+}
+
+RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
+                          const core::ControlParameters& parameters,
+                          const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
+                          RunObserver* observer) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  RunMetrics metrics(scenario.task);
+  SimHandoverTask task(scenario, parameters, curves);
+  struct Sink {
+    RunMetrics* metrics;
+    RunObserver* observer;
+  } sink{&metrics, observer};
+  task.setEventSink(
+      [](void* context, const RuntimeEvent& event) {
+        auto* s = static_cast<Sink*>(context);
+        s->metrics->onEvent(event);
+        if (s->observer != nullptr) s->observer->onEvent(event);
+        return true;
+      },
+      &sink);
+  if (observer != nullptr) observer->onRunStart(scenario, parameters);
+  TickContext context;
+  context.period = 1.0 / parameters.loopRate;
+  context.measuredPeriod = context.period;
+  TelemetryRecord record;
+  while (!task.finished()) {
+    task.tick(context, record);
+    metrics.onRecord(record);
+    if (observer != nullptr) observer->onRecord(record);
+    ++context.tick;
+  }
+  metrics.finish();
+  if (observer != nullptr) observer->onRunEnd(metrics);
+
+  RunResult result;
+  result.scenario = scenario.name;
+  result.seed = scenario.seed;
+  result.success = metrics.success();
+  result.failure = metrics.failure();
+  for (int i = 0; i < metrics.phaseCount(); ++i) result.phases.push_back(metrics.phase(i));
+  result.metrics = metrics.metrics();
+  result.transitions = metrics.transitions();
+  result.droppedTransitions = metrics.droppedTransitions();
+  result.simulatedTime = task.time();
+  result.wallTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return result;
+}
+
+std::vector<MetricSummary> summarizeMetrics(const std::vector<RunResult>& runs) {
+  std::vector<MetricSummary> summaries;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<double>> values;
+  for (const RunResult& run : runs) {
+    for (const MetricValue& metric : run.metrics) {
+      auto found = index.find(metric.key);
+      if (found == index.end()) {
+        found = index.emplace(metric.key, summaries.size()).first;
+        MetricSummary summary;
+        summary.key = metric.key;
+        summaries.push_back(summary);
+        values.emplace_back();
+      }
+      if (std::isfinite(metric.value)) values[found->second].push_back(metric.value);
+    }
+  }
+  for (std::size_t k = 0; k < summaries.size(); ++k) {
+    MetricSummary& s = summaries[k];
+    const std::vector<double>& v = values[k];
+    s.n = static_cast<int>(v.size());
+    if (v.empty()) {
+      s.mean = s.std = s.ci95 = s.min = s.max = kNaN;
+      continue;
+    }
+    double sum = 0.0;
+    for (const double x : v) sum += x;
+    s.mean = sum / s.n;
+    double squares = 0.0;
+    for (const double x : v) squares += (x - s.mean) * (x - s.mean);
+    s.std = s.n > 1 ? std::sqrt(squares / (s.n - 1)) : 0.0;
+    s.ci95 = s.n > 1 ? studentT975(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n)) : kNaN;
+    s.min = *std::min_element(v.begin(), v.end());
+    s.max = *std::max_element(v.begin(), v.end());
+  }
+  return summaries;
+}
+
+void printHeadlessUsage(std::ostream& out) {
+  out << "usage: handover-studio --headless --scenario FILE [--set key=value ...] [--seeds N]\n"
+         "                       [--seed S] [--record FILE] [--report FILE] [--fail-on-failure]\n"
+         "                       [--jobs N] [--resources DIR]\n"
+         "\n"
+         "  --scenario FILE    scenario JSON (a bare name is also looked up in\n"
+         "                     resources/scenarios/)\n"
+         "  --set key=value    override a parameter of resources/parameters.json\n"
+         "  --seeds N          run N times with seeds S, S+1, ... (partner timing randomised:\n"
+         "                     receiver timing_jitter 0.2 s when the scenario has none)\n"
+         "  --seed S           first seed (default: the scenario's)\n"
+         "  --record FILE      record the runs (needs the recorder; see README)\n"
+         "  --report FILE      write the JSON report (atomically)\n"
+         "  --fail-on-failure  exit 1 when any handover failed\n"
+         "  --jobs N           runs in parallel (1 or 2; default 1)\n"
+         "  --resources DIR    folder with parameters.json, objects.json and scenarios/\n"
+         "exit status: 0 ran, 1 a handover failed (with --fail-on-failure), 2 usage or\n"
+         "configuration error\n";
+}
+
+HeadlessOptions parseHeadlessArguments(const QStringList& arguments,
+                                       const QString& defaultResources) {
+  HeadlessOptions options;
+  options.resources = defaultResources;
+  for (int i = 0; i < arguments.size(); ++i) {
+    const QString& a = arguments[i];
+    long long value = 0;
+    if (a == QStringLiteral("--headless")) {
+      continue;
+    } else if (a == QStringLiteral("--scenario")) {
+      options.scenarioPath = parseText(arguments, i, a);
+    } else if (a == QStringLiteral("--set")) {
+      options.assignments.push_back(parseText(arguments, i, a).toStdString());
+    } else if (a == QStringLiteral("--seeds")) {
+      parseInteger(arguments, i, a, 1, kMaxSeeds, value);
+      options.seeds = static_cast<int>(value);
+    } else if (a == QStringLiteral("--seed")) {
+      parseInteger(arguments, i, a, 0, 4294967295LL, value);
+      options.seed = static_cast<std::uint64_t>(value);
+    } else if (a == QStringLiteral("--record")) {
+      options.recordPath = parseText(arguments, i, a);
+    } else if (a == QStringLiteral("--report")) {
+      options.reportPath = parseText(arguments, i, a);
+    } else if (a == QStringLiteral("--fail-on-failure")) {
+      options.failOnFailure = true;
+    } else if (a == QStringLiteral("--jobs")) {
+      parseInteger(arguments, i, a, 1, kMaxJobs, value);
+      options.jobs = static_cast<int>(value);
+    } else if (a == QStringLiteral("--resources")) {
+      options.resources = parseText(arguments, i, a);
+    } else {
+      usageError(QStringLiteral("unknown argument \"") + a +
+                 QStringLiteral("\" for --headless; try --headless --help"));
+    }
+  }
+  if (options.scenarioPath.isEmpty()) {
+    usageError(QStringLiteral("--headless needs --scenario FILE; try --headless --help"));
+  }
+  return options;
+}
+
+int runHeadless(const QStringList& arguments, const QString& defaultResources, std::ostream& out,
+                std::ostream& err) {
+  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+    printHeadlessUsage(out);
+    return 0;
+  }
+  // Everything that can be wrong with the command is checked before the first run.
+  HeadlessOptions options;
+  drivers::sim::ScenarioSpec base;
+  core::ControlParameters parameters;
+  QJsonObject parameterJson;
+  QString scenarioFile;
+  std::unique_ptr<QSaveFile> report;
+  try {
+    options = parseHeadlessArguments(arguments, defaultResources);
+    const QDir resources(options.resources);
+    const ParameterSchema schema =
+        ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json")));
+    const ObjectDatabase objects =
+        ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
+    scenarioFile = resolveScenario(options.scenarioPath, options.resources);
+    base = loadScenario(scenarioFile, objects);
+    parameters = schema.defaults();
+    for (const std::string& assignment : options.assignments) {
+      schema.applyAssignment(parameters, assignment, QStringLiteral("--set"));
+    }
+    ParameterSchema::checkConsistency(parameters, QStringLiteral("--set"));
+    for (const ParameterSpec& spec : schema.parameters()) {
+      parameterJson[QString::fromStdString(spec.key)] =
+          parameters.*(core::findParameterBinding(spec.key)->member);
+    }
+    if (!options.reportPath.isEmpty()) {
+      report = std::make_unique<QSaveFile>(options.reportPath);
+      if (!report->open(QIODevice::WriteOnly)) {
+        usageError(QStringLiteral("--report: cannot write \"") + options.reportPath +
+                   QStringLiteral("\": ") + report->errorString());
+      }
+    }
+  } catch (const std::exception& error) {
+    err << "handover-studio: " << error.what() << "\n";
+    return 2;
+  }
+
+  if (!options.recordPath.isEmpty() && !runObserverAvailable()) {
+    err << "handover-studio: --record: recording not available in this build; the runs are "
+           "not recorded\n";
+  }
+
+  // The runs: seeds S, S+1, …; a batch randomises the partners' timing.
+  std::vector<drivers::sim::ScenarioSpec> specs;
+  const std::uint64_t firstSeed = options.seed.value_or(base.seed);
+  for (int i = 0; i < options.seeds; ++i) {
+    drivers::sim::ScenarioSpec spec = base;
+    spec.seed = firstSeed + static_cast<std::uint64_t>(i);
+    if (options.seeds > 1 && spec.receiver.enabled && spec.receiver.timingJitter == 0.0) {
+      spec.receiver.timingJitter = kBatchTimingJitter;
+    }
+    specs.push_back(std::move(spec));
+  }
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  std::vector<RunResult> runs(specs.size());
+  std::atomic<int> next{0};
+  std::mutex progress;
+  bool runError = false;
+  std::string runErrorText;
+  auto worker = [&]() {
+    for (int i = next++; i < static_cast<int>(specs.size()); i = next++) {
+      try {
+        std::unique_ptr<RunObserver> observer;
+        if (!options.recordPath.isEmpty() && runObserverAvailable()) {
+          observer = observerFactory()(
+              {options.recordPath, i, static_cast<int>(specs.size()), specs[i].seed});
+        }
+        runs[i] = runScenarioOnce(specs[i], parameters, curves, observer.get());
+        const std::lock_guard<std::mutex> lock(progress);
+        char wall[32];
+        std::snprintf(wall, sizeof wall, "%.1f", runs[i].wallTime);
+        err << "run " << (i + 1) << "/" << specs.size() << " seed " << specs[i].seed << ": "
+            << outcome(runs[i]) << " (" << wall << " s wall)\n";
+        err.flush();
+      } catch (const std::exception& error) {
+        const std::lock_guard<std::mutex> lock(progress);
+        runError = true;
+        runErrorText = error.what();
+      }
+    }
+  };
+  const int jobs = std::min<int>(options.jobs, static_cast<int>(specs.size()));
+  if (jobs <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (std::thread& thread : threads) thread.join();
+  }
+  if (runError) {
+    err << "handover-studio: a run could not be set up: " << runErrorText << "\n";
+    return 2;
+  }
+
+  // Summary.
+  int successes = 0;
+  std::map<std::string, int> failures;
+  for (const RunResult& run : runs) {
+    if (run.success) {
+      ++successes;
+    } else {
+      ++failures[failureKindName(run.failure)];
+    }
+  }
+  const std::vector<MetricSummary> summaries = summarizeMetrics(runs);
+  const double rate = runs.empty() ? 0.0 : static_cast<double>(successes) / runs.size();
+  out << base.name << " (" << drivers::sim::taskKindName(base.task) << ", object " << base.object.id
+      << "): " << runs.size() << (runs.size() == 1 ? " run, " : " runs, ") << successes
+      << (successes == 1 ? " success" : " successes") << " (" << formatValue(100.0 * rate)
+      << " %)\n";
+  out << "failures:";
+  if (failures.empty()) out << " none";
+  for (const auto& [kind, count] : failures) out << " " << kind << " " << count;
+  out << "\n";
+  std::size_t width = 6;
+  for (const MetricSummary& s : summaries) width = std::max(width, s.key.size());
+  char line[256];
+  std::snprintf(line, sizeof line, "%-*s %10s   %-9s %10s %10s %5s\n", static_cast<int>(width),
+                "metric", "mean", "± std", "min", "max", "n");
+  out << line;
+  for (const MetricSummary& s : summaries) {
+    std::snprintf(line, sizeof line, "%-*s %10s ± %-9s %10s %10s %5d\n", static_cast<int>(width),
+                  s.key.c_str(), formatValue(s.mean).c_str(), formatValue(s.std).c_str(),
+                  formatValue(s.min).c_str(), formatValue(s.max).c_str(), s.n);
+    out << line;
+  }
+  out.flush();
+
+  // The report.
+  if (report) {
+    QJsonObject root;
+    root[QStringLiteral("software")] =
+        QJsonObject{{QStringLiteral("name"), QStringLiteral("handover-studio")},
+                    {QStringLiteral("version"), QStringLiteral(HANDOVER_VERSION)}};
+    root[QStringLiteral("scenario")] = QJsonObject{
+        {QStringLiteral("name"), QString::fromStdString(base.name)},
+        {QStringLiteral("file"), scenarioFile},
+        {QStringLiteral("task"), QString::fromLatin1(drivers::sim::taskKindName(base.task))},
+        {QStringLiteral("object"), QString::fromStdString(base.object.id)},
+        {QStringLiteral("duration_s"), base.duration},
+        {QStringLiteral("first_seed"), static_cast<qint64>(firstSeed)},
+        {QStringLiteral("seeds"), options.seeds},
+        {QStringLiteral("receiver_timing_jitter_s"),
+         specs.empty() ? 0.0 : specs.front().receiver.timingJitter}};
+    root[QStringLiteral("parameters")] = parameterJson;
+    QJsonArray runArray;
+    for (const RunResult& run : runs) runArray.append(runJson(run));
+    root[QStringLiteral("runs")] = runArray;
+    QJsonObject failureCounts;
+    for (const auto& [kind, count] : failures) failureCounts[QString::fromStdString(kind)] = count;
+    QJsonObject metricSummaries;
+    for (const MetricSummary& s : summaries) {
+      metricSummaries[QString::fromStdString(s.key)] = QJsonObject{
+          {QStringLiteral("mean"), jsonNumber(s.mean)}, {QStringLiteral("std"), jsonNumber(s.std)},
+          {QStringLiteral("ci95"), jsonNumber(s.ci95)}, {QStringLiteral("min"), jsonNumber(s.min)},
+          {QStringLiteral("max"), jsonNumber(s.max)},   {QStringLiteral("n"), s.n}};
+    }
+    root[QStringLiteral("summary")] =
+        QJsonObject{{QStringLiteral("runs"), static_cast<int>(runs.size())},
+                    {QStringLiteral("successes"), successes},
+                    {QStringLiteral("success_rate"), rate},
+                    {QStringLiteral("failures"), failureCounts},
+                    {QStringLiteral("metrics"), metricSummaries}};
+    const QByteArray text = QJsonDocument(root).toJson(QJsonDocument::Indented);
+    if (report->write(text) != text.size() || !report->commit()) {
+      err << "handover-studio: --report: cannot write \"" << options.reportPath.toStdString()
+          << "\": " << report->errorString().toStdString() << "\n";
+      return 2;
+    }
+  }
+  return options.failOnFailure && successes < static_cast<int>(runs.size()) ? 1 : 0;
+}
+
+}  // namespace handover::app
