@@ -5,3 +5,6 @@ target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER
 
 # The SPEC §8 score on synthetic record streams.
 handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_app)
+
+# The headless command: errors, a short real batch and its report.
+handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_app)
