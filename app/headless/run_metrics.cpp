@@ -33,6 +33,7 @@ RobotScore robotScore(int robot) {
   score.peakGripForce = kNaN;
   score.finalGripForce = kNaN;
   score.minGripMargin = kNaN;
+  score.timeBelowMinGrip = 0.0;
   score.peakSlipAngle = kNaN;
   score.peakSlipDistance = kNaN;
   score.observerRmsError = kNaN;
@@ -431,6 +432,7 @@ std::vector<MetricValue> RunMetrics::metrics() const {
       out.push_back({r + "peak_grip_force_N", robot->peakGripForce});
       out.push_back({r + "final_grip_force_N", robot->finalGripForce});
       out.push_back({r + "min_grip_margin", robot->minGripMargin});
+      out.push_back({r + "time_below_min_grip_s", robot->timeBelowMinGrip});
       out.push_back({r + "peak_slip_angle_rad", robot->peakSlipAngle});
       out.push_back({r + "peak_slip_distance_m", robot->peakSlipDistance});
       out.push_back({r + "observer_rms_error_rad_s", robot->observerRmsError});

@@ -35,6 +35,7 @@ struct RobotScore {
   double peakGripForce = 0.0;     // N, max measured f_n over the phase
   double finalGripForce = 0.0;    // N, measured f_n at the phase's last tick
   double minGripMargin = 0.0;     // 1, min (f_n − f_n,min)/f_n while holding alone (truth)
+  double timeBelowMinGrip = 0.0;  // s holding alone with f_n < f_n,min (truth)
   double peakSlipAngle = 0.0;     // rad, max |∫ true slip rate| within one grasp
   double peakSlipDistance = 0.0;  // m, max ∫ true slip speed within one grasp
   double observerRmsError = 0.0;  // rad/s, RMS(ω − true slip rate) in contact

@@ -126,6 +126,7 @@ TEST(RunMetrics, H2rSuccessWithKnownTransferTimeAndLatency) {
   EXPECT_NEAR(s.receiver.peakGripForce, 6.0, 1e-12);
   EXPECT_NEAR(s.receiver.finalGripForce, 4.5, 1e-12);
   EXPECT_NEAR(s.receiver.minGripMargin, 0.2, 1e-12);  // (5 − 4)/5, not (5 − 4.9)/5
+  EXPECT_EQ(s.receiver.timeBelowMinGrip, 0.0);
   EXPECT_NEAR(s.receiver.peakSlipAngle, 0.05, 1e-6);
   EXPECT_NEAR(s.receiver.peakSlipDistance, 0.005, 1e-7);
   EXPECT_NEAR(s.receiver.observerRmsError, 0.02, 1e-9);
@@ -138,6 +139,22 @@ TEST(RunMetrics, H2rSuccessWithKnownTransferTimeAndLatency) {
   EXPECT_STREQ(m.transitions()[0].machine, "H2R");
   EXPECT_STREQ(m.transitions()[0].guard, "contact at min grip force");
   EXPECT_NEAR(m.transitions()[0].time, 1.2, 1e-9);
+}
+
+TEST(RunMetrics, GripBelowTheTrueMinimumGivesANegativeMarginAndItsDuration) {
+  RunMetrics m(TaskKind::H2R);
+  feed(
+      m, 5.0, 1,
+      [](double t, TelemetryRecord& r) {
+        h2rShape(t, r);
+        if (t >= 3.0 - 1e-9 && t < 3.2 - 1e-9) r.robots[0].trueMinGripForce = 6.0;
+      },
+      h2rCue);
+  const PhaseScore& s = m.phase(0);
+  EXPECT_NEAR(s.receiver.minGripMargin, -0.2, 1e-12);  // (5 − 6)/5
+  EXPECT_NEAR(s.receiver.timeBelowMinGrip, 0.2, 1e-9);
+  EXPECT_NEAR(metric(m, "h2r.receiver.time_below_min_grip_s"), 0.2, 1e-9);
+  EXPECT_TRUE(s.success);  // the score of the grip does not decide success
 }
 
 TEST(RunMetrics, H2rDropAfterTheReleaseIsADrop) {
