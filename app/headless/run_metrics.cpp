@@ -348,6 +348,7 @@ void RunMetrics::updateRobot(PhaseAccumulator& phase, RobotScore& score, const T
         std::isfinite(t.trueMinGripForce) && std::isfinite(t.trueGripForce)) {
       score.minGripMargin =
           minOrFirst(score.minGripMargin, (t.trueGripForce - t.trueMinGripForce) / t.trueGripForce);
+      if (t.trueGripForce < t.trueMinGripForce) score.timeBelowMinGrip += dt;
     }
   }
   a.inContact = t.trueContact;
