@@ -379,6 +379,7 @@ void RunMetrics::closePhase(PhaseAccumulator& phase) noexcept {
   for (RobotScore* robot : {&s.receiver, &s.giver}) {
     if (robot->robot < 0) continue;
     const RobotAccumulator& a = phase.robots[robot->robot];
+    if (std::isnan(robot->minGripMargin)) robot->timeBelowMinGrip = kNaN;  // never alone
     robot->observerRmsError =
         robot->observerSamples > 0.0 ? std::sqrt(a.observerSquares / robot->observerSamples) : kNaN;
   }
