@@ -1,0 +1,6 @@
+# Unit tests of the recording area: write/read round trip, damaged files, the threaded recorder
+# under load, and replays that reproduce or move the recorded transitions.
+handover_add_gtest(test_recording
+  SOURCES test_recording_io.cpp test_recorder.cpp
+  LIBS handover_recording)
+handover_add_gtest(test_recording_replay SOURCES test_replay.cpp LIBS handover_recording)
