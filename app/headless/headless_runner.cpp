@@ -22,6 +22,7 @@
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"
+#include "headless/recording_observer.hpp"
 #include "task/sim_handover_task.hpp"
 
 #ifndef HANDOVER_VERSION
@@ -37,7 +38,7 @@ constexpr int kMaxSeeds = 100000;
 constexpr int kMaxJobs = 2;
 
 RunObserverFactory& observerFactory() {
-  static RunObserverFactory factory;
+  static RunObserverFactory factory = recordingObserverFactory();
   return factory;
 }
 
@@ -118,6 +119,9 @@ QJsonObject runJson(const RunResult& run) {
   QJsonObject object;
   object[QStringLiteral("scenario")] = QString::fromStdString(run.scenario);
   object[QStringLiteral("seed")] = static_cast<qint64>(run.seed);
+  object[QStringLiteral("recording")] = run.recording.empty()
+                                            ? QJsonValue(QJsonValue::Null)
+                                            : QJsonValue(QString::fromStdString(run.recording));
   object[QStringLiteral("success")] = run.success;
   object[QStringLiteral("failure")] = jsonFailure(run.failure);
   object[QStringLiteral("simulated_time_s")] = jsonNumber(run.simulatedTime);
@@ -262,7 +266,8 @@ void printHeadlessUsage(std::ostream& out) {
          "  --seeds N          run N times with seeds S, S+1, ... (partner timing randomised:\n"
          "                     receiver timing_jitter 0.2 s when the scenario has none)\n"
          "  --seed S           first seed (default: the scenario's)\n"
-         "  --record FILE      record the runs (needs the recorder; see README)\n"
+         "  --record FILE      record each run (CSV + JSON sidecar; a batch writes\n"
+         "                     FILE_seed<S>.csv per run)\n"
          "  --report FILE      write the JSON report (atomically)\n"
          "  --fail-on-failure  exit 1 when any handover failed\n"
          "  --jobs N           runs in parallel (1 or 2; default 1)\n"
@@ -343,6 +348,11 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
       parameterJson[QString::fromStdString(spec.key)] =
           parameters.*(core::findParameterBinding(spec.key)->member);
     }
+    if (!options.recordPath.isEmpty() &&
+        !QFileInfo(QFileInfo(options.recordPath).absolutePath()).isDir()) {
+      usageError(QStringLiteral("--record: the folder of \"") + options.recordPath +
+                 QStringLiteral("\" does not exist"));
+    }
     if (!options.reportPath.isEmpty()) {
       report = std::make_unique<QSaveFile>(options.reportPath);
       if (!report->open(QIODevice::WriteOnly)) {
@@ -381,11 +391,13 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     for (int i = next++; i < static_cast<int>(specs.size()); i = next++) {
       try {
         std::unique_ptr<RunObserver> observer;
+        RunObserverRequest request{options.recordPath, scenarioFile, i,
+                                   static_cast<int>(specs.size()), specs[i].seed};
         if (!options.recordPath.isEmpty() && runObserverAvailable()) {
-          observer = observerFactory()(
-              {options.recordPath, i, static_cast<int>(specs.size()), specs[i].seed});
+          observer = observerFactory()(request);
         }
         runs[i] = runScenarioOnce(specs[i], parameters, curves, observer.get());
+        if (observer) runs[i].recording = recordingPathFor(request).toStdString();
         const std::lock_guard<std::mutex> lock(progress);
         char wall[32];
         std::snprintf(wall, sizeof wall, "%.1f", runs[i].wallTime);
@@ -394,8 +406,8 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
         err.flush();
       } catch (const std::exception& error) {
         const std::lock_guard<std::mutex> lock(progress);
+        if (!runError) runErrorText = error.what();
         runError = true;
-        runErrorText = error.what();
       }
     }
   };
@@ -408,7 +420,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     for (std::thread& thread : threads) thread.join();
   }
   if (runError) {
-    err << "handover-studio: a run could not be set up: " << runErrorText << "\n";
+    err << "handover-studio: " << runErrorText << "\n";
     return 2;
   }
 

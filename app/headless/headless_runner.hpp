@@ -23,10 +23,10 @@
 
 namespace handover::app {
 
-// RECORDER HOOK (--record FILE). The runner calls an observer with every event and record of a
-// run, in tick order (a tick's events before its record). The recorder (app/recording) implements
-// it and registers a factory with setRunObserverFactory(); without one, --record prints
-// "recording not available in this build" and the runs go on unrecorded.
+// Observer of a run (--record FILE): the runner calls it with every event and record of a run,
+// in tick order (a tick's events before its record). The built-in one writes a recording
+// (headless/recording_observer.hpp); setRunObserverFactory() replaces it (nullptr: none, then
+// --record prints "recording not available in this build" and the runs go on unrecorded).
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
@@ -39,8 +39,9 @@ class RunObserver {
 
 struct RunObserverRequest {
   QString recordPath;  // --record FILE as given
-  int runIndex = 0;    // 0-based
-  int runCount = 1;    // a batch needs one file per run (the factory decides the names)
+  QString scenarioFile;
+  int runIndex = 0;  // 0-based
+  int runCount = 1;  // a batch needs one file per run (the factory decides the names)
   std::uint64_t seed = 0;
 };
 
@@ -53,6 +54,7 @@ bool runObserverAvailable();
 struct RunResult {
   std::string scenario;
   std::uint64_t seed = 0;
+  std::string recording;  // the run's recording (CSV path), empty when not recorded
   bool success = false;
   FailureKind failure = FailureKind::None;
   std::vector<PhaseScore> phases;

@@ -29,7 +29,7 @@ Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
 
 }  // namespace
 
-const char* machineKindName(MachineKind kind) {
+const char* taskMachineName(MachineKind kind) {
   switch (kind) {
     case MachineKind::None:
       return "none";

@@ -19,7 +19,8 @@
 namespace handover::app {
 
 enum class MachineKind : std::uint8_t { None, H2R, R2H, R2RGiver, R2RReceiver };
-const char* machineKindName(MachineKind kind);
+// (Not machineKindName: recording/replay.hpp has a function of that name for its own MachineKind.)
+const char* taskMachineName(MachineKind kind);
 
 struct SimTaskOptions {
   int staleTicks = 5;                // no new fingertip sample for this many ticks: sensor silent

@@ -4,7 +4,7 @@ target_link_libraries(explore_e2e PRIVATE handover_app handover_warnings)
 target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
 
 # The SPEC §8 score on synthetic record streams.
-handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_app)
+handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_headless)
 
 # The headless command: errors, a short real batch and its report.
-handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_app)
+handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)

@@ -1,6 +1,6 @@
 // The headless command (runHeadless, what `handover-studio --headless` runs): configuration
 // errors exit 2 with a clear message and write nothing; a short real run writes a report with
-// the documented keys; --fail-on-failure, --record without a recorder, batch statistics.
+// the documented keys; --fail-on-failure, --record (a recording that reads back), statistics.
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -14,6 +14,7 @@
 #include <string>
 
 #include "headless/headless_runner.hpp"
+#include "recording/recording_reader.hpp"
 
 namespace handover::app {
 namespace {
@@ -206,15 +207,13 @@ TEST(HeadlessCli, ShortBatchWritesAReportWithTheDocumentedKeys) {
   EXPECT_LE(latency[QStringLiteral("min")].toDouble(), latency[QStringLiteral("mean")].toDouble());
 }
 
-TEST(HeadlessCli, FailOnFailureExits1AndRecordWithoutRecorderSaysSo) {
+TEST(HeadlessCli, FailOnFailureExits1) {
   QTemporaryDir dir;
   // 6 s end before the robot has even grasped: a timeout.
   const QString scenario = shortH2rScenario(dir, 6.0);
   const QString report = dir.filePath(QStringLiteral("report.json"));
-  Outcome o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--report"), report,
-                   QStringLiteral("--record"), dir.filePath(QStringLiteral("run.rec"))});
+  Outcome o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--report"), report});
   EXPECT_EQ(o.status, 0) << o.err;  // it ran
-  EXPECT_NE(o.err.find("recording not available in this build"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("failed: timeout"), std::string::npos) << o.err;
   EXPECT_NE(o.out.find("failures: timeout 1"), std::string::npos) << o.out;
   QFile file(report);
@@ -223,6 +222,7 @@ TEST(HeadlessCli, FailOnFailureExits1AndRecordWithoutRecorderSaysSo) {
   const QJsonObject r = root[QStringLiteral("runs")].toArray()[0].toObject();
   EXPECT_FALSE(r[QStringLiteral("success")].toBool());
   EXPECT_EQ(r[QStringLiteral("failure")].toString(), QStringLiteral("timeout"));
+  EXPECT_TRUE(r[QStringLiteral("recording")].isNull());
   EXPECT_TRUE(r[QStringLiteral("metrics")]
                   .toObject()[QStringLiteral("h2r.transfer_time_s")]
                   .isNull());  // undefined figures are null
@@ -234,6 +234,39 @@ TEST(HeadlessCli, FailOnFailureExits1AndRecordWithoutRecorderSaysSo) {
 
   o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--fail-on-failure")});
   EXPECT_EQ(o.status, 1) << o.err;
+}
+
+TEST(HeadlessCli, RecordWritesOneReadableRecordingPerRun) {
+  QTemporaryDir dir;
+  const QString scenario = shortH2rScenario(dir, 6.5);
+  const QString report = dir.filePath(QStringLiteral("report.json"));
+  const QString record = dir.filePath(QStringLiteral("run.csv"));
+  const Outcome o =
+      run({QStringLiteral("--scenario"), scenario, QStringLiteral("--seeds"), QStringLiteral("2"),
+           QStringLiteral("--record"), record, QStringLiteral("--report"), report});
+  ASSERT_EQ(o.status, 0) << o.err;
+  QFile file(report);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QJsonArray runs =
+      QJsonDocument::fromJson(file.readAll()).object()[QStringLiteral("runs")].toArray();
+  ASSERT_EQ(runs.size(), 2);
+  for (int i = 0; i < 2; ++i) {
+    const QJsonObject r = runs[i].toObject();
+    const QString path = dir.filePath(QStringLiteral("run_seed%1.csv").arg(1 + i));
+    EXPECT_EQ(r[QStringLiteral("recording")].toString(), path);
+    const Recording recording = readRecording(path);
+    EXPECT_FALSE(recording.truncated);
+    EXPECT_EQ(recording.metadata().task, "h2r");
+    EXPECT_EQ(recording.metadata().scenarioName, "short_h2r_A");
+    EXPECT_GT(recording.records.size(), 3000u);  // 500 Hz × 6.5 s
+    EXPECT_EQ(static_cast<int>(recording.transitions().size()),
+              r[QStringLiteral("transitions")].toArray().size());
+  }
+
+  const Outcome bad = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--record"),
+                           dir.filePath(QStringLiteral("no/such/folder/run.csv"))});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--record"), std::string::npos) << bad.err;
 }
 
 TEST(HeadlessCli, SummaryStatisticsOfKnownValues) {

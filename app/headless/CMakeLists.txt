@@ -1,0 +1,11 @@
+# handover_headless: the SPEC §8 score of a run (RunMetrics), the headless runner behind
+# `handover-studio --headless` and its recording observer (--record, via handover_recording).
+add_library(handover_headless STATIC
+  headless_runner.cpp
+  recording_observer.cpp
+  run_metrics.cpp
+)
+target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(handover_headless PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
+target_link_libraries(handover_headless PUBLIC handover_app handover_recording Qt6::Core
+  PRIVATE handover_warnings)
