@@ -51,6 +51,12 @@ QString shortH2rScenario(const QTemporaryDir& dir, double duration) {
   root[QStringLiteral("name")] = QStringLiteral("short_h2r_A");
   root[QStringLiteral("duration")] = duration;
   root.remove(QStringLiteral("human_receiver"));
+  if (duration < 5.5) {  // the giver's scripted turn and move must fit the duration
+    QJsonObject giver = root[QStringLiteral("human_giver")].toObject();
+    giver.remove(QStringLiteral("rotation"));
+    giver.remove(QStringLiteral("move"));
+    root[QStringLiteral("human_giver")] = giver;
+  }
   const QString path = dir.filePath(QStringLiteral("short_h2r.json"));
   QFile file(path);
   EXPECT_TRUE(file.open(QIODevice::WriteOnly));
@@ -131,7 +137,7 @@ TEST(HeadlessCli, UsageErrorsExit2) {
 
 TEST(HeadlessCli, ShortBatchWritesAReportWithTheDocumentedKeys) {
   QTemporaryDir dir;
-  const QString scenario = shortH2rScenario(dir, 8.5);
+  const QString scenario = shortH2rScenario(dir, 6.0);
   const QString report = dir.filePath(QStringLiteral("report.json"));
   const Outcome o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--seeds"),
                          QStringLiteral("2"), QStringLiteral("--seed"), QStringLiteral("5"),
@@ -209,8 +215,8 @@ TEST(HeadlessCli, ShortBatchWritesAReportWithTheDocumentedKeys) {
 
 TEST(HeadlessCli, FailOnFailureExits1) {
   QTemporaryDir dir;
-  // 6 s end before the robot has even grasped: a timeout.
-  const QString scenario = shortH2rScenario(dir, 6.0);
+  // 2.5 s end before the robot has even grasped: a timeout.
+  const QString scenario = shortH2rScenario(dir, 2.5);
   const QString report = dir.filePath(QStringLiteral("report.json"));
   Outcome o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--report"), report});
   EXPECT_EQ(o.status, 0) << o.err;  // it ran
@@ -238,7 +244,7 @@ TEST(HeadlessCli, FailOnFailureExits1) {
 
 TEST(HeadlessCli, RecordWritesOneReadableRecordingPerRun) {
   QTemporaryDir dir;
-  const QString scenario = shortH2rScenario(dir, 6.5);
+  const QString scenario = shortH2rScenario(dir, 3.0);
   const QString report = dir.filePath(QStringLiteral("report.json"));
   const QString record = dir.filePath(QStringLiteral("run.csv"));
   const Outcome o =
@@ -258,7 +264,7 @@ TEST(HeadlessCli, RecordWritesOneReadableRecordingPerRun) {
     EXPECT_FALSE(recording.truncated);
     EXPECT_EQ(recording.metadata().task, "h2r");
     EXPECT_EQ(recording.metadata().scenarioName, "short_h2r_A");
-    EXPECT_GT(recording.records.size(), 3000u);  // 500 Hz × 6.5 s
+    EXPECT_GT(recording.records.size(), 1400u);  // 500 Hz × 3 s
     EXPECT_EQ(static_cast<int>(recording.transitions().size()),
               r[QStringLiteral("transitions")].toArray().size());
   }
