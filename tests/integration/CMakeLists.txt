@@ -5,3 +5,9 @@ target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER
 
 handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app)
 set_tests_properties(${test_end_to_end_TESTS} PROPERTIES TIMEOUT 600)
+
+# The SPEC §8 score on synthetic record streams.
+handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_headless)
+
+# The headless command: errors, a short real batch and its report.
+handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)
