@@ -58,7 +58,10 @@ set_target_properties(QCustomPlotQt6::QCustomPlotQt6 PROPERTIES
 
 # --- options applied to the project's own targets -----------------------------------------------
 add_library(handover_warnings INTERFACE)
-target_compile_options(handover_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(handover_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # g++ 12 at -O3 reports false -Wrestrict overlaps inside std::string's own code (GCC bug
+  # 105329); it is not a finding about our code.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(HANDOVER_SANITIZE)
   target_compile_options(handover_warnings INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -7,6 +7,7 @@ add_library(handover_app STATIC
   core_demo.cpp
   runtime/telemetry.cpp
   runtime/tick_task.cpp
+  runtime/machine_kind.cpp
   task/pose_servo.cpp
   task/sim_handover_task.cpp
 )

@@ -1,5 +1,6 @@
-// Entry point of Handover Studio. Until the GUI lands, it runs the core demonstration (the
-// default), or with --headless the scenario runner (app/headless/headless_runner.hpp).
+// Entry point of Handover Studio. Until the GUI lands: with no arguments it runs the H2R-then-R2H
+// handover of object A on the simulated world and prints its summary; --headless runs any
+// scenario or batch (app/headless/headless_runner.hpp); --demo prints the core demonstration.
 #include <QCoreApplication>
 #include <QDir>
 #include <QString>
@@ -20,12 +21,14 @@
 namespace {
 
 void printUsage() {
-  std::cout << "usage: handover-studio [--demo] [--resources DIR] [--set key=value ...]\n"
+  std::cout << "usage: handover-studio                 (the H2R+R2H handover of object A,\n"
+               "                                        simulated, with its summary)\n"
                "       handover-studio --headless --scenario FILE [options]"
                " (see --headless --help)\n"
+               "       handover-studio --demo [--resources DIR] [--set key=value ...]\n"
                "\n"
                "  --demo            print the grip force the control core computes for each\n"
-               "                    Table 1 object under a few loads (the default)\n"
+               "                    Table 1 object under a few loads\n"
                "  --resources DIR   folder with parameters.json and objects.json\n"
                "                    (default: " HANDOVER_RESOURCE_DIR
                ")\n"
@@ -40,6 +43,15 @@ int main(int argc, char** argv) {
   QString resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
   std::vector<std::string> assignments;
   const QStringList arguments = QCoreApplication::arguments();
+  if (arguments.size() == 1) {
+    // The main job until the GUI lands: one handover on the simulated world.
+    std::cout << "Handover Studio: H2R then R2H with object A on the simulated world "
+                 "(scripts/run --help for more)\n";
+    return handover::app::runHeadless(
+        {QStringLiteral("--headless"), QStringLiteral("--scenario"),
+         QStringLiteral("h2r_r2h_object_A.json")},
+        QStringLiteral(HANDOVER_RESOURCE_DIR), std::cout, std::cerr);
+  }
   if (arguments.contains(QStringLiteral("--headless"))) {
     return handover::app::runHeadless(arguments.mid(1), QStringLiteral(HANDOVER_RESOURCE_DIR),
                                       std::cout, std::cerr);

@@ -118,30 +118,6 @@ std::string formatTime(double t) {
 
 }  // namespace
 
-const char* machineKindName(MachineKind kind) {
-  switch (kind) {
-    case MachineKind::H2r:
-      return kMachineH2r;
-    case MachineKind::R2h:
-      return kMachineR2h;
-    case MachineKind::R2rGiver:
-      return kMachineR2rGiver;
-    case MachineKind::R2rReceiver:
-      return kMachineR2rReceiver;
-    case MachineKind::None:
-      break;
-  }
-  return "none";
-}
-
-MachineKind machineKindFromName(const std::string& name) {
-  for (const MachineKind kind :
-       {MachineKind::H2r, MachineKind::R2h, MachineKind::R2rGiver, MachineKind::R2rReceiver}) {
-    if (name == machineKindName(kind)) return kind;
-  }
-  return MachineKind::None;
-}
-
 const char* comparisonStatusName(TransitionComparison::Status status) {
   switch (status) {
     case TransitionComparison::Status::Same:
@@ -172,16 +148,16 @@ void RobotController::selectMachine(MachineKind kind) {
   if (kind == kind_) return;
   kind_ = kind;
   switch (kind) {
-    case MachineKind::H2r:
+    case MachineKind::H2R:
       machine_.emplace<core::fsm::H2rFsm>(parameters_, motion_);
       break;
-    case MachineKind::R2h:
+    case MachineKind::R2H:
       machine_.emplace<core::fsm::R2hFsm>(parameters_, motion_);
       break;
-    case MachineKind::R2rGiver:
+    case MachineKind::R2RGiver:
       machine_.emplace<core::fsm::R2rGiverFsm>(parameters_, motion_);
       break;
-    case MachineKind::R2rReceiver:
+    case MachineKind::R2RReceiver:
       machine_.emplace<core::fsm::R2rReceiverFsm>(parameters_, motion_);
       break;
     case MachineKind::None:
@@ -322,7 +298,7 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
       RobotTelemetry& robot = record.robots[i];
       // The recorded active machine decides when "h2r+r2h" moves on to R2H.
       const auto recordedKind = static_cast<MachineKind>(robot.machine);
-      if (recordedKind != MachineKind::None && recordedKind <= MachineKind::R2rReceiver) {
+      if (recordedKind != MachineKind::None && recordedKind <= MachineKind::R2RReceiver) {
         controllers[static_cast<std::size_t>(i)]->selectMachine(recordedKind);
       }
       robot.completedMotionId =

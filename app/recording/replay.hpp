@@ -6,6 +6,8 @@
 // not drop the object), so results after the first diverging transition are indicative only.
 #pragma once
 
+#include "runtime/machine_kind.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,9 +25,6 @@
 namespace handover::app {
 
 // The values of the telemetry column r<i>.machine.
-enum class MachineKind : std::uint8_t { None = 0, H2r = 1, R2h = 2, R2rGiver = 3, R2rReceiver = 4 };
-const char* machineKindName(MachineKind kind);             // the machines' kMachineName; "none"
-MachineKind machineKindFromName(const std::string& name);  // None when unknown
 
 // One robot's controller without devices: GraspEstimator → state machine → GripController, the
 // order of one worker tick (DESIGN.md steps 2–4). The replay and the tests that make synthetic

@@ -29,22 +29,6 @@ Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
 
 }  // namespace
 
-const char* taskMachineName(MachineKind kind) {
-  switch (kind) {
-    case MachineKind::None:
-      return "none";
-    case MachineKind::H2R:
-      return "H2R";
-    case MachineKind::R2H:
-      return "R2H";
-    case MachineKind::R2RGiver:
-      return "R2R giver";
-    case MachineKind::R2RReceiver:
-      return "R2R receiver";
-  }
-  return "unknown";
-}
-
 SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
                                  const core::ControlParameters& parameters,
                                  std::shared_ptr<const core::LimitSurfaceCurves> curves,

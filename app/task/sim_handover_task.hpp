@@ -13,14 +13,12 @@
 #include "drivers/sim/sim_world.hpp"
 #include "estimation/grasp_estimator.hpp"
 #include "fsm/handover_fsm.hpp"
+#include "runtime/machine_kind.hpp"
 #include "runtime/tick_task.hpp"
 #include "task/pose_servo.hpp"
 
 namespace handover::app {
 
-enum class MachineKind : std::uint8_t { None, H2R, R2H, R2RGiver, R2RReceiver };
-// (Not machineKindName: recording/replay.hpp has a function of that name for its own MachineKind.)
-const char* taskMachineName(MachineKind kind);
 
 struct SimTaskOptions {
   int staleTicks = 5;                // no new fingertip sample for this many ticks: sensor silent

@@ -76,7 +76,7 @@ QString makeR2hRecording(const QTemporaryDir& dir) {
   RecordingWriter writer(csv, metadata);
   const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
   RobotController controller(curves, metadata.parameters, metadata.motion, metadata.robots[0]);
-  controller.selectMachine(MachineKind::R2h);
+  controller.selectMachine(MachineKind::R2H);
   double reference = metadata.robots[0].initialGripReference;
   const int rows = static_cast<int>(kDuration / kPeriod);
   for (int i = 0; i < rows; ++i) {
@@ -85,7 +85,7 @@ QString makeR2hRecording(const QTemporaryDir& dir) {
     record.time = i * kPeriod;
     record.period = kPeriod;
     RobotTelemetry& robot = record.robots[0];
-    robot.machine = static_cast<std::uint8_t>(MachineKind::R2h);
+    robot.machine = static_cast<std::uint8_t>(MachineKind::R2H);
     syntheticSensors(robot, record.time, reference);
     const core::fsm::FsmOutput out = controller.step(robot, record.time, kPeriod);
     reference = robot.gripReference;
@@ -226,7 +226,7 @@ QString makeH2rRecording(const QTemporaryDir& dir) {
   RecordingWriter writer(csv, metadata);
   const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
   RobotController controller(curves, metadata.parameters, metadata.motion, metadata.robots[0]);
-  controller.selectMachine(MachineKind::H2r);
+  controller.selectMachine(MachineKind::H2R);
   double reference = 0.0;
   std::uint32_t running = 0;
   std::uint32_t completed = 0;
@@ -237,7 +237,7 @@ QString makeH2rRecording(const QTemporaryDir& dir) {
     record.tick = static_cast<std::uint64_t>(i);
     record.time = i * kPeriod;
     RobotTelemetry& robot = record.robots[0];
-    robot.machine = static_cast<std::uint8_t>(MachineKind::H2r);
+    robot.machine = static_cast<std::uint8_t>(MachineKind::H2R);
     // The giver lets go 0.2 s after the robot starts moving back.
     const double t = record.time;
     const double share = moveBackStart < 0.0 ? 0.0 : ramp(t, moveBackStart + 0.2, 0.2);
