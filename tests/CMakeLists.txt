@@ -12,6 +12,11 @@ function(handover_add_gtest name)
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
+# Counting global operator new for the "allocates nothing" tests.
+add_library(handover_allocation_counter STATIC support/allocation_counter.cpp)
+target_include_directories(handover_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(handover_allocation_counter PRIVATE handover_warnings)
+
 add_subdirectory(unit)
 add_subdirectory(integration)
 if(HANDOVER_BUILD_BENCHMARKS)

@@ -3,7 +3,7 @@ handover_add_gtest(test_limit_surface SOURCES test_limit_surface.cpp LIBS handov
 handover_add_gtest(test_slip_observer SOURCES test_slip_observer.cpp LIBS handover_core)
 handover_add_gtest(test_grip_controller SOURCES test_grip_controller.cpp LIBS handover_core)
 handover_add_gtest(test_grasp_estimation SOURCES test_grasp_estimation.cpp LIBS handover_core)
-handover_add_gtest(test_tick_allocation SOURCES test_tick_allocation.cpp LIBS handover_core)
+handover_add_gtest(test_tick_allocation SOURCES test_tick_allocation.cpp LIBS handover_core handover_allocation_counter)
 handover_add_gtest(test_config SOURCES test_config.cpp LIBS handover_app)
 
 # Each area's tests in its own folder.

@@ -2,6 +2,8 @@
 // counting versions, and a window of ticks over every grip mode must not touch them.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -9,31 +11,6 @@
 
 #include "control/grip_controller.hpp"
 #include "estimation/grasp_estimator.hpp"
-
-namespace {
-std::atomic<long> allocationCount{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  allocationCount.fetch_add(1, std::memory_order_relaxed);
-  if (void* memory = std::malloc(size == 0 ? 1 : size)) return memory;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete(void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
 
 namespace handover::core {
 namespace {
@@ -54,7 +31,7 @@ TEST(TickAllocation, EstimationAndGripControlAllocateNothing) {
                             GripMode::Hold,
                             GripMode::Open};
 
-  const long before = allocationCount.load();
+  const long before = handover::testing::allocationCount();
   double checksum = 0.0;
   for (int tick = 0; tick < 4000; ++tick) {
     const double t = tick * 0.002;
@@ -70,13 +47,13 @@ TEST(TickAllocation, EstimationAndGripControlAllocateNothing) {
     const GripCommand command = controller.step({modes[(tick / 500) % 8], 3.0}, input, 0.002);
     checksum += command.forceReference;
   }
-  const long during = allocationCount.load() - before;
+  const long during = handover::testing::allocationCount() - before;
   EXPECT_EQ(during, 0) << "allocations in 4000 ticks";
   EXPECT_TRUE(std::isfinite(checksum));
   // The counter does count: a vector allocates.
-  const long probe = allocationCount.load();
+  const long probe = handover::testing::allocationCount();
   { std::vector<int> v(10); }
-  EXPECT_GT(allocationCount.load(), probe);
+  EXPECT_GT(handover::testing::allocationCount(), probe);
 }
 
 }  // namespace

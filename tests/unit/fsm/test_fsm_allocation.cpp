@@ -3,37 +3,14 @@
 // scripted runs that pass through every state, transition events and fault ticks included.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
 #include <vector>
 
 #include "fsm/handover_fsm.hpp"
-
-namespace {
-std::atomic<long> allocationCount{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  allocationCount.fetch_add(1, std::memory_order_relaxed);
-  if (void* memory = std::malloc(size == 0 ? 1 : size)) return memory;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete(void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
 
 namespace handover::core::fsm {
 namespace {
@@ -60,9 +37,9 @@ struct Runner {
     const int n = static_cast<int>(seconds / in.period);
     for (int i = 0; i < n; ++i) {
       in.time = time;
-      const long before = allocationCount.load(std::memory_order_relaxed);
+      const long before = handover::testing::allocationCount();
       const FsmOutput out = fsm.step(in);
-      allocations += allocationCount.load(std::memory_order_relaxed) - before;
+      allocations += handover::testing::allocationCount() - before;
       if (out.arm.motionId != 0) in.completedMotionId = out.arm.motionId;
       if (out.transition) ++transitions;
       time += in.period;
@@ -130,9 +107,9 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
 
   EXPECT_EQ(r2h.allocations + giver.allocations + h2r.allocations + receiver.allocations, 0);
   // The counter does count.
-  const long probe = allocationCount.load();
+  const long probe = handover::testing::allocationCount();
   { std::vector<int> v(10); }
-  EXPECT_GT(allocationCount.load(), probe);
+  EXPECT_GT(handover::testing::allocationCount(), probe);
 }
 
 }  // namespace

@@ -2,4 +2,4 @@
 # test replaces global operator new, so it is an executable of its own.
 handover_add_gtest(test_worker SOURCES test_worker.cpp LIBS handover_runtime)
 handover_add_gtest(test_runtime_exchange SOURCES test_runtime_exchange.cpp LIBS handover_runtime)
-handover_add_gtest(test_runtime_allocation SOURCES test_runtime_allocation.cpp LIBS handover_runtime)
+handover_add_gtest(test_runtime_allocation SOURCES test_runtime_allocation.cpp LIBS handover_runtime handover_allocation_counter)

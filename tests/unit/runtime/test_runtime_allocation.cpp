@@ -3,6 +3,8 @@
 // commands, events and telemetry flowing — must not call it.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <memory>
@@ -10,31 +12,6 @@
 
 #include "runtime/worker.hpp"
 #include "scripted_task.hpp"
-
-namespace {
-std::atomic<long> allocationCount{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  allocationCount.fetch_add(1, std::memory_order_relaxed);
-  if (void* memory = std::malloc(size == 0 ? 1 : size)) return memory;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete(void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
 
 namespace handover::app {
 namespace {
@@ -56,12 +33,12 @@ TEST(RuntimeAllocation, LockstepTickLoopAllocatesNothing) {
   ASSERT_EQ(task->ticks, 1000u);
 
   task->finishAfter = 11000;
-  const long before = allocationCount.load();
+  const long before = handover::testing::allocationCount();
   worker.publishParameters(testing::parametersForVersion(2), 2);
   worker.postCommand(WorkerCommand{WorkerCommand::Kind::Hold});
   worker.postCommand(WorkerCommand{WorkerCommand::Kind::Resume});
   const LoopStatistics statistics = worker.runUntilFinished();
-  const long allocations = allocationCount.load() - before;
+  const long allocations = handover::testing::allocationCount() - before;
 
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(statistics.ticks, 10000u);
