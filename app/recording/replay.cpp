@@ -11,6 +11,8 @@
 #include <map>
 #include <tuple>
 
+#include "fsm/estimate_inputs.hpp"
+
 namespace handover::app {
 namespace {
 
@@ -185,14 +187,8 @@ core::fsm::FsmOutput RobotController::step(RobotTelemetry& robot, double time, d
   in.time = time;
   in.period = period;
   in.valid = robot.inputValid && e.valid;
-  in.verticalForce = e.world.verticalForce;
-  in.pullForce = e.world.pullForce;
-  in.pullDefined = e.world.pullDefined;
-  in.gripForce = e.gripForce;
+  core::fsm::copyEstimateInputs(e, in);
   in.gripForceReference = grip_.forceReference();
-  in.contacts = e.contacts;
-  in.slipVelocity = e.slipVelocity;
-  in.virtualSlipVelocity = e.virtualSlipVelocity;
   in.visionValid = robot.visionValid;
   in.servoTrajectoryEnded = robot.servoTrajectoryEnded;
   in.servoErrorNorm = robot.servoError;
@@ -232,8 +228,8 @@ core::fsm::FsmOutput RobotController::step(RobotTelemetry& robot, double time, d
   robot.slipVelocity = e.slipVelocity;
   robot.virtualSlipVelocity = e.virtualSlipVelocity;
   robot.virtualAngle = virtualAngle;
-  robot.verticalForce = e.world.verticalForce;
-  robot.pullForce = e.world.pullForce;
+  robot.verticalForce = e.guardLoad.verticalForce;  // as the task records them
+  robot.pullForce = e.guardLoad.pullForce;
   robot.estimateValid = e.valid;
   robot.fsmState = state;
   robot.gripMode = static_cast<std::uint8_t>(command.mode);

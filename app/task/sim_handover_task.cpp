@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "fsm/estimate_inputs.hpp"
+
 namespace handover::app {
 namespace {
 
@@ -213,14 +215,8 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   in.time = now;
   in.period = context.period;
   in.valid = !holding && e.valid && robot.staleTicks <= options_.staleTicks && finite;
-  in.verticalForce = e.guardLoad.verticalForce;
-  in.pullForce = e.guardLoad.pullForce;
-  in.pullDefined = e.guardLoad.pullDefined;
-  in.gripForce = e.gripForce;
+  core::fsm::copyEstimateInputs(e, in);
   in.gripForceReference = robot.grip.forceReference();
-  in.contacts = e.contacts;
-  in.slipVelocity = e.slipVelocity;
-  in.virtualSlipVelocity = e.virtualSlipVelocity;
   in.visionValid = robot.servo.active();
   in.servoTrajectoryEnded = servo.trajectoryEnded;
   in.servoErrorNorm = servo.errorNorm;

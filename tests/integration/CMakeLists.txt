@@ -11,3 +11,5 @@ handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_h
 
 # The headless command: errors, a short real batch and its report.
 handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)
+handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp
+  LIBS handover_headless handover_recording)

@@ -138,8 +138,9 @@ TEST_F(R2hReplay, SyntheticRecordingGoesInitWaitSharingReleaseEnd) {
   EXPECT_GT(t[0].time, 1.0);
   EXPECT_LT(t[0].time, kShareStart);
   EXPECT_GT(t[1].time, kShareStart);
-  // Release on the pull: f_pull > ψ_p = 0.6 N at 3 N/s after 2.5 s → ≈ 2.7 s.
-  EXPECT_NEAR(t[2].time, kPullStart + 0.6 / 3.0, 0.01);
+  // Release on the pull: f_pull > ψ_p = 0.6 N at 3 N/s after 2.5 s → 2.7 s, plus the guard
+  // low-pass's lag on a ramp (its time constant, sensor.guard_filter_time = 25 ms).
+  EXPECT_NEAR(t[2].time, kPullStart + 0.6 / 3.0 + core::ControlParameters{}.guardFilterTime, 0.01);
 }
 
 TEST_F(R2hReplay, SameParametersReproduceEveryTransitionAndEverySignal) {

@@ -1,0 +1,53 @@
+// Recording round trip on the simulated world: a real H2R+R2H run is recorded, read back and
+// replayed with the same parameters, which must reproduce its R2H transitions (the replay is open
+// loop, so only the robot-to-human part, which needs no servo, is compared tick for tick); a
+// replay with a higher pull threshold moves or removes the release.
+#include <gtest/gtest.h>
+
+#include <QTemporaryDir>
+#include <cmath>
+#include <string>
+
+#include "headless/recording_observer.hpp"
+#include "recording/recording_reader.hpp"
+#include "recording/recording_writer.hpp"
+#include "recording/replay.hpp"
+#include "scenario_runner_support.hpp"
+
+namespace handover::app {
+namespace {
+
+TEST(RecordReplaySim, ReplayWithTheSameParametersReproducesTheRecordedTransitions) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_B.json");
+  spec.duration = 24.0;
+  const core::ControlParameters parameters = testing::defaultParameters();
+  QTemporaryDir folder;
+  const QString csv = folder.filePath(QStringLiteral("run.csv"));
+  {
+    RecordingWriter writer(csv, recordingMetadata(spec, parameters, QStringLiteral("B")));
+    const testing::ScenarioRun run = testing::runScenario(spec, parameters, 1);
+    for (const TelemetryRecord& record : run.records) writer.append(record);
+    for (const RuntimeEvent& event : run.events) writer.appendEvent(event);
+    writer.finish(true);
+  }
+  const Recording recording = readRecording(csv);
+  ASSERT_FALSE(recording.truncated);
+  const ReplayResult same = replayRecording(recording, recordedReplayOptions(recording));
+  int compared = 0;
+  for (const TransitionComparison& c : same.comparison) {
+    if (c.machine != "R2H") continue;
+    ++compared;
+    EXPECT_EQ(c.status, TransitionComparison::Status::Same) << c.from << " > " << c.to;
+    EXPECT_NEAR(c.shift, 0.0, 1e-9) << c.from << " > " << c.to;
+  }
+  EXPECT_EQ(compared, 6);  // Init>Wait, Wait>Sharing, Sharing>Wait, Wait>Sharing, Release, End
+
+  ReplayOptions stricter = recordedReplayOptions(recording);
+  stricter.parameters.liftThreshold = 5.0;  // ψ_z: the recorded lift no longer releases
+  stricter.parameters.pullThreshold = 5.0;
+  const ReplayResult changed = replayRecording(recording, stricter);
+  EXPECT_GE(changed.moved + changed.disappeared, 1);
+}
+
+}  // namespace
+}  // namespace handover::app
