@@ -115,13 +115,6 @@ void SimHandoverTask::command(const WorkerCommand& command) noexcept {
   }
 }
 
-bool SimHandoverTask::tasksEnded() const {
-  for (int i = 0; i < robotCount_; ++i) {
-    if (!robots_[i].ended) return false;
-  }
-  return true;
-}
-
 bool SimHandoverTask::finished() const noexcept {
   return stopped_ || emergencyStop_ || world_.time() >= scenario_.duration ||
          world_.truth().dropped;
@@ -288,35 +281,16 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
     robot.servo.stop();
   }
 
-  // Machine hand-over and the end of the task.
-  switch (robot.machine) {
-    case MachineKind::H2R:
-      if (robot.h2r.finished()) {
-        if (robot.holdingSince < 0.0) robot.holdingSince = now;
-        const bool giverGone =
-            world_.giver() == nullptr || world_.giver()->phase() == sim::HumanGiver::Phase::Gone;
-        if (scenario_.task == sim::TaskKind::H2RThenR2H) {
-          if (giverGone && now - robot.holdingSince >= options_.carryPause) {
-            robot.machine = MachineKind::R2H;  // carry, then present the object (paper §4.2)
-            robot.r2h.reset();
-          }
-        } else {
-          robot.ended = giverGone;
-        }
-      }
-      break;
-    case MachineKind::R2H:
-      robot.ended = robot.r2h.finished();
-      break;
-    case MachineKind::R2RGiver:
-      robot.ended = robot.giver.finished();
-      break;
-    case MachineKind::R2RReceiver:
-      robot.ended = robot.receiver.finished();
-      break;
-    case MachineKind::None:
-      robot.ended = true;
-      break;
+  // Machine hand-over: after H2R the robot carries the object, then presents it (paper §4.2).
+  if (robot.machine == MachineKind::H2R && robot.h2r.finished() &&
+      scenario_.task == sim::TaskKind::H2RThenR2H) {
+    if (robot.holdingSince < 0.0) robot.holdingSince = now;
+    const bool giverGone =
+        world_.giver() == nullptr || world_.giver()->phase() == sim::HumanGiver::Phase::Gone;
+    if (giverGone && now - robot.holdingSince >= options_.carryPause) {
+      robot.machine = MachineKind::R2H;
+      robot.r2h.reset();
+    }
   }
 
   // Truth the controller never reads: the plant's own minimum grip, refreshed at a low rate.

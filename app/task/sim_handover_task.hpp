@@ -19,7 +19,6 @@
 
 namespace handover::app {
 
-
 struct SimTaskOptions {
   int staleTicks = 5;                // no new fingertip sample for this many ticks: sensor silent
   int deadlineMissLimit = 5;         // a streak this long: safe hold
@@ -44,8 +43,6 @@ class SimHandoverTask : public TickTask {
   const drivers::sim::SimWorld& world() const { return world_; }
   MachineKind machine(int robot) const { return robots_[robot].machine; }
   HoldReason holdReason(int robot) const { return robots_[robot].hold; }
-  // Every machine reached its final state.
-  bool tasksEnded() const;
 
  private:
   struct Robot {
@@ -65,7 +62,6 @@ class SimHandoverTask : public TickTask {
     double trueMinimum = 0.0;
     double nextTrueMinimumAt = 0.0;
     double holdingSince = -1.0;
-    bool ended = false;
   };
 
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;

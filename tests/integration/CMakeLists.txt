@@ -13,3 +13,5 @@ handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_h
 handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)
 handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp
   LIBS handover_headless handover_recording)
+handover_add_gtest(test_task_allocation SOURCES test_task_allocation.cpp
+  LIBS handover_app handover_allocation_counter)
