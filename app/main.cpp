@@ -1,6 +1,7 @@
 // Entry point of Handover Studio. Until the GUI lands: with no arguments it runs the H2R-then-R2H
 // handover of object A on the simulated world and prints its summary; --headless runs any
-// scenario or batch (app/headless/headless_runner.hpp); --demo prints the core demonstration.
+// scenario or batch (app/headless/headless_runner.hpp); --replay re-runs a recording with other
+// parameters (app/headless/replay_command.hpp); --demo prints the core demonstration.
 #include <QCoreApplication>
 #include <QDir>
 #include <QString>
@@ -13,6 +14,7 @@
 #include "config/parameter_schema.hpp"
 #include "core_demo.hpp"
 #include "headless/headless_runner.hpp"
+#include "headless/replay_command.hpp"
 
 #ifndef HANDOVER_RESOURCE_DIR
 #error "HANDOVER_RESOURCE_DIR must be defined by the build"
@@ -25,6 +27,8 @@ void printUsage() {
                "                                        simulated, with its summary)\n"
                "       handover-studio --headless --scenario FILE [options]"
                " (see --headless --help)\n"
+               "       handover-studio --replay RECORDING.csv [--set key=value ...]"
+               " (see --replay --help)\n"
                "       handover-studio --demo [--resources DIR] [--set key=value ...]\n"
                "\n"
                "  --demo            print the grip force the control core computes for each\n"
@@ -47,14 +51,17 @@ int main(int argc, char** argv) {
     // The main job until the GUI lands: one handover on the simulated world.
     std::cout << "Handover Studio: H2R then R2H with object A on the simulated world "
                  "(scripts/run --help for more)\n";
-    return handover::app::runHeadless(
-        {QStringLiteral("--headless"), QStringLiteral("--scenario"),
-         QStringLiteral("h2r_r2h_object_A.json")},
-        QStringLiteral(HANDOVER_RESOURCE_DIR), std::cout, std::cerr);
+    return handover::app::runHeadless({QStringLiteral("--headless"), QStringLiteral("--scenario"),
+                                       QStringLiteral("h2r_r2h_object_A.json")},
+                                      QStringLiteral(HANDOVER_RESOURCE_DIR), std::cout, std::cerr);
   }
   if (arguments.contains(QStringLiteral("--headless"))) {
     return handover::app::runHeadless(arguments.mid(1), QStringLiteral(HANDOVER_RESOURCE_DIR),
                                       std::cout, std::cerr);
+  }
+  if (arguments.contains(QStringLiteral("--replay"))) {
+    return handover::app::runReplayCommand(arguments.mid(1), QStringLiteral(HANDOVER_RESOURCE_DIR),
+                                           std::cout, std::cerr);
   }
   for (int i = 1; i < arguments.size(); ++i) {
     const QString& argument = arguments[i];

@@ -1,8 +1,10 @@
 # handover_headless: the SPEC §8 score of a run (RunMetrics), the headless runner behind
-# `handover-studio --headless` and its recording observer (--record, via handover_recording).
+# `handover-studio --headless` and its recording observer (--record, via handover_recording), and
+# the `--replay` command.
 add_library(handover_headless STATIC
   headless_runner.cpp
   recording_observer.cpp
+  replay_command.cpp
   run_metrics.cpp
 )
 target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

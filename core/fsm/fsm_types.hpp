@@ -50,6 +50,7 @@
 #include <optional>
 
 #include "control/grip_controller.hpp"
+#include "params/control_parameters.hpp"
 
 namespace handover::core::fsm {
 
@@ -102,7 +103,7 @@ struct ArmDirective {
   }
 };
 
-// Magnitudes of the arm motions and timings the paper leaves open (not yet in the schema).
+// Magnitudes of the arm motions and timings the paper leaves open (schema group "motion").
 struct FsmMotionParameters {
   double cueDistance = 0.01;         // m, each haptic cue (out and back)
   double cueDuration = 0.2;          // s, each way
@@ -115,6 +116,21 @@ struct FsmMotionParameters {
                                      // 0.2 N sensor noise a single sample over 0.5 N is no contact
   double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
 };
+
+// The machines' motion parameters from the flat parameter set (keys motion.* of parameters.json).
+inline FsmMotionParameters motionParameters(const ControlParameters& p) {
+  FsmMotionParameters m;
+  m.cueDistance = p.cueDistance;
+  m.cueDuration = p.cueDuration;
+  m.moveBackDistance = p.moveBackDistance;
+  m.moveBackDuration = p.moveBackDuration;
+  m.regraspDuration = p.regraspDuration;
+  m.presentDuration = p.presentDuration;
+  m.settleTime = p.settleTime;
+  m.contactConfirmTime = p.contactConfirmTime;
+  m.pivotMinDuration = p.pivotMinDuration;
+  return m;
+}
 
 // One named value that fired a guard. Names are string literals.
 struct GuardValue {

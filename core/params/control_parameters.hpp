@@ -43,8 +43,18 @@ struct ControlParameters {
   double virtualAngleThreshold = 0.087;  // ψ_ϑ (Eq. 18, rad)
   double slipVelocityThreshold = 0.05;   // ψ_ω (Eq. 20, rad/s)
   double regraspDistance = 0.025;        // m, R2R receiver Regrasp
+  // state-machine arm motions and timers (SPEC §5: cues, MoveBack, Regrasp, "load stable")
+  double cueDistance = 0.01;         // m, each haptic cue (out and back)
+  double cueDuration = 0.2;          // s, each way of a cue
+  double moveBackDistance = 0.02;    // m, H2R MoveBack
+  double moveBackDuration = 0.3;     // s
+  double regraspDuration = 1.0;      // s, R2R receiver Regrasp slide
+  double presentDuration = 1.0;      // s, R2R giver presentation
+  double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
+  double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count
+  double pivotMinDuration = 1.0;     // s, R2H Init pivoting
   // sensing
-  double forceNoise = 0.2;  // N, fingertip force error (for the ν_w − ν_s check)
+  double forceNoise = 0.2;         // N, fingertip force error (for the ν_w − ν_s check)
   double guardFilterTime = 0.025;  // s, low-pass of f_z^w and f_pull read by the guards
 };
 

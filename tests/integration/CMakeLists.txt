@@ -15,3 +15,6 @@ handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp
   LIBS handover_headless handover_recording)
 handover_add_gtest(test_task_allocation SOURCES test_task_allocation.cpp
   LIBS handover_app handover_allocation_counter)
+
+# The --replay command on a real recorded run: same transitions, moved transitions, bad input.
+handover_add_gtest(test_replay_cli SOURCES test_replay_cli.cpp LIBS handover_headless)

@@ -1,0 +1,168 @@
+// The replay command: read a recording, apply --set to its parameters, replay, print the
+// comparison of transitions and optionally write it as JSON.
+#include "headless/replay_command.hpp"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonValue>
+#include <QSaveFile>
+#include <cmath>
+#include <exception>
+#include <memory>
+
+#include "config/json_fields.hpp"
+#include "config/parameter_schema.hpp"
+#include "recording/recording_reader.hpp"
+#include "recording/replay.hpp"
+
+namespace handover::app {
+
+namespace {
+
+[[noreturn]] void replayUsageError(const QString& message) {
+  throw ConfigError(message.toStdString());
+}
+
+QString optionValue(const QStringList& arguments, int& i, const QString& option) {
+  if (i + 1 >= arguments.size() || arguments[i + 1].startsWith(QStringLiteral("--"))) {
+    replayUsageError(option + QStringLiteral(" needs a value; try --replay --help"));
+  }
+  return arguments[++i];
+}
+
+QJsonValue timeOrNull(double seconds) {
+  return std::isfinite(seconds) ? QJsonValue(seconds) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject replayReportJson(const QString& recordingPath, const core::ControlParameters& recorded,
+                             const core::ControlParameters& replayed, const ReplayResult& result) {
+  QJsonArray changes;
+  for (const core::ParameterBinding& binding : core::parameterBindings()) {
+    const double before = recorded.*binding.member;
+    const double after = replayed.*binding.member;
+    if (before == after) continue;
+    changes.append(QJsonObject{
+        {QStringLiteral("key"),
+         QString::fromUtf8(binding.key.data(), static_cast<qsizetype>(binding.key.size()))},
+        {QStringLiteral("recorded"), before},
+        {QStringLiteral("replayed"), after}});
+  }
+  QJsonArray transitions;
+  for (const TransitionComparison& c : result.comparison) {
+    transitions.append(
+        QJsonObject{{QStringLiteral("status"), QString::fromUtf8(comparisonStatusName(c.status))},
+                    {QStringLiteral("robot"), c.robot},
+                    {QStringLiteral("machine"), QString::fromStdString(c.machine)},
+                    {QStringLiteral("from"), QString::fromStdString(c.from)},
+                    {QStringLiteral("to"), QString::fromStdString(c.to)},
+                    {QStringLiteral("occurrence"), c.occurrence},
+                    {QStringLiteral("guard"), QString::fromStdString(c.guard)},
+                    {QStringLiteral("recorded_time"), timeOrNull(c.recordedTime)},
+                    {QStringLiteral("replayed_time"), timeOrNull(c.replayedTime)},
+                    {QStringLiteral("shift"), timeOrNull(c.shift)}});
+  }
+  QJsonArray notes;
+  for (const std::string& note : result.notes) notes.append(QString::fromStdString(note));
+  return QJsonObject{{QStringLiteral("schema"), QStringLiteral("handover-studio/replay-report")},
+                     {QStringLiteral("version"), 1},
+                     {QStringLiteral("recording"), recordingPath},
+                     {QStringLiteral("parameter_changes"), changes},
+                     {QStringLiteral("moved"), result.moved},
+                     {QStringLiteral("appeared"), result.appeared},
+                     {QStringLiteral("disappeared"), result.disappeared},
+                     {QStringLiteral("transitions"), transitions},
+                     {QStringLiteral("notes"), notes}};
+}
+
+}  // namespace
+
+ReplayCommandOptions parseReplayArguments(const QStringList& arguments,
+                                          const QString& defaultResources) {
+  ReplayCommandOptions options;
+  options.resources = defaultResources;
+  for (int i = 0; i < arguments.size(); ++i) {
+    const QString& a = arguments[i];
+    if (a == QStringLiteral("--replay")) {
+      options.recordingPath = optionValue(arguments, i, a);
+    } else if (a == QStringLiteral("--set")) {
+      options.assignments.push_back(optionValue(arguments, i, a).toStdString());
+    } else if (a == QStringLiteral("--report")) {
+      options.reportPath = optionValue(arguments, i, a);
+    } else if (a == QStringLiteral("--resources")) {
+      options.resources = optionValue(arguments, i, a);
+    } else {
+      replayUsageError(QStringLiteral("unknown argument \"") + a +
+                       QStringLiteral("\" for --replay; try --replay --help"));
+    }
+  }
+  if (options.recordingPath.isEmpty()) {
+    replayUsageError(QStringLiteral("--replay needs a recording (the .csv file)"));
+  }
+  return options;
+}
+
+void printReplayUsage(std::ostream& out) {
+  out << "usage: handover-studio --replay RECORDING.csv [--set key=value ...] [--report FILE]\n"
+         "\n"
+         "Feeds the recorded sensor signals through the estimators and state machines with the\n"
+         "recording's parameters, changed by --set, and lists every transition: same, moved\n"
+         "(with the shift in seconds), appeared or disappeared. The arm is open loop (its\n"
+         "recorded motions), so a changed parameter is judged on the recorded world.\n"
+         "\n"
+         "  --set key=value   change a parameter (keys and ranges: resources/parameters.json;\n"
+         "                    motion.* keys change the state machines' arm motions)\n"
+         "  --report FILE     also write the comparison as JSON (written whole or not at all)\n"
+         "  --resources DIR   folder with parameters.json\n"
+         "\n"
+         "Exit status: 0 when the replay ran, 2 for a bad argument, parameter or recording.\n";
+}
+
+int runReplayCommand(const QStringList& arguments, const QString& defaultResources,
+                     std::ostream& out, std::ostream& err) {
+  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+    printReplayUsage(out);
+    return 0;
+  }
+  try {
+    const ReplayCommandOptions options = parseReplayArguments(arguments, defaultResources);
+    const ParameterSchema schema =
+        ParameterSchema::load(QDir(options.resources).filePath(QStringLiteral("parameters.json")));
+    std::unique_ptr<QSaveFile> report;
+    if (!options.reportPath.isEmpty()) {
+      report = std::make_unique<QSaveFile>(options.reportPath);
+      if (!report->open(QIODevice::WriteOnly)) {
+        replayUsageError(QStringLiteral("--report: cannot write \"") + options.reportPath +
+                         QStringLiteral("\": ") + report->errorString());
+      }
+    }
+    const Recording recording = readRecording(options.recordingPath);
+    ReplayOptions replay = recordedReplayOptions(recording);
+    bool motionChanged = false;
+    for (const std::string& assignment : options.assignments) {
+      schema.applyAssignment(replay.parameters, assignment, QStringLiteral("--set"));
+      motionChanged = motionChanged || assignment.starts_with("motion.");
+    }
+    ParameterSchema::checkConsistency(replay.parameters, QStringLiteral("--set"));
+    if (motionChanged) replay.motion = core::fsm::motionParameters(replay.parameters);
+    const ReplayResult result = replayRecording(recording, replay);
+    out << formatReplayReport(result);
+    if (report) {
+      const QJsonObject json = replayReportJson(options.recordingPath, recording.parameters(),
+                                                replay.parameters, result);
+      report->write(QJsonDocument(json).toJson(QJsonDocument::Indented));
+      if (!report->commit()) {
+        err << "handover-studio: --report: writing \"" << options.reportPath.toStdString()
+            << "\" failed: " << report->errorString().toStdString() << "\n";
+        return 2;
+      }
+    }
+  } catch (const std::exception& error) {
+    err << "handover-studio: " << error.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace handover::app
