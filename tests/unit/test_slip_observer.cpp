@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "contact/limit_surface.hpp"
@@ -130,6 +131,69 @@ TEST(SlipAngleIntegrator, IntegratesTheVirtualVelocityAndResets) {
   EXPECT_NEAR(angle.angle(), 0.1, 1e-12);
   angle.reset();
   EXPECT_DOUBLE_EQ(angle.angle(), 0.0);
+}
+
+// Eq. 18 in the most favourable case for the virtual angle: a giver whose torsional load stays
+// exactly on its real LS (pure torsion, c̃ ≈ 0, the smallest σ1) while the release ramp lowers
+// its grip at 0.3 N/s. The virtual observer (μ·κ) then slips at about (1 − κ)·g/σ1, and g/σ1
+// barely depends on the grip (∝ f_n^0.24), so ϑ_g grows at a rate set by the fingertip's δ and
+// β_a alone. Returns ϑ_g when the grip reaches the contact threshold and the time it first passed
+// ψ_ϑ (NaN if never).
+struct ReleaseAngle {
+  double finalAngle = 0.0;
+  double timeToThreshold = std::numeric_limits<double>::quiet_NaN();
+};
+ReleaseAngle virtualAngleOverRelease(const ContactFriction& real, double startGrip, double kappa) {
+  ContactFriction virtualFriction = real;
+  virtualFriction.mu *= kappa;
+  SlipObserver observer;
+  SlipAngleIntegrator angle;
+  const double period = 0.002;
+  ReleaseAngle result;
+  for (double t = 0.0;; t += period) {
+    const double grip = startGrip - 0.3 * t;  // f_n, sum of both fingers
+    const double finger = 0.5 * grip;
+    if (finger < real.contactThreshold) break;
+    const double torsion =
+        real.mu * curves().xi() * real.delta * std::pow(finger, real.gamma + 1.0);  // τ_nmax
+    const ContactLimitSurface f0 =
+        evaluateContact(curves(), virtualFriction, {finger, 0.0, torsion}, 0.0);
+    const ContactLimitSurface f1 =
+        evaluateContact(curves(), virtualFriction, {finger, 0.0, -torsion}, 0.0);
+    observer.step({f0.frictionTorqueBound + f1.frictionTorqueBound,
+                   f0.generalizedTorque - f1.generalizedTorque,
+                   f0.viscousCoefficient + f1.viscousCoefficient},
+                  period);
+    angle.step(observer.slipVelocity(), period);
+    if (std::isnan(result.timeToThreshold) && std::abs(angle.angle()) > 0.087) {
+      result.timeToThreshold = t;
+    }
+  }
+  result.finalAngle = std::abs(angle.angle());
+  return result;
+}
+
+TEST(VirtualSlipAngle, TableOneFingertipsDecideWhetherEq18CanFireDuringARelease) {
+  // Object C with the SIA5F giver's fingertips (Table 1: μ 0.65, β_a 4.61e8, δ 4.80e-3) from the
+  // paper's 11 N: even a load that never leaves the real LS gives ϑ_g ≈ 0.03 rad over the whole
+  // 37 s ramp — Eq. 18 (ψ_ϑ = 0.087) cannot fire. This is why the R2R scenario cannot reproduce
+  // the paper's abort with Table 1's numbers (see the issue notes).
+  const ContactFriction sia5f{0.65, 4.80e-3, 0.254, 4.61e8, 0.03};
+  const ReleaseAngle giver = virtualAngleOverRelease(sia5f, 11.0, 0.9);
+  std::printf("SIA5F/C: virtual angle over the full release %.4f rad\n", giver.finalAngle);
+  EXPECT_GT(giver.finalAngle, 0.01);
+  EXPECT_LT(giver.finalAngle, 0.087);
+  EXPECT_TRUE(std::isnan(giver.timeToThreshold));
+
+  // The same box with the iiwa's fingertips (μ 0.57, β_a 2.61e8, δ 1.83e-3): σ1 ∝ δ⁴ is ~50×
+  // smaller and ϑ_g passes ψ_ϑ within a few seconds — the time scale of the paper's abort
+  // (release at 30 s, abort at 32 s).
+  const ContactFriction iiwa{0.57, 1.83e-3, 0.254, 2.61e8, 0.03};
+  const ReleaseAngle small = virtualAngleOverRelease(iiwa, 11.0, 0.9);
+  std::printf("iiwa/C: virtual angle passes psi_theta after %.2f s\n", small.timeToThreshold);
+  ASSERT_FALSE(std::isnan(small.timeToThreshold));
+  EXPECT_LT(small.timeToThreshold, 6.0);
+  EXPECT_GT(small.timeToThreshold, 0.5);
 }
 
 }  // namespace
