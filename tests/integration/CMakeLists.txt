@@ -18,3 +18,7 @@ handover_add_gtest(test_task_allocation SOURCES test_task_allocation.cpp
 
 # The --replay command on a real recorded run: same transitions, moved transitions, bad input.
 handover_add_gtest(test_replay_cli SOURCES test_replay_cli.cpp LIBS handover_headless)
+
+# A reduced seed batch of each shipped H2R → R2H scenario: no drops, no premature releases.
+handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless)
+set_tests_properties(${test_batch_TESTS} PROPERTIES TIMEOUT 900)
