@@ -6,7 +6,7 @@ int main(int argc, char** argv) {
   auto spec = testing::shippedScenario(argc > 1 ? argv[1] : "h2r_r2h_object_A.json");
   if (argc > 2) spec.duration = atof(argv[2]);
   auto p = testing::defaultParameters();
-  auto run = testing::runScenario(spec, p, 50);
+  auto run = testing::runScenario(spec, p, argc > 3 ? atoi(argv[3]) : 50);
   for (auto& e : run.events) {
     if (e.kind == RuntimeEvent::Kind::Transition)
       printf("%7.3f r%d %s: %s -> %s [%s] %s=%.3f %s=%.3f\n", e.time, e.robot, e.transition.machine,

@@ -168,6 +168,24 @@ TEST(EndToEnd, RobotToRobotGiverReleasesOnTheCueAndTheReceiverKeepsTheObject) {
   EXPECT_NEAR((referenceAt(release + 1.0) - referenceAt(release + 11.0)) / 10.0, 0.3, 0.01);
   // The receiver ends holding with both fingers.
   EXPECT_TRUE(run.records.back().robots[0].trueContact);
+  // What the paper's abort would prevent, and why it does not happen here: the giver's virtual
+  // angle stays below ψ_ϑ over the whole release (Table 1's SIA5F fingertips bound ϑ_g, see
+  // VirtualSlipAngle in test_slip_observer.cpp), and once the giver has let go the receiver's
+  // 20 N at 4.5 cm from the centre of gravity cannot hold the box's torque: it turns in the
+  // receiver's fingers.
+  const double end = transitionTime(run, "R2R giver", "End");
+  double maxVirtualAngle = 0.0;
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time >= release && r.time <= end) {
+      maxVirtualAngle = std::max(maxVirtualAngle, std::abs(r.robots[1].virtualAngle));
+    }
+  }
+  EXPECT_GT(maxVirtualAngle, 0.005);
+  EXPECT_LT(maxVirtualAngle, 0.087);
+  EXPECT_GT(std::abs(run.records.back().objectAngle -
+                     meanOver(run, end - 1.0, end,
+                              [](const TelemetryRecord& r) { return r.objectAngle; })),
+            0.3);
 }
 
 }  // namespace
