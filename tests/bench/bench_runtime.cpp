@@ -1,8 +1,8 @@
-// Worker loop timing: real-time mode at 500 Hz and 1 kHz with a light synthetic task (period
-// p99/max, execution p99/max, overruns as counters; reported, never asserted), and the lockstep
-// loop's own overhead per tick. Real-time duration: HANDOVER_BENCH_RUNTIME_SECONDS (default 60);
-// SCHED_FIFO is requested unless HANDOVER_BENCH_REALTIME=0; mlockall only with
-// HANDOVER_BENCH_MLOCK=1.
+// Worker loop timing: real-time mode at 500 Hz and 1 kHz with a light synthetic task and with the
+// handover task on the simulated world (period p99/max, execution p99/max, overruns as counters;
+// reported, never asserted), and the lockstep loop's own overhead per tick. Real-time duration:
+// HANDOVER_BENCH_RUNTIME_SECONDS (default 60); SCHED_FIFO is requested unless
+// HANDOVER_BENCH_REALTIME=0; mlockall only with HANDOVER_BENCH_MLOCK=1.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -10,7 +10,15 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <QDir>
+#include <memory>
+
+#include "config/object_database.hpp"
+#include "config/parameter_schema.hpp"
+#include "config/scenario_file.hpp"
+#include "contact/limit_surface.hpp"
 #include "runtime/worker.hpp"
+#include "task/sim_handover_task.hpp"
 
 namespace {
 
@@ -68,20 +76,61 @@ void drainRings(Worker& worker) {
   while (worker.events().pop(event)) benchmark::DoNotOptimize(event.time);
 }
 
-void BM_RealTimeLoop(benchmark::State& state) {
+// The handover task on the simulated world (the H2R → R2H handover of object A), kept ticking
+// until `seconds` of its clock have passed: once the handover has ended the robot holds the
+// object, so the plant and the controller still run every tick.
+class SimulatedWorldTask : public TickTask {
+ public:
+  SimulatedWorldTask(double rate, double seconds) : seconds_(seconds) {
+    const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+    const auto objects = ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
+    handover::drivers::sim::ScenarioSpec scenario = loadScenario(
+        resources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")), objects);
+    scenario.duration = seconds + 1.0;
+    handover::core::ControlParameters parameters =
+        ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
+    parameters.loopRate = rate;
+    inner_ = std::make_unique<SimHandoverTask>(
+        scenario, parameters, std::make_shared<const handover::core::LimitSurfaceCurves>(4.0));
+    inner_->setEventSink(
+        [](void* self, const RuntimeEvent& event) {
+          static_cast<SimulatedWorldTask*>(self)->forward(event);
+          return true;
+        },
+        this);
+  }
+  void tick(const TickContext& context, TelemetryRecord& record) noexcept override {
+    inner_->tick(context, record);
+  }
+  void adopt(const handover::core::ControlParameters& p, std::uint32_t v) noexcept override {
+    inner_->adopt(p, v);
+  }
+  void command(const WorkerCommand& c) noexcept override { inner_->command(c); }
+  bool finished() const noexcept override { return inner_->time() >= seconds_; }
+  double time() const noexcept override { return inner_->time(); }
+
+ private:
+  void forward(const RuntimeEvent& event) noexcept { publishEvent(event); }
+  double seconds_;
+  std::unique_ptr<SimHandoverTask> inner_;
+};
+
+template <typename MakeTask>
+void runRealTime(benchmark::State& state, MakeTask makeTask) {
   const double rate = static_cast<double>(state.range(0));
   const double seconds = envSeconds();
   LoopStatistics statistics;
   RealtimeReport report;
   for (auto _ : state) {
-    SyntheticTask task;
-    task.finishAfter = static_cast<std::uint64_t>(std::llround(seconds * rate));
+    state.PauseTiming();
+    auto task = makeTask(rate, seconds);
+    state.ResumeTiming();
     WorkerOptions options;
     options.rate = rate;
     options.mode = LoopMode::RealTime;
     options.realtimePriority = envFlag("HANDOVER_BENCH_REALTIME", true);
     options.lockMemory = envFlag("HANDOVER_BENCH_MLOCK", false);
-    Worker worker(task, options);
+    Worker worker(*task, options);
     worker.start();
     report = worker.realtimeReport();
     while (!worker.finished()) {
@@ -107,7 +156,27 @@ void BM_RealTimeLoop(benchmark::State& state) {
   state.counters["mlock"] = report.memoryLocked ? 1.0 : 0.0;
   state.SetLabel(report.message);
 }
+
+void BM_RealTimeLoop(benchmark::State& state) {
+  runRealTime(state, [](double rate, double seconds) {
+    auto task = std::make_unique<SyntheticTask>();
+    task->finishAfter = static_cast<std::uint64_t>(std::llround(seconds * rate));
+    return task;
+  });
+}
 BENCHMARK(BM_RealTimeLoop)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_RealTimeSimulatedWorld(benchmark::State& state) {
+  runRealTime(state, [](double rate, double seconds) {
+    return std::make_unique<SimulatedWorldTask>(rate, seconds);
+  });
+}
+BENCHMARK(BM_RealTimeSimulatedWorld)
     ->Arg(500)
     ->Arg(1000)
     ->Iterations(1)
