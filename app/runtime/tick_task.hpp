@@ -49,6 +49,7 @@ struct TickContext {
   double period = 0.002;          // s, the nominal loop period
   double measuredPeriod = 0.002;  // s, since the previous tick
   int deadlineMissStreak = 0;     // consecutive ticks that started late
+  int deadlineMissLimit = 5;      // the worker's watchdog limit: a streak this long → safe hold
 };
 
 // Implementations must not allocate, lock, block, throw or do I/O in tick(), adopt() or

@@ -334,6 +334,7 @@ void Worker::runTick(std::int64_t startNs, bool late, double measuredPeriod) noe
   context.period = static_cast<double>(periodNs_) * 1e-9;
   context.measuredPeriod = measuredPeriod;
   context.deadlineMissStreak = streak_;
+  context.deadlineMissLimit = options_.deadlineMissLimit;
 
   record_ = TelemetryRecord{};
   record_.tick = current_.ticks;

@@ -34,7 +34,8 @@ struct WorkerOptions {
   bool lockMemory = true;      // with realtimePriority: also try mlockall(MCL_CURRENT|MCL_FUTURE)
   double lateTolerance = 0.5;  // periods: a tick starting later than this after its release
                                // is an overrun (as is one after skipped releases)
-  int deadlineMissLimit = 5;   // streak counted as a watchdog trip (LoopStatistics)
+  int deadlineMissLimit = 5;   // a streak this long is a watchdog trip: counted (LoopStatistics)
+                               // and passed to the task (TickContext), which holds safely
   double stallPeriods = 10.0;  // a tick longer than this many periods is a stall
   std::uint64_t maxTicks = 0;  // 0: until the task finishes or stop is requested
   int consumers = 1;           // telemetry and event rings, one per reader (1 … 4)

@@ -186,7 +186,7 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
     reason = HoldReason::DeviceFault;
   } else if (robot.staleTicks > options_.staleTicks && now > 0.05) {
     reason = HoldReason::SensorSilent;
-  } else if (context.deadlineMissStreak >= options_.deadlineMissLimit) {
+  } else if (context.deadlineMissStreak >= context.deadlineMissLimit) {
     reason = HoldReason::DeadlineMisses;
   } else if (robot.nonFiniteTicks > options_.staleTicks) {
     reason = HoldReason::NonFiniteInput;

@@ -21,7 +21,6 @@ namespace handover::app {
 
 struct SimTaskOptions {
   int staleTicks = 5;                // no new fingertip sample for this many ticks: sensor silent
-  int deadlineMissLimit = 5;         // a streak this long: safe hold
   double carryPause = 2.0;           // s in Holding before an H2R+R2H run presents the object
   double trueMinimumInterval = 0.1;  // s between evaluations of the plant's true minimum grip
 };

@@ -22,3 +22,6 @@ handover_add_gtest(test_replay_cli SOURCES test_replay_cli.cpp LIBS handover_hea
 # A reduced seed batch of each shipped H2R → R2H scenario: no drops, no premature releases.
 handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless)
 set_tests_properties(${test_batch_TESTS} PROPERTIES TIMEOUT 900)
+
+# The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
+handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)

@@ -1,0 +1,178 @@
+// The task's watchdog on the simulated world (issue: "a sensor silent for more than a few
+// periods, a device fault or a missed deadline streak puts the task in a safe hold (grip kept,
+// arm stopped) and says why"): each fault injected while the robot carries the object after H2R.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "scenario_runner_support.hpp"
+
+namespace handover::app {
+namespace {
+
+// The H2R → R2H run of object A, driven tick by tick with a fault injected at `faultAt` (the
+// robot holds the object since ≈ 5.4 s and starts presenting it at ≈ 7.4 s).
+struct WatchdogRun {
+  std::vector<RuntimeEvent> events;
+  std::vector<TelemetryRecord> records;  // every tick from 0.5 s before the fault
+};
+
+constexpr double kFaultAt = 6.5;
+
+WatchdogRun runWithFault(const std::function<void(SimHandoverTask&, TickContext&)>& inject,
+                         double until,
+                         const std::function<void(SimHandoverTask&, TickContext&)>& clear = nullptr,
+                         double clearAt = 1e9) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
+  spec.duration = until;
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  SimHandoverTask task(spec, testing::defaultParameters(), curves);
+  WatchdogRun run;
+  task.setEventSink(
+      [](void* context, const RuntimeEvent& event) {
+        static_cast<WatchdogRun*>(context)->events.push_back(event);
+        return true;
+      },
+      &run);
+  TickContext context;
+  TelemetryRecord record;
+  bool injected = false;
+  bool cleared = false;
+  while (!task.finished()) {
+    if (!injected && task.time() >= kFaultAt) {
+      inject(task, context);
+      injected = true;
+    }
+    if (clear && !cleared && task.time() >= clearAt) {
+      clear(task, context);
+      cleared = true;
+    }
+    task.tick(context, record);
+    if (record.time >= kFaultAt - 0.5) run.records.push_back(record);
+    ++context.tick;
+  }
+  return run;
+}
+
+const RuntimeEvent* firstHold(const WatchdogRun& run) {
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind == RuntimeEvent::Kind::HoldEntered) return &e;
+  }
+  return nullptr;
+}
+
+const TelemetryRecord& recordAt(const WatchdogRun& run, double time) {
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time >= time) return r;
+  }
+  return run.records.back();
+}
+
+// Grip kept, arm stopped, object still held from the hold to `end`.
+void expectSafeHold(const WatchdogRun& run, double holdTime, double end) {
+  const TelemetryRecord& atHold = recordAt(run, holdTime);
+  const RobotTelemetry& robot0 = atHold.robots[0];
+  ASSERT_TRUE(robot0.trueContact) << "the robot was carrying the object when the fault came";
+  int checked = 0;
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time < holdTime + 0.01 || r.time > end) continue;
+    ++checked;
+    const RobotTelemetry& robot = r.robots[0];
+    EXPECT_NE(robot.holdReason, 0) << "t=" << r.time;
+    EXPECT_TRUE(robot.faultHold || robot.holdReason != 0) << "t=" << r.time;
+    EXPECT_GE(robot.gripReference, robot0.gripReference - 1e-9) << "grip lowered at t=" << r.time;
+    EXPECT_LE(robot.gripperWidth, robot0.gripperWidth + 5e-4) << "gripper opened at t=" << r.time;
+    EXPECT_TRUE(robot.trueContact) << "object lost at t=" << r.time;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(robot.armPosition[k], robot0.armPosition[k], 2e-3) << "arm moved at t=" << r.time;
+    }
+    EXPECT_NEAR(r.objectPosition[1], atHold.objectPosition[1], 3e-3) << "t=" << r.time;
+  }
+  EXPECT_GT(checked, static_cast<int>(0.9 * (end - holdTime - 0.01) / 0.002)) << "ticks checked";
+}
+
+TEST(TaskWatchdog, SilentSensorHoldsAndSaysWhy) {
+  // The fingertip sensors stop sending (status stale): after the staleness limit (5 ticks).
+  const WatchdogRun run = runWithFault(
+      [](SimHandoverTask& t, TickContext&) {
+        t.world().sensorModel(0).setStatus(drivers::DeviceStatus::Stale);
+      },
+      9.5);
+  const RuntimeEvent* hold = firstHold(run);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_EQ(hold->reason, HoldReason::SensorSilent);
+  EXPECT_GT(hold->time, kFaultAt);
+  EXPECT_LT(hold->time, kFaultAt + 0.02);  // 5 ticks of 2 ms, plus the sample period
+  expectSafeHold(run, hold->time, 9.5);
+}
+
+TEST(TaskWatchdog, DisconnectedSensorOrFaultedGripperIsADeviceFault) {
+  const WatchdogRun sensor = runWithFault(
+      [](SimHandoverTask& t, TickContext&) {
+        t.world().sensorModel(0).setStatus(drivers::DeviceStatus::Disconnected);
+      },
+      8.5);
+  const RuntimeEvent* hold = firstHold(sensor);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_EQ(hold->reason, HoldReason::DeviceFault);
+  EXPECT_LT(hold->time, kFaultAt + 0.006);
+  expectSafeHold(sensor, hold->time, 8.5);
+
+  const WatchdogRun gripper = runWithFault(
+      [](SimHandoverTask& t, TickContext&) {
+        t.world().gripperModel(0).setStatus(drivers::DeviceStatus::Fault, 7);
+      },
+      8.5);
+  hold = firstHold(gripper);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_EQ(hold->reason, HoldReason::DeviceFault);
+  expectSafeHold(gripper, hold->time, 8.5);
+}
+
+TEST(TaskWatchdog, DeadlineMissStreakHoldsUntilTheLoopKeepsTimeAgain) {
+  // The worker reports a streak of late ticks at its limit; when the loop keeps time again the
+  // hold is cleared and the task goes on (the R2H presentation starts afterwards).
+  const WatchdogRun run = runWithFault(
+      [](SimHandoverTask&, TickContext& c) { c.deadlineMissStreak = c.deadlineMissLimit; }, 12.0,
+      [](SimHandoverTask&, TickContext& c) { c.deadlineMissStreak = 0; }, 8.0);
+  const RuntimeEvent* hold = firstHold(run);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_EQ(hold->reason, HoldReason::DeadlineMisses);
+  expectSafeHold(run, hold->time, 7.99);
+  bool cleared = false;
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind == RuntimeEvent::Kind::HoldCleared) {
+      cleared = true;
+      EXPECT_EQ(e.reason, HoldReason::DeadlineMisses);
+      EXPECT_NEAR(e.time, 8.0, 0.005);
+    }
+  }
+  EXPECT_TRUE(cleared);
+  EXPECT_EQ(run.records.back().robots[0].holdReason, 0);
+}
+
+TEST(TaskWatchdog, EmergencyStopKeepsTheGripAndDoesNotResume) {
+  const WatchdogRun run = runWithFault(
+      [](SimHandoverTask& t, TickContext&) {
+        WorkerCommand c;
+        c.kind = WorkerCommand::Kind::EmergencyStop;
+        t.command(c);
+      },
+      9.5,
+      [](SimHandoverTask& t, TickContext&) {
+        WorkerCommand c;
+        c.kind = WorkerCommand::Kind::Resume;
+        t.command(c);
+      },
+      7.5);
+  const RuntimeEvent* hold = firstHold(run);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_EQ(hold->reason, HoldReason::EmergencyStop);
+  expectSafeHold(run, hold->time, 9.5);  // Resume does not end an e-stop
+}
+
+}  // namespace
+}  // namespace handover::app
