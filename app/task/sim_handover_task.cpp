@@ -120,9 +120,10 @@ void SimHandoverTask::command(const WorkerCommand& command) noexcept {
   }
 }
 
+// An e-stop does not end the task: it keeps ticking in the safe hold (grip kept, arm stopped)
+// until the operator stops it.
 bool SimHandoverTask::finished() const noexcept {
-  return stopped_ || emergencyStop_ || world_.time() >= scenario_.duration ||
-         world_.truth().dropped;
+  return stopped_ || world_.time() >= scenario_.duration || world_.truth().dropped;
 }
 
 sim::PlanarPose SimHandoverTask::graspTarget(int index) const {
