@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "command_outcome.hpp"
 #include "headless/headless_runner.hpp"
 #include "recording/recording_reader.hpp"
 
@@ -21,21 +22,11 @@ namespace {
 
 const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using Outcome = testing::CommandOutcome;
 
 Outcome run(const QStringList& arguments) {
-  std::ostringstream out;
-  std::ostringstream err;
-  Outcome o;
-  o.status =
-      runHeadless(QStringList{QStringLiteral("--headless")} + arguments, kResources, out, err);
-  o.out = out.str();
-  o.err = err.str();
-  return o;
+  return testing::runCommand(runHeadless, QStringList{QStringLiteral("--headless")} + arguments,
+                             kResources);
 }
 
 QString shippedScenario(const char* name) {

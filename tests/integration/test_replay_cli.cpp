@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "command_outcome.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"
 
@@ -21,20 +22,10 @@ namespace {
 
 const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using Outcome = testing::CommandOutcome;
 
 Outcome replay(const QStringList& arguments) {
-  std::ostringstream out;
-  std::ostringstream err;
-  Outcome o;
-  o.status = runReplayCommand(arguments, kResources, out, err);
-  o.out = out.str();
-  o.err = err.str();
-  return o;
+  return testing::runCommand(runReplayCommand, arguments, kResources);
 }
 
 QJsonObject readJson(const QString& path) {
