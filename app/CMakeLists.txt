@@ -1,4 +1,6 @@
-# handover_app: configuration loading, runtime and headless runner; handover-studio: main().
+# handover_app: configuration loading, task controller with its simulated camera stage (vision/),
+# runtime and headless runner; handover-studio: main().
+find_package(Threads REQUIRED)
 add_library(handover_app STATIC
   config/json_fields.cpp
   config/parameter_schema.cpp
@@ -10,9 +12,30 @@ add_library(handover_app STATIC
   runtime/machine_kind.cpp
   task/pose_servo.cpp
   task/sim_handover_task.cpp
+  vision/eye_in_hand.cpp
+  vision/sim_vision_stage.cpp
+  vision/vision_thread.cpp
 )
 target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim Qt6::Core PRIVATE handover_warnings)
+target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim
+  handover_sim_camera Qt6::Core Threads::Threads PRIVATE handover_warnings)
+# Where the task finds the objects' target images by default (SimTaskOptions::targetDirectory).
+target_compile_definitions(handover_app PRIVATE HANDOVER_TARGET_DIR="${HANDOVER_TARGET_DIR}")
+
+# The target image of every object of resources/objects.json at its grasp configuration, seen
+# by the simulated eye-in-hand camera (app/vision/eye_in_hand.hpp), rendered at build time into
+# the same folder as the simulated catalogue's (drivers/sim_camera).
+add_executable(handover_make_object_targets vision/make_object_targets.cpp)
+target_link_libraries(handover_make_object_targets PRIVATE handover_app handover_warnings)
+set(HANDOVER_OBJECTS_JSON "${CMAKE_SOURCE_DIR}/resources/objects.json")
+add_custom_command(
+  OUTPUT "${HANDOVER_TARGET_DIR}/object_targets.stamp"
+  COMMAND handover_make_object_targets "${HANDOVER_OBJECTS_JSON}" "${HANDOVER_TARGET_DIR}"
+  COMMAND ${CMAKE_COMMAND} -E touch "${HANDOVER_TARGET_DIR}/object_targets.stamp"
+  DEPENDS handover_make_object_targets "${HANDOVER_OBJECTS_JSON}"
+  COMMENT "Rendering the objects' target images (eye-in-hand grasp view)")
+add_custom_target(handover_object_targets ALL
+  DEPENDS "${HANDOVER_TARGET_DIR}/object_targets.stamp")
 
 add_subdirectory(recording)
 # The headless runner and the SPEC §8 score (handover_headless).
@@ -22,5 +45,6 @@ add_subdirectory(runtime)
 
 add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
+add_dependencies(handover-studio handover_object_targets)
 target_link_libraries(handover-studio PRIVATE handover_headless handover_app handover_ui
   handover_warnings)

@@ -197,6 +197,7 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
     task.tick(context, record);
     metrics.onRecord(record);
     if (observer != nullptr) observer->onRecord(record);
+    task.betweenTicks();  // lockstep: the simulated camera's frame when one is due
     ++context.tick;
   }
   metrics.finish();

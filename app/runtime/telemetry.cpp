@@ -103,6 +103,8 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("grip_reference", "N", r.gripReference),
       HANDOVER_ROBOT_COLUMN("dynamic_force", "N", r.dynamicForce),
       HANDOVER_ROBOT_COLUMN("servo_error", "m", r.servoError),
+      HANDOVER_ROBOT_COLUMN("vision_frames", "1", r.visionFrames),
+      HANDOVER_ROBOT_COLUMN("vision_grasp_reached", "1", r.visionGraspReached),
       HANDOVER_ROBOT_COLUMN("gripper_width", "m", r.gripperWidth),
       HANDOVER_ROBOT_COLUMN("gripper_force", "N", r.gripperMeasuredForce),
       HANDOVER_ROBOT_COLUMN("arm_x", "m", r.armPosition[0]),

@@ -37,9 +37,11 @@ struct RobotTelemetry {
   std::uint8_t armMotion = 0;  // core::fsm::ArmMotionKind
   bool servoEnabled = false;
   bool faultHold = false;
-  double gripReference = 0.0;  // N
-  double dynamicForce = 0.0;   // f_nd (N)
-  double servoError = 0.0;     // ‖e‖ (m)
+  double gripReference = 0.0;       // N
+  double dynamicForce = 0.0;        // f_nd (N)
+  double servoError = 0.0;          // ‖e‖ (m)
+  std::uint32_t visionFrames = 0;   // frameCount of the VisionOutput read this tick (0: none)
+  bool visionGraspReached = false;  // that output's graspReached (and it was usable)
   // Devices.
   double gripperWidth = 0.0;                        // m
   double gripperMeasuredForce = 0.0;                // N

@@ -61,6 +61,10 @@ class TickTask {
   virtual void command(const WorkerCommand& command) noexcept = 0;
   virtual bool finished() const noexcept = 0;
   virtual double time() const noexcept = 0;  // s, the task's clock (the source's)
+  // Lockstep only: the non-realtime work a lockstep driver (the headless runner, a test, the
+  // worker in LoopMode::Lockstep) runs on its own thread between two ticks, e.g. the simulated
+  // camera's frame (SimHandoverTask). May allocate; never called by the real-time loop.
+  virtual void betweenTicks() noexcept {}
 
   // Where tick() puts its events (a ring the worker owns); set once before the first tick.
   using EventSink = bool (*)(void* context, const RuntimeEvent& event);

@@ -299,6 +299,7 @@ void Worker::loop() noexcept {
     }
 
     runTick(start, late, measured);
+    if (lockstep) task_.betweenTicks();  // outside the tick's execution time
     ++release;
     if (current_.ticks % static_cast<std::uint64_t>(options_.statisticsInterval) == 0)
       publishStatistics();

@@ -2,8 +2,12 @@
 #include "task/sim_handover_task.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "fsm/estimate_inputs.hpp"
+#include "vision/target_image.hpp"
 
 namespace handover::app {
 namespace {
@@ -27,6 +31,47 @@ Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
   y.z() = 0.0;
   const double n = y.norm();
   return n > 1e-9 ? Eigen::Vector3d(-y / n) : Eigen::Vector3d(0.0, 0.0, 0.0);
+}
+
+std::string formatted(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+// The H2R robot's camera: the object's textured shape, its target image (rendered at build time
+// by handover_make_object_targets at the object's default grasp), the pipeline with t_f, λ, ε_v.
+std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenario,
+                                                const core::ControlParameters& parameters,
+                                                const SimTaskOptions& options) {
+  const sim::RobotSpec& robot = scenario.robots.front();
+  const sim::Vector2 targetGrasp = -scenario.object.graspToCog;
+  if ((robot.graspPoint - targetGrasp).norm() > 1e-3 ||
+      std::abs(std::remainder(robot.graspAngle - kTargetGraspAngle, 2.0 * M_PI)) > 1e-3) {
+    throw std::invalid_argument(
+        "scenario '" + scenario.name + "': robots[0] grasp_point (" +
+        formatted(robot.graspPoint.x()) + ", " + formatted(robot.graspPoint.y()) +
+        ") / grasp_angle " + formatted(robot.graspAngle) + " differ from the grasp of object " +
+        scenario.object.id + "'s target image; allowed for H2R: grasp_point (" +
+        formatted(targetGrasp.x()) + ", " + formatted(targetGrasp.y()) + ") (−grasp_to_cog) " +
+        "and grasp_angle " + formatted(kTargetGraspAngle));
+  }
+  SimVisionOptions vision = options.vision;
+  vision.pipeline.trajectoryDuration = parameters.servoTrajectoryTime;  // t_f, Eq. 5
+  vision.pipeline.gain = parameters.servoGain;                          // λ, Eq. 4
+  vision.pipeline.epsilon = parameters.servoTolerance;                  // ε_v, Eq. 7
+  vision.camera.seed = static_cast<std::uint32_t>(scenario.seed * 2654435761u + 17u);
+  const std::string directory =
+      options.targetDirectory.empty() ? std::string(HANDOVER_TARGET_DIR) : options.targetDirectory;
+  core::TargetExpectation expected;
+  expected.width = vision.camera.width;
+  expected.height = vision.camera.height;
+  const core::TargetImage target =
+      core::loadTargetImage(directory + "/" + objectTargetFileName(scenario.object.id), expected);
+  const Eigen::Vector3d size(scenario.object.extent.x(), scenario.object.extent.y(),
+                             scenario.object.width);
+  return std::make_unique<SimVisionStage>(simulatedObject(scenario.object.id, size), target,
+                                          vision);
 }
 
 }  // namespace
@@ -68,11 +113,40 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
   for (int i = 0; i < robotCount_; ++i) {
     Robot& robot = robots_[i];
     if (scenario.robots[i].startsHolding) robot.grip.reset(scenario.robots[i].initialGrip);
-    if (robot.machine == MachineKind::H2R || robot.machine == MachineKind::R2RReceiver) {
+    if (robot.machine == MachineKind::R2RReceiver) {
       robot.servo.start(0.0, world_.armModel(i).pose(), graspTarget(i),
                         parameters.servoTrajectoryTime);
     }
   }
+  if (robotCount_ > 0 && robots_[0].machine == MachineKind::H2R) {
+    visionRobot_ = 0;
+    vision_ = makeVisionStage(scenario, parameters, options_);
+    visionStaleLimit_ =
+        options_.vision.latency + options_.visionStalePeriods / options_.vision.frameRate;
+    publishCameraPoses();  // the scene at t = 0
+    if (options_.vision.mode == VisionMode::Thread) {
+      visionThread_ = std::make_unique<VisionThread>(*vision_);
+      visionThread_->start();
+    }
+  }
+}
+
+void SimHandoverTask::betweenTicks() noexcept {
+  if (vision_ != nullptr && options_.vision.mode == VisionMode::Lockstep) vision_->stepLockstep();
+}
+
+void SimHandoverTask::publishCameraPoses() noexcept {
+  if (vision_ == nullptr) return;
+  const Robot& robot = robots_[visionRobot_];
+  CameraPoses poses;
+  poses.sequence = ++posesSequence_;
+  poses.time = world_.time();
+  poses.gripper = PlanarPoseValue::of(world_.plant().gripper(visionRobot_).pose);  // truth: where
+  poses.object = PlanarPoseValue::of(world_.plant().objectPose());  // the camera really is
+  poses.framesWanted =
+      robot.machine == MachineKind::H2R && (robot.h2r.state() == core::fsm::H2rState::Init ||
+                                            robot.h2r.state() == core::fsm::H2rState::Grasp);
+  vision_->publishPoses(poses);
 }
 
 void SimHandoverTask::adopt(const core::ControlParameters& parameters,
@@ -197,11 +271,32 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   const core::GraspEstimate& e =
       robot.estimator->step(sample.fingers[0], sample.fingers[1], worldFromGrasp, context.period);
 
-  // The servo (stand-in for the camera pipeline) follows the grasp pose from the truth.
+  // The servo. H2R: the camera's newest VisionOutput (SPEC §4), its Eq. 4 twist turned into the
+  // gripper's planar twist; a missing, stale or lost output is no servo (the FSM stops the arm
+  // and does not close). R2R receiver: the pose-based stand-in on the world's truth.
   const sim::PlanarPose pose = planarPose(arm.pose);
-  PoseServo::Output servo;
-  if (robot.servo.active()) {
-    servo = robot.servo.step(now, pose, graspTarget(index), parameters_.servoGain);
+  bool servoAvailable = false;
+  sim::PlanarTwist servoTwist;
+  double servoErrorNorm = 0.0;
+  bool servoTrajectoryEnded = false;
+  if (index == visionRobot_) {
+    const core::VisionOutput& vision = vision_->latestOutput();  // triple buffer: no allocation
+    const bool fresh = vision.frameCount > 0 && now - vision.stamp <= visionStaleLimit_;
+    servoAvailable = fresh && !vision.objectLost;
+    servoErrorNorm = vision.errorNorm;
+    servoTrajectoryEnded = vision.trajectoryEnded;
+    if (servoAvailable) {
+      servoTwist = gripperTwistFromCamera(vision.twist, pose.angle, vision_->gripperFromCamera());
+    }
+    out.visionFrames = vision.frameCount;
+    out.visionGraspReached = servoAvailable && vision.graspReached;
+  } else if (robot.servo.active()) {
+    const PoseServo::Output servo =
+        robot.servo.step(now, pose, graspTarget(index), parameters_.servoGain);
+    servoAvailable = true;
+    servoTwist = servo.twist;
+    servoErrorNorm = servo.errorNorm;
+    servoTrajectoryEnded = servo.trajectoryEnded;
   }
 
   core::fsm::FsmInputs in;
@@ -210,9 +305,9 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   in.valid = !holding && e.valid && robot.staleTicks <= options_.staleTicks && finite;
   core::fsm::copyEstimateInputs(e, in);
   in.gripForceReference = robot.grip.forceReference();
-  in.visionValid = robot.servo.active();
-  in.servoTrajectoryEnded = servo.trajectoryEnded;
-  in.servoErrorNorm = servo.errorNorm;
+  in.visionValid = servoAvailable;
+  in.servoTrajectoryEnded = servoTrajectoryEnded;
+  in.servoErrorNorm = servoErrorNorm;  // Init → Grasp: t ≥ t_f ∧ ‖e‖ < ε_v (graspReached)
   in.completedMotionId = arm.completedMotionId;
   in.retreatDirection = retreatDirection(worldFromGrasp);
   if (robot.machine == MachineKind::R2RReceiver) {
@@ -257,12 +352,12 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
 
   drivers::ArmCommand armCommand;
   if (!holding && !decision.faultHold) {
-    if (decision.arm.kind == core::fsm::ArmMotionKind::Servo && robot.servo.active()) {
+    if (decision.arm.kind == core::fsm::ArmMotionKind::Servo && servoAvailable) {
       const Eigen::Vector3d linear =
           sim::worldFromPlane() *
-          Eigen::Vector3d(servo.twist.linear.x(), servo.twist.linear.y(), 0.0);
+          Eigen::Vector3d(servoTwist.linear.x(), servoTwist.linear.y(), 0.0);
       const Eigen::Vector3d angular =
-          sim::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, servo.twist.angular);
+          sim::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, servoTwist.angular);
       armCommand.kind = drivers::ArmCommand::Kind::Twist;
       armCommand.twist << linear, angular;
     } else if (decision.arm.isRelativeMotion()) {
@@ -275,11 +370,6 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
     }
   }
   world_.arm(index).command(armCommand);
-  if (!decision.servoEnabled && robot.servo.active() && robot.machine == MachineKind::H2R &&
-      robot.h2r.state() != core::fsm::H2rState::Init &&
-      robot.h2r.state() != core::fsm::H2rState::Grasp) {
-    robot.servo.stop();
-  }
 
   // Machine hand-over: after H2R the robot carries the object, then presents it (paper §4.2).
   if (robot.machine == MachineKind::H2R && robot.h2r.finished() &&
@@ -349,7 +439,7 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   out.faultHold = decision.faultHold || holding;
   out.gripReference = grip.forceReference;
   out.dynamicForce = grip.dynamicForce;
-  out.servoError = servo.errorNorm;
+  out.servoError = servoErrorNorm;
   out.gripperWidth = gripper.width;
   out.gripperMeasuredForce = gripper.measuredForce;
   const Eigen::Quaterniond q(arm.pose.linear());
@@ -418,6 +508,7 @@ void SimHandoverTask::tick(const TickContext& context, TelemetryRecord& record) 
   for (int i = 0; i < robotCount_; ++i) stepRobot(i, context, record.robots[i]);
   world_.step(context.period);
   fillTruth(record);
+  publishCameraPoses();  // what the camera sees after this tick (read by the vision step)
 }
 
 }  // namespace handover::app

@@ -1,12 +1,15 @@
 // The handover task on the simulated world: each tick reads the robots' ports, runs the grasp
 // estimator, the active state machine and the grip controller for every robot, sends the
 // commands, and steps the world in lockstep. The two R2R robots are independent controllers that
-// only meet through the plant. Also the safe hold (sensor silent, device fault, deadline misses,
-// operator hold, e-stop) and the telemetry record of every tick.
+// only meet through the plant. The H2R servo phase is driven by the eye-in-hand camera
+// (app/vision: the newest VisionOutput read each tick, the camera poses published each tick).
+// Also the safe hold (sensor silent, device fault, deadline misses, operator hold, e-stop) and
+// the telemetry record of every tick.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <string>
 
 #include "contact/limit_surface.hpp"
 #include "control/grip_controller.hpp"
@@ -16,6 +19,8 @@
 #include "runtime/machine_kind.hpp"
 #include "runtime/tick_task.hpp"
 #include "task/pose_servo.hpp"
+#include "vision/sim_vision_stage.hpp"
+#include "vision/vision_thread.hpp"
 
 namespace handover::app {
 
@@ -24,6 +29,12 @@ struct SimTaskOptions {
   int deadlineMissLimit = 5;         // a streak this long: safe hold
   double carryPause = 2.0;           // s in Holding before an H2R+R2H run presents the object
   double trueMinimumInterval = 0.1;  // s between evaluations of the plant's true minimum grip
+  // The H2R robot's eye-in-hand camera (frame rate, latency, lockstep or thread). Its
+  // pipeline's t_f, λ and ε_v are the parameters' at construction.
+  SimVisionOptions vision;
+  double visionStalePeriods = 3.0;  // an output older than latency + this many frame periods
+                                    // is stale: vision invalid (the arm stops)
+  std::string targetDirectory;      // object_<id>.hvt; empty: the build's resources/targets
 };
 
 class SimHandoverTask : public TickTask {
@@ -36,6 +47,8 @@ class SimHandoverTask : public TickTask {
   void tick(const TickContext& context, TelemetryRecord& record) noexcept override;
   void adopt(const core::ControlParameters& parameters, std::uint32_t version) noexcept override;
   void command(const WorkerCommand& command) noexcept override;
+  // Lockstep vision: the camera frame when one is due (SimVisionStage::stepLockstep).
+  void betweenTicks() noexcept override;
   bool finished() const noexcept override;
   double time() const noexcept override { return world_.time(); }
 
@@ -43,6 +56,9 @@ class SimHandoverTask : public TickTask {
   const drivers::sim::SimWorld& world() const { return world_; }
   MachineKind machine(int robot) const { return robots_[robot].machine; }
   HoldReason holdReason(int robot) const { return robots_[robot].hold; }
+  // The H2R robot's camera stage (nullptr without an H2R phase) and its thread (Thread mode).
+  SimVisionStage* vision() { return vision_.get(); }
+  VisionThread* visionThread() { return visionThread_.get(); }
 
  private:
   struct Robot {
@@ -53,7 +69,7 @@ class SimHandoverTask : public TickTask {
     core::fsm::R2hFsm r2h;
     core::fsm::R2rGiverFsm giver;
     core::fsm::R2rReceiverFsm receiver;
-    PoseServo servo;
+    PoseServo servo;  // R2R receiver: the pose-based stand-in servo (no camera there yet)
     std::uint32_t lastSequence = 0;
     int staleTicks = 0;
     int nonFiniteTicks = 0;
@@ -69,6 +85,7 @@ class SimHandoverTask : public TickTask {
   void setHold(int index, HoldReason reason) noexcept;
   drivers::sim::PlanarPose graspTarget(int index) const;
   void fillTruth(TelemetryRecord& record) noexcept;
+  void publishCameraPoses() noexcept;
 
   drivers::sim::ScenarioSpec scenario_;
   core::ControlParameters parameters_;
@@ -82,6 +99,11 @@ class SimHandoverTask : public TickTask {
   bool emergencyStop_ = false;
   std::uint32_t parameterVersion_ = 0;
   std::array<drivers::sim::Vector2, kMaxRobots> graspPoints_{};  // current grasp, object frame
+  int visionRobot_ = -1;           // the robot carrying the camera (H2R), −1: none
+  double visionStaleLimit_ = 0.0;  // s, age beyond which an output is not used
+  std::uint64_t posesSequence_ = 0;
+  std::unique_ptr<SimVisionStage> vision_;
+  std::unique_ptr<VisionThread> visionThread_;  // declared after vision_: stopped first
 };
 
 }  // namespace handover::app

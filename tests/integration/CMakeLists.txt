@@ -15,3 +15,9 @@ handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp
   LIBS handover_headless handover_recording)
 handover_add_gtest(test_task_allocation SOURCES test_task_allocation.cpp
   LIBS handover_app handover_allocation_counter)
+
+# The task's H2R servo loads the objects' target images (rendered at build time).
+foreach(test_target test_end_to_end test_headless_cli test_record_replay_sim test_task_allocation
+        explore_e2e)
+  add_dependencies(${test_target} handover_object_targets)
+endforeach()

@@ -50,6 +50,7 @@ inline ScenarioRun runScenario(const drivers::sim::ScenarioSpec& spec,
   while (!task.finished()) {
     task.tick(context, record);
     if (context.tick % keepEvery == 0) run.records.push_back(record);
+    task.betweenTicks();  // the simulated camera's frame (lockstep vision)
     ++context.tick;
   }
   run.dropped = task.world().truth().dropped;
