@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -108,7 +109,7 @@ const std::vector<std::string> kH2rThenR2h{
 class H2rThenR2h : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(H2rThenR2h, PaperSequenceWithSafePassingAndRelease) {
-  const ScenarioRun run = runShipped(GetParam(), 27.0);
+  const ScenarioRun run = runShipped(GetParam(), 29.0);
   // The FSM sequence of paper §4.2: the receiver shares, withdraws (back to Wait by Eq. 15),
   // shares again and pulls (Eq. 16); the touches before never start Sharing.
   EXPECT_EQ(transitionsOf(run, 0), kH2rThenR2h);
@@ -130,13 +131,76 @@ TEST_P(H2rThenR2h, PaperSequenceWithSafePassingAndRelease) {
   EXPECT_GT(transitionTime(run, "R2H", "Sharing") - transitionTime(run, "R2H", "Wait"), 5.5);
 }
 
+// The H2R servo phase goes through the eye-in-hand camera (SPEC §4): Init → Grasp when the
+// vision output says the grasp is reached (t ≥ t_f of Eq. 5 and ‖e‖ < ε_v), ‖e‖ starts at 0
+// (T(0) = I) and rises to one clear maximum while the reference runs, then falls below ε_v.
+TEST_P(H2rThenR2h, ServoPhaseThroughTheCamera) {
+  sim::ScenarioSpec spec = testing::shippedScenario(GetParam());
+  spec.duration = 11.0;  // the H2R phase
+  const core::ControlParameters parameters = testing::defaultParameters();
+  const ScenarioRun run = testing::runScenario(spec, parameters, 1);
+  const RuntimeEvent* grasp = nullptr;
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind == RuntimeEvent::Kind::Transition && std::string(e.transition.to) == "Grasp") {
+      grasp = &e;
+      break;
+    }
+  }
+  ASSERT_NE(grasp, nullptr) << "H2R never reached Grasp";
+  const double errorAtGrasp = grasp->transition.value("|e|");
+  std::printf("%s: Init > Grasp at %.3f s, |e| = %.3f mm\n", GetParam(), grasp->time,
+              1e3 * errorAtGrasp);
+  EXPECT_LT(errorAtGrasp, parameters.servoTolerance);  // ε_v = 2 mm
+  // The Init ticks with a vision output, and the tick of the transition.
+  std::vector<const TelemetryRecord*> servo;
+  const TelemetryRecord* atGrasp = nullptr;
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time < grasp->time && r.robots[0].visionFrames > 0) servo.push_back(&r);
+    if (r.time == grasp->time) atGrasp = &r;
+  }
+  ASSERT_NE(atGrasp, nullptr);
+  EXPECT_TRUE(atGrasp->robots[0].visionGraspReached);
+  EXPECT_TRUE(atGrasp->robots[0].visionValid);
+  EXPECT_TRUE(atGrasp->robots[0].servoTrajectoryEnded);
+  EXPECT_DOUBLE_EQ(atGrasp->robots[0].servoError, errorAtGrasp);
+  ASSERT_GT(servo.size(), 100u);
+  EXPECT_EQ(servo.front()->robots[0].servoError, 0.0);  // e(0) = 0
+  // Vision frames keep coming at the camera rate (30 Hz) through Init.
+  const double frames =
+      servo.back()->robots[0].visionFrames - servo.front()->robots[0].visionFrames;
+  EXPECT_NEAR(frames / (servo.back()->time - servo.front()->time), 30.0, 1.5);
+  std::size_t peak = 0;
+  for (std::size_t k = 0; k < servo.size(); ++k) {
+    if (servo[k]->robots[0].servoError > servo[peak]->robots[0].servoError) peak = k;
+  }
+  const double peakError = servo[peak]->robots[0].servoError;
+  const double start = servo.front()->time;
+  EXPECT_GT(peakError, 10.0 * parameters.servoTolerance);  // a real approach, not a jitter
+  // The maximum comes while the reference runs (t_f), not at the start or the end.
+  EXPECT_GT(servo[peak]->time - start, 0.3);
+  EXPECT_LT(servo[peak]->time - start, parameters.servoTrajectoryTime + 0.5);
+  // Rising up to the maximum (up to measurement noise and the giver's turn), ...
+  for (std::size_t k = 1; k <= peak; ++k) {
+    EXPECT_GE(servo[k]->robots[0].servoError, servo[k - 1]->robots[0].servoError - 0.003)
+        << "t=" << servo[k]->time;
+  }
+  // ... then below half the maximum for the last second before the grasp (the giver's move
+  // at 5 s shows as a bump smaller than the approach's maximum).
+  for (std::size_t k = peak; k < servo.size(); ++k) {
+    EXPECT_LT(servo[k]->robots[0].servoError, peakError + 1e-12);
+    if (servo[k]->time > grasp->time - 1.0) {
+      EXPECT_LT(servo[k]->robots[0].servoError, 0.5 * peakError) << "t=" << servo[k]->time;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rThenR2h,
                          ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
                                            "h2r_r2h_object_C.json"));
 
 TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
-  const HandoverFacts full = factsOf(runShipped("h2r_r2h_object_A.json", 12.0));
-  const HandoverFacts empty = factsOf(runShipped("h2r_r2h_object_B.json", 12.0));
+  const HandoverFacts full = factsOf(runShipped("h2r_r2h_object_A.json", 16.0));
+  const HandoverFacts empty = factsOf(runShipped("h2r_r2h_object_B.json", 16.0));
   // Paper §4.2 / SPEC §7: after H2R, A: f_t ≈ 3.1 N, f_n ≈ 5 N; B: f_t ≈ 1 N, f_n ≈ 2.4 N.
   EXPECT_NEAR(full.holdingShear, 2.85, 0.6);
   EXPECT_NEAR(empty.holdingShear, 1.0, 0.4);

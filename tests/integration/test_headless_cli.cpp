@@ -137,7 +137,7 @@ TEST(HeadlessCli, UsageErrorsExit2) {
 
 TEST(HeadlessCli, ShortBatchWritesAReportWithTheDocumentedKeys) {
   QTemporaryDir dir;
-  const QString scenario = shortH2rScenario(dir, 6.0);
+  const QString scenario = shortH2rScenario(dir, 10.0);  // camera servo: grasp at ≈ 7.5 s
   const QString report = dir.filePath(QStringLiteral("report.json"));
   const Outcome o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--seeds"),
                          QStringLiteral("2"), QStringLiteral("--seed"), QStringLiteral("5"),

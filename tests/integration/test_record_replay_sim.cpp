@@ -19,7 +19,7 @@ namespace {
 
 TEST(RecordReplaySim, ReplayWithTheSameParametersReproducesTheRecordedTransitions) {
   drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_B.json");
-  spec.duration = 24.0;
+  spec.duration = 28.0;  // the R2H release comes ≈ 25 s in (camera-driven H2R first)
   const core::ControlParameters parameters = testing::defaultParameters();
   QTemporaryDir folder;
   const QString csv = folder.filePath(QStringLiteral("run.csv"));

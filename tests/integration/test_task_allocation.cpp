@@ -1,6 +1,8 @@
 // The task controller's tick on the simulated world allocates nothing (DESIGN.md): a whole
-// H2R+R2H run and an R2R run, estimator, state machines, grip control and the plant's lockstep
-// steps included, under the counting operator new.
+// H2R+R2H run (its servo phase through the camera: the tick reads the vision output and
+// publishes the camera poses) and an R2R run, estimator, state machines, grip control and the
+// plant's lockstep steps included, under the counting operator new. The lockstep vision step
+// between the ticks allocates (OpenCV) and is not counted: it is not part of the tick.
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
@@ -23,18 +25,23 @@ long allocationsDuringTicks(const char* file, double seconds) {
       &events);
   TickContext context;
   TelemetryRecord record;
-  const long before = handover::testing::allocationCount();
+  long allocations = 0;
   while (!task.finished()) {
+    const long before = handover::testing::allocationCount();
     task.tick(context, record);
+    allocations += handover::testing::allocationCount() - before;
+    task.betweenTicks();  // the camera frame when one is due (outside the tick)
     ++context.tick;
   }
-  const long allocations = handover::testing::allocationCount() - before;
   EXPECT_GE(events, 3) << file;  // the run did go through its transitions
+  if (task.vision() != nullptr) {
+    EXPECT_GT(task.vision()->timing().frames, 100u) << file;  // the servo ran on camera frames
+  }
   return allocations;
 }
 
 TEST(TaskAllocation, TicksOnTheSimulatedWorldAllocateNothing) {
-  EXPECT_EQ(allocationsDuringTicks("h2r_r2h_object_B.json", 24.0), 0);
+  EXPECT_EQ(allocationsDuringTicks("h2r_r2h_object_B.json", 28.0), 0);
   EXPECT_EQ(allocationsDuringTicks("r2r_object_C.json", 8.0), 0);
 }
 
