@@ -37,8 +37,15 @@ core::VisionOutput SimVisionStage::processFrame(const CameraPoses& poses) {
   const auto start = std::chrono::steady_clock::now();
   core::VisionOutput out;
   try {
-    camera_.render(cameraFromObject(poses.gripper.pose(), poses.object.pose(), gripperFromCamera_),
-                   frame_);
+    if (covered_) {
+      const drivers::SimCameraConfig& c = camera_.config();
+      frame_.color.resize(c.height, c.width, c.background);
+      frame_.depth.resize(c.height, c.width, 0.0f);
+      frame_.intrinsics = camera_.intrinsics();
+    } else {
+      camera_.render(
+          cameraFromObject(poses.gripper.pose(), poses.object.pose(), gripperFromCamera_), frame_);
+    }
     frame_.stamp = poses.time;
     ++frame_.sequence;
     out = pipeline_.processFrame(frame_, poses.time);

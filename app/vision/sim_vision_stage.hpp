@@ -83,6 +83,10 @@ class SimVisionStage {
   // Returns true when a frame was processed.
   bool stepLockstep();
 
+  // Vision side: the lens is covered (or the object hidden): frames show nothing but the
+  // background, so the pipeline loses the object. For tests and demonstrations.
+  void setCameraCovered(bool covered) { covered_ = covered; }
+
   const FrameTiming& timing() const { return timing_; }
   std::uint64_t failedFrames() const { return failedFrames_; }
   const core::VisionPipeline& pipeline() const { return pipeline_; }
@@ -102,6 +106,7 @@ class SimVisionStage {
   std::uint64_t nextFrameIndex_ = 0;
   FrameTiming timing_;
   std::uint64_t failedFrames_ = 0;
+  bool covered_ = false;
 };
 
 }  // namespace handover::app

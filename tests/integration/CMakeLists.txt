@@ -21,3 +21,7 @@ foreach(test_target test_end_to_end test_headless_cli test_record_replay_sim tes
         explore_e2e)
   add_dependencies(${test_target} handover_object_targets)
 endforeach()
+
+# The vision stage wired to the task: the real-time vision thread, object lost.
+handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime)
+add_dependencies(test_vision_wiring handover_object_targets)

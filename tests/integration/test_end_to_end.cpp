@@ -101,44 +101,11 @@ ScenarioRun runShipped(const std::string& file, double duration) {
   return testing::runScenario(spec, testing::defaultParameters(), 1);
 }
 
-const std::vector<std::string> kH2rThenR2h{
-    "H2R:Init>Grasp",   "H2R:Grasp>MoveBack",  "H2R:MoveBack>Holding",
-    "R2H:Init>Wait",    "R2H:Wait>Sharing",    "R2H:Sharing>Wait",
-    "R2H:Wait>Sharing", "R2H:Sharing>Release", "R2H:Release>End"};
-
-class H2rThenR2h : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(H2rThenR2h, PaperSequenceWithSafePassingAndRelease) {
-  const ScenarioRun run = runShipped(GetParam(), 29.0);
-  // The FSM sequence of paper §4.2: the receiver shares, withdraws (back to Wait by Eq. 15),
-  // shares again and pulls (Eq. 16); the touches before never start Sharing.
-  EXPECT_EQ(transitionsOf(run, 0), kH2rThenR2h);
-  EXPECT_FALSE(run.dropped);
-  const HandoverFacts f = factsOf(run);
-  // Passing (cue → full load on the robot) ≈ 400 ms in the paper: within 0.2–0.8 s.
-  EXPECT_GT(f.giverReleased - f.cue, 0.2);
-  EXPECT_LT(f.giverReleased - f.cue, 0.8);
-  // Release ≈ 360 ms after the pull cue in the paper: within 0.2–0.8 s.
-  EXPECT_GT(f.robotReleased - f.pullStart, 0.2);
-  EXPECT_LT(f.robotReleased - f.pullStart, 0.8);
-  // No premature release: the receiver carries at least 90% of the weight when the robot opens.
-  EXPECT_GT(f.supportAtRelease, 0.9);
-  // After the release the receiver holds the object.
-  EXPECT_EQ(run.records.back().receiverPhase,
-            static_cast<std::uint8_t>(sim::HumanReceiver::Phase::Holding));
-  // The first Sharing comes with the first share (6 s into the receiver's timeline), not with
-  // the touches before it.
-  EXPECT_GT(transitionTime(run, "R2H", "Sharing") - transitionTime(run, "R2H", "Wait"), 5.5);
-}
-
 // The H2R servo phase goes through the eye-in-hand camera (SPEC §4): Init → Grasp when the
 // vision output says the grasp is reached (t ≥ t_f of Eq. 5 and ‖e‖ < ε_v), ‖e‖ starts at 0
 // (T(0) = I) and rises to one clear maximum while the reference runs, then falls below ε_v.
-TEST_P(H2rThenR2h, ServoPhaseThroughTheCamera) {
-  sim::ScenarioSpec spec = testing::shippedScenario(GetParam());
-  spec.duration = 11.0;  // the H2R phase
+void expectServoPhaseThroughTheCamera(const ScenarioRun& run, const char* name) {
   const core::ControlParameters parameters = testing::defaultParameters();
-  const ScenarioRun run = testing::runScenario(spec, parameters, 1);
   const RuntimeEvent* grasp = nullptr;
   for (const RuntimeEvent& e : run.events) {
     if (e.kind == RuntimeEvent::Kind::Transition && std::string(e.transition.to) == "Grasp") {
@@ -148,8 +115,7 @@ TEST_P(H2rThenR2h, ServoPhaseThroughTheCamera) {
   }
   ASSERT_NE(grasp, nullptr) << "H2R never reached Grasp";
   const double errorAtGrasp = grasp->transition.value("|e|");
-  std::printf("%s: Init > Grasp at %.3f s, |e| = %.3f mm\n", GetParam(), grasp->time,
-              1e3 * errorAtGrasp);
+  std::printf("%s: Init > Grasp at %.3f s, |e| = %.3f mm\n", name, grasp->time, 1e3 * errorAtGrasp);
   EXPECT_LT(errorAtGrasp, parameters.servoTolerance);  // ε_v = 2 mm
   // The Init ticks with a vision output, and the tick of the transition.
   std::vector<const TelemetryRecord*> servo;
@@ -192,6 +158,37 @@ TEST_P(H2rThenR2h, ServoPhaseThroughTheCamera) {
       EXPECT_LT(servo[k]->robots[0].servoError, 0.5 * peakError) << "t=" << servo[k]->time;
     }
   }
+}
+
+const std::vector<std::string> kH2rThenR2h{
+    "H2R:Init>Grasp",   "H2R:Grasp>MoveBack",  "H2R:MoveBack>Holding",
+    "R2H:Init>Wait",    "R2H:Wait>Sharing",    "R2H:Sharing>Wait",
+    "R2H:Wait>Sharing", "R2H:Sharing>Release", "R2H:Release>End"};
+
+class H2rThenR2h : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(H2rThenR2h, PaperSequenceWithSafePassingAndRelease) {
+  const ScenarioRun run = runShipped(GetParam(), 29.0);
+  // The FSM sequence of paper §4.2: the receiver shares, withdraws (back to Wait by Eq. 15),
+  // shares again and pulls (Eq. 16); the touches before never start Sharing.
+  EXPECT_EQ(transitionsOf(run, 0), kH2rThenR2h);
+  EXPECT_FALSE(run.dropped);
+  expectServoPhaseThroughTheCamera(run, GetParam());
+  const HandoverFacts f = factsOf(run);
+  // Passing (cue → full load on the robot) ≈ 400 ms in the paper: within 0.2–0.8 s.
+  EXPECT_GT(f.giverReleased - f.cue, 0.2);
+  EXPECT_LT(f.giverReleased - f.cue, 0.8);
+  // Release ≈ 360 ms after the pull cue in the paper: within 0.2–0.8 s.
+  EXPECT_GT(f.robotReleased - f.pullStart, 0.2);
+  EXPECT_LT(f.robotReleased - f.pullStart, 0.8);
+  // No premature release: the receiver carries at least 90% of the weight when the robot opens.
+  EXPECT_GT(f.supportAtRelease, 0.9);
+  // After the release the receiver holds the object.
+  EXPECT_EQ(run.records.back().receiverPhase,
+            static_cast<std::uint8_t>(sim::HumanReceiver::Phase::Holding));
+  // The first Sharing comes with the first share (6 s into the receiver's timeline), not with
+  // the touches before it.
+  EXPECT_GT(transitionTime(run, "R2H", "Sharing") - transitionTime(run, "R2H", "Wait"), 5.5);
 }
 
 INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rThenR2h,
