@@ -5,6 +5,8 @@
 // between the ticks allocates (OpenCV) and is not counted: it is not part of the tick.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "allocation_counter.hpp"
 #include "scenario_runner_support.hpp"
 
@@ -35,7 +37,11 @@ long allocationsDuringTicks(const char* file, double seconds) {
   }
   EXPECT_GE(events, 3) << file;  // the run did go through its transitions
   if (task.vision() != nullptr) {
-    EXPECT_GT(task.vision()->timing().frames, 100u) << file;  // the servo ran on camera frames
+    const FrameTiming& timing = task.vision()->timing();
+    EXPECT_GT(timing.frames, 100u) << file;  // the servo ran on camera frames
+    std::printf("%s: %llu camera frames, %.2f ms mean, %.2f ms max (render + pipeline)\n", file,
+                static_cast<unsigned long long>(timing.frames),
+                1e3 * timing.total / static_cast<double>(timing.frames), 1e3 * timing.max);
   }
   return allocations;
 }
