@@ -25,3 +25,13 @@ set_tests_properties(${test_batch_TESTS} PROPERTIES TIMEOUT 900)
 
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
 handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)
+
+# The task's H2R servo loads the objects' target images (rendered at build time).
+foreach(test_target test_end_to_end test_headless_cli test_record_replay_sim test_task_allocation
+        explore_e2e test_replay_cli test_batch test_task_watchdog)
+  add_dependencies(${test_target} handover_object_targets)
+endforeach()
+
+# The vision stage wired to the task: the real-time vision thread, object lost.
+handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime)
+add_dependencies(test_vision_wiring handover_object_targets)
