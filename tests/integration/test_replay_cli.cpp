@@ -34,8 +34,8 @@ QJsonObject readJson(const QString& path) {
   return QJsonDocument::fromJson(file.readAll()).object();
 }
 
-// One recording for the whole suite: the shipped H2R → R2H handover of object A, cut to 24 s
-// (the R2H release is at about 21.5 s).
+// One recording for the whole suite: the shipped H2R → R2H handover of object A, cut to 30 s
+// (the R2H release is at about 25.5 s).
 class ReplayCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -44,8 +44,8 @@ class ReplayCommand : public ::testing::Test {
     QFile in(QDir(kResources).filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")));
     ASSERT_TRUE(in.open(QIODevice::ReadOnly));
     QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
-    root[QStringLiteral("duration")] = 24.0;
-    const QString scenario = dir_->filePath(QStringLiteral("h2r_r2h_A_24s.json"));
+    root[QStringLiteral("duration")] = 30.0;
+    const QString scenario = dir_->filePath(QStringLiteral("h2r_r2h_A_30s.json"));
     QFile outFile(scenario);
     ASSERT_TRUE(outFile.open(QIODevice::WriteOnly));
     outFile.write(QJsonDocument(root).toJson());
@@ -197,14 +197,14 @@ TEST_F(ReplayCommand, TruncatedRecordingReplaysUpToItsLastCompleteRow) {
   const QString cutCsv = path("cut.csv");
   QFile cut(cutCsv);
   ASSERT_TRUE(cut.open(QIODevice::WriteOnly));
-  cut.write(bytes.left(bytes.size() * 2 / 3 + 7));  // ~16 s of 24, mid-line
+  cut.write(bytes.left(bytes.size() * 2 / 3 + 7));  // ~20 s of 30, mid-line
   cut.close();
   ASSERT_TRUE(QFile::copy(QString(csv_).replace(QStringLiteral(".csv"), QStringLiteral(".json")),
                           path("cut.json")));
   const Outcome o = replay({QStringLiteral("--replay"), cutCsv});
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.out.find("cut off"), std::string::npos) << o.out;
-  // The H2R part (before 6 s) is all there and the same.
+  // The H2R part (before 10 s) is all there and the same.
   EXPECT_NE(o.out.find("Init -> Grasp"), std::string::npos);
   EXPECT_NE(o.out.find("disappeared"), std::string::npos) << "the R2H release is past the cut";
 }

@@ -13,21 +13,26 @@
 namespace handover::app {
 namespace {
 
-// The H2R → R2H run of object A, driven tick by tick with a fault injected at `faultAt` (the
-// robot holds the object since ≈ 5.4 s and starts presenting it at ≈ 7.4 s).
+// The R2H part of the object A scenario (the robot starts holding the object, so no camera phase),
+// driven tick by tick; the fault is injected 0.5 s after the machine entered Wait (the robot
+// carries the object alone until the receiver first touches it, ≈ 6 s later), optionally cleared
+// `clearAfter` seconds later, and the run lasts `length` seconds after the fault.
 struct WatchdogRun {
+  double faultTime = -1.0;
   std::vector<RuntimeEvent> events;
-  std::vector<TelemetryRecord> records;  // every tick from 0.5 s before the fault
+  std::vector<TelemetryRecord> records;  // every tick from the fault on
 };
 
-constexpr double kFaultAt = 6.5;
+using Injection = std::function<void(SimHandoverTask&, TickContext&)>;
 
-WatchdogRun runWithFault(const std::function<void(SimHandoverTask&, TickContext&)>& inject,
-                         double until,
-                         const std::function<void(SimHandoverTask&, TickContext&)>& clear = nullptr,
-                         double clearAt = 1e9) {
+WatchdogRun runWithFault(const Injection& inject, double length, const Injection& clear = nullptr,
+                         double clearAfter = 1e9) {
   drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
-  spec.duration = until;
+  spec.task = drivers::sim::TaskKind::R2H;
+  spec.giver.enabled = false;
+  spec.robots[0].startsHolding = true;
+  spec.robots[0].initialGrip = 6.0;
+  spec.robots[0].startOffset.setZero();
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   SimHandoverTask task(spec, testing::defaultParameters(), curves);
   WatchdogRun run;
@@ -39,21 +44,28 @@ WatchdogRun runWithFault(const std::function<void(SimHandoverTask&, TickContext&
       &run);
   TickContext context;
   TelemetryRecord record;
-  bool injected = false;
+  double holdingSince = -1.0;
   bool cleared = false;
   while (!task.finished()) {
-    if (!injected && task.time() >= kFaultAt) {
+    if (run.faultTime < 0.0 && holdingSince >= 0.0 && task.time() >= holdingSince + 0.5) {
       inject(task, context);
-      injected = true;
+      run.faultTime = task.time();
     }
-    if (clear && !cleared && task.time() >= clearAt) {
+    if (clear && !cleared && run.faultTime >= 0.0 && task.time() >= run.faultTime + clearAfter) {
       clear(task, context);
       cleared = true;
     }
+    if (run.faultTime >= 0.0 && task.time() >= run.faultTime + length) break;
     task.tick(context, record);
-    if (record.time >= kFaultAt - 0.5) run.records.push_back(record);
+    task.betweenTicks();
+    if (holdingSince < 0.0 && task.machine(0) == MachineKind::R2H &&
+        record.robots[0].fsmState == static_cast<std::uint8_t>(core::fsm::R2hState::Wait)) {
+      holdingSince = record.time;
+    }
+    if (run.faultTime >= 0.0) run.records.push_back(record);
     ++context.tick;
   }
+  EXPECT_GE(run.faultTime, 0.0) << "the robot never held the object";
   return run;
 }
 
@@ -78,7 +90,7 @@ void expectSafeHold(const WatchdogRun& run, double holdTime, double end) {
   ASSERT_TRUE(robot0.trueContact) << "the robot was carrying the object when the fault came";
   int checked = 0;
   for (const TelemetryRecord& r : run.records) {
-    if (r.time < holdTime + 0.01 || r.time > end) continue;
+    if (r.time < holdTime + 0.01 || r.time > end - 0.01) continue;
     ++checked;
     const RobotTelemetry& robot = r.robots[0];
     EXPECT_NE(robot.holdReason, 0) << "t=" << r.time;
@@ -91,7 +103,7 @@ void expectSafeHold(const WatchdogRun& run, double holdTime, double end) {
     }
     EXPECT_NEAR(r.objectPosition[1], atHold.objectPosition[1], 3e-3) << "t=" << r.time;
   }
-  EXPECT_GT(checked, static_cast<int>(0.9 * (end - holdTime - 0.01) / 0.002)) << "ticks checked";
+  EXPECT_GT(checked, static_cast<int>(0.9 * (end - holdTime - 0.02) / 0.002)) << "ticks checked";
 }
 
 TEST(TaskWatchdog, SilentSensorHoldsAndSaysWhy) {
@@ -100,13 +112,13 @@ TEST(TaskWatchdog, SilentSensorHoldsAndSaysWhy) {
       [](SimHandoverTask& t, TickContext&) {
         t.world().sensorModel(0).setStatus(drivers::DeviceStatus::Stale);
       },
-      9.5);
+      3.0);
   const RuntimeEvent* hold = firstHold(run);
   ASSERT_NE(hold, nullptr);
   EXPECT_EQ(hold->reason, HoldReason::SensorSilent);
-  EXPECT_GT(hold->time, kFaultAt);
-  EXPECT_LT(hold->time, kFaultAt + 0.02);  // 5 ticks of 2 ms, plus the sample period
-  expectSafeHold(run, hold->time, 9.5);
+  EXPECT_GT(hold->time, run.faultTime);
+  EXPECT_LT(hold->time, run.faultTime + 0.02);  // 5 ticks of 2 ms, plus the sample period
+  expectSafeHold(run, hold->time, run.faultTime + 3.0);
 }
 
 TEST(TaskWatchdog, DisconnectedSensorOrFaultedGripperIsADeviceFault) {
@@ -114,40 +126,40 @@ TEST(TaskWatchdog, DisconnectedSensorOrFaultedGripperIsADeviceFault) {
       [](SimHandoverTask& t, TickContext&) {
         t.world().sensorModel(0).setStatus(drivers::DeviceStatus::Disconnected);
       },
-      8.5);
+      2.0);
   const RuntimeEvent* hold = firstHold(sensor);
   ASSERT_NE(hold, nullptr);
   EXPECT_EQ(hold->reason, HoldReason::DeviceFault);
-  EXPECT_LT(hold->time, kFaultAt + 0.006);
-  expectSafeHold(sensor, hold->time, 8.5);
+  EXPECT_LT(hold->time, sensor.faultTime + 0.006);
+  expectSafeHold(sensor, hold->time, sensor.faultTime + 2.0);
 
   const WatchdogRun gripper = runWithFault(
       [](SimHandoverTask& t, TickContext&) {
         t.world().gripperModel(0).setStatus(drivers::DeviceStatus::Fault, 7);
       },
-      8.5);
+      2.0);
   hold = firstHold(gripper);
   ASSERT_NE(hold, nullptr);
   EXPECT_EQ(hold->reason, HoldReason::DeviceFault);
-  expectSafeHold(gripper, hold->time, 8.5);
+  expectSafeHold(gripper, hold->time, gripper.faultTime + 2.0);
 }
 
 TEST(TaskWatchdog, DeadlineMissStreakHoldsUntilTheLoopKeepsTimeAgain) {
   // The worker reports a streak of late ticks at its limit; when the loop keeps time again the
   // hold is cleared and the task goes on (the R2H presentation starts afterwards).
   const WatchdogRun run = runWithFault(
-      [](SimHandoverTask&, TickContext& c) { c.deadlineMissStreak = c.deadlineMissLimit; }, 12.0,
-      [](SimHandoverTask&, TickContext& c) { c.deadlineMissStreak = 0; }, 8.0);
+      [](SimHandoverTask&, TickContext& c) { c.deadlineMissStreak = c.deadlineMissLimit; }, 5.0,
+      [](SimHandoverTask&, TickContext& c) { c.deadlineMissStreak = 0; }, 1.5);
   const RuntimeEvent* hold = firstHold(run);
   ASSERT_NE(hold, nullptr);
   EXPECT_EQ(hold->reason, HoldReason::DeadlineMisses);
-  expectSafeHold(run, hold->time, 7.99);
+  expectSafeHold(run, hold->time, run.faultTime + 1.49);
   bool cleared = false;
   for (const RuntimeEvent& e : run.events) {
     if (e.kind == RuntimeEvent::Kind::HoldCleared) {
       cleared = true;
       EXPECT_EQ(e.reason, HoldReason::DeadlineMisses);
-      EXPECT_NEAR(e.time, 8.0, 0.005);
+      EXPECT_NEAR(e.time, run.faultTime + 1.5, 0.005);
     }
   }
   EXPECT_TRUE(cleared);
@@ -161,17 +173,17 @@ TEST(TaskWatchdog, EmergencyStopKeepsTheGripAndDoesNotResume) {
         c.kind = WorkerCommand::Kind::EmergencyStop;
         t.command(c);
       },
-      9.5,
+      3.0,
       [](SimHandoverTask& t, TickContext&) {
         WorkerCommand c;
         c.kind = WorkerCommand::Kind::Resume;
         t.command(c);
       },
-      7.5);
+      1.0);
   const RuntimeEvent* hold = firstHold(run);
   ASSERT_NE(hold, nullptr);
   EXPECT_EQ(hold->reason, HoldReason::EmergencyStop);
-  expectSafeHold(run, hold->time, 9.5);  // Resume does not end an e-stop
+  expectSafeHold(run, hold->time, run.faultTime + 3.0);  // Resume does not end an e-stop
 }
 
 }  // namespace
