@@ -17,7 +17,7 @@ handover_add_gtest(test_task_allocation SOURCES test_task_allocation.cpp
   LIBS handover_app handover_allocation_counter)
 
 # The --replay command on a real recorded run: same transitions, moved transitions, bad input.
-handover_add_gtest(test_replay_cli SOURCES test_replay_cli.cpp LIBS handover_headless)
+handover_add_gtest(test_replay_cli ONE_PROCESS SOURCES test_replay_cli.cpp LIBS handover_headless)
 
 # A reduced seed batch of each shipped H2R → R2H scenario: no drops, no premature releases.
 handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless)

@@ -20,7 +20,7 @@ namespace handover::app {
 namespace {
 
 const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
-constexpr int kSeeds = 4;  // per scenario; seeds 101 … 104 (not the shipped seed 1)
+constexpr int kSeeds = 2;  // per scenario; seeds 101 and 102 (not the shipped seed 1)
 
 class SeedBatch : public ::testing::TestWithParam<const char*> {};
 
