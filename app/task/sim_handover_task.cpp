@@ -61,6 +61,12 @@ std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenari
   vision.pipeline.gain = parameters.servoGain;                          // λ, Eq. 4
   vision.pipeline.epsilon = parameters.servoTolerance;                  // ε_v, Eq. 7
   vision.camera.seed = static_cast<std::uint32_t>(scenario.seed * 2654435761u + 17u);
+  // The planar arm moves the camera in three directions only: Eq. 4 solves for those (instead
+  // of projecting a six-DoF twist, whose out-of-plane part would pull the in-plane motion off
+  // the grasp), and the grasp guard reads the part of ‖e‖ those motions can reduce — the rest
+  // is the fit's out-of-plane estimation error, which no planar motion removes.
+  vision.pipeline.twistBasis = planarCameraTwistBasis(gripperFromCamera(vision.mount));
+  vision.pipeline.errorNorm = core::ServoErrorNorm::ReachableRms;
   const std::string directory =
       options.targetDirectory.empty() ? std::string(HANDOVER_TARGET_DIR) : options.targetDirectory;
   core::TargetExpectation expected;

@@ -69,6 +69,17 @@ sim::PlanarTwist gripperTwistFromCamera(const std::array<double, 6>& cameraTwist
   return twist;
 }
 
+Eigen::Matrix<double, 6, 3> planarCameraTwistBasis(const Eigen::Isometry3d& gripperFromCamera) {
+  const Eigen::Matrix3d cameraFromGripper = gripperFromCamera.linear().transpose();
+  const Eigen::Vector3d cameraInGripper = gripperFromCamera.translation();  // t_gc
+  Eigen::Matrix<double, 6, 3> basis = Eigen::Matrix<double, 6, 3>::Zero();
+  basis.block<3, 1>(0, 0) = cameraFromGripper * Eigen::Vector3d::UnitX();
+  basis.block<3, 1>(0, 1) = cameraFromGripper * Eigen::Vector3d::UnitY();
+  basis.block<3, 1>(0, 2) = cameraFromGripper * Eigen::Vector3d::UnitZ().cross(cameraInGripper);
+  basis.block<3, 1>(3, 2) = cameraFromGripper * Eigen::Vector3d::UnitZ();
+  return basis;
+}
+
 drivers::TexturedObject simulatedObject(const std::string& id, const Eigen::Vector3d& size) {
   std::uint32_t seed = 2166136261u;  // FNV-1a of the id: a fixed texture per object
   for (const char c : id) seed = (seed ^ static_cast<unsigned char>(c)) * 16777619u;

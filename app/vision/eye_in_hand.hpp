@@ -53,6 +53,12 @@ drivers::sim::PlanarTwist gripperTwistFromCamera(const std::array<double, 6>& ca
                                                  double gripperAngle,
                                                  const Eigen::Isometry3d& gripperFromCamera);
 
+// The camera twists the planar arm can produce, per unit of each of its motions in the gripper
+// frame (v_x, v_y in the plane, ω about the plane normal z_g): B (6×3) for
+// VisionPipelineConfig::twistBasis, so that Eq. 4 solves for these three motions only
+// (v_c = R_cg·(v_g + ω_g × t_gc), ω_c = R_cg·ω_g).
+Eigen::Matrix<double, 6, 3> planarCameraTwistBasis(const Eigen::Isometry3d& gripperFromCamera);
+
 // The textured box the camera renders for an object of resources/objects.json: its size
 // (x, y in the plane; z along the grasp axis), textures seeded by its id (same in the target
 // generator and at run time). The bottles (cylinders) are approximated by their bounding box.

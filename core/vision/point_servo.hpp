@@ -1,5 +1,8 @@
 // The 3-D point servo of Eq. 4, v_c = −λ·L⁺·e with e = s − s*(t) (Eq. 1), built on ViSP's
 // vpFeaturePoint3D features and vpServo (eye-in-hand, interaction matrix at the current points).
+// A robot that can move the camera only along some directions (e.g. the planar simulated arm)
+// gives them as a twist basis B (6×n): then q̇ = −λ·(L·B)⁺·e (vpServo's L·cVe·eJe form with
+// eJe = B) and v_c = B·q̇, the best reachable motion instead of a projected full twist.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,12 +23,15 @@ enum class ServoErrorNorm : std::uint8_t {
   RmsPerFeature,  // sqrt(Σ‖p_i − p*_i‖² / N_f): independent of N_f (default)
   MaxPerFeature,  // max_i ‖p_i − p*_i‖
   Euclidean,      // ‖e‖ over the whole 3·N_f vector
+  ReachableRms,  // RMS per feature of the part of e the robot can reduce, (L·B)(L·B)⁺·e: with a
+                 // reduced basis the rest is estimation error no motion removes (planar world)
 };
 
 struct ServoOutput {
   Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();  // v_c (v, ω), camera
   double errorNorm = 0.0;                                                   // ‖e‖, m
-  std::size_t featureCount = 0;                                             // N_f
+  double reachableErrorNorm = 0.0;  // RMS per feature of (L·B)(L·B)⁺·e, m (B = I: all of e)
+  std::size_t featureCount = 0;     // N_f
 };
 
 class PointServo {
@@ -38,6 +44,9 @@ class PointServo {
   double gain() const { return gain_; }
   void setGain(double lambda);  // λ > 0 (Eq. 4)
   void setErrorNorm(ServoErrorNorm norm) { norm_ = norm; }
+  // B, camera twists (v, ω) per unit of each available motion (columns, 1 ≤ n ≤ 6); an empty
+  // matrix means all six. Throws std::invalid_argument for a non-finite or rank-deficient B.
+  void setTwistBasis(const Eigen::Matrix<double, 6, Eigen::Dynamic>& basis);
 
   // One Eq. 4 step: s = current points, s* = desired points (camera frame, m). Rebuilds the
   // ViSP task only when N_f changes; s* is updated every call (time-varying reference). Fewer
@@ -53,6 +62,7 @@ class PointServo {
 
   double gain_;
   ServoErrorNorm norm_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> basis_;  // empty: all six camera DoFs
   std::unique_ptr<vpServo> task_;
   std::vector<std::unique_ptr<vpFeaturePoint3D>> features_;  // s
   std::vector<std::unique_ptr<vpFeaturePoint3D>> desired_;   // s*(t)

@@ -37,6 +37,7 @@ VisionPipeline::VisionPipeline(const VisionPipelineConfig& config)
         "VisionPipeline: trajectoryDuration (t_f) and epsilon (ε_v) "
         "must be > 0");
   }
+  if (config_.twistBasis.cols() > 0) servo_.setTwistBasis(config_.twistBasis);
 }
 
 void VisionPipeline::setTarget(const TargetImage& target) {

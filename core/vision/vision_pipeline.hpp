@@ -63,6 +63,8 @@ struct VisionPipelineConfig {
   double gain = 1.0;                // λ (Eq. 4)
   double epsilon = 0.002;           // ε_v (Eq. 7 and the grasp guard), m
   ServoErrorNorm errorNorm = ServoErrorNorm::RmsPerFeature;
+  // The camera motions the robot can make (PointServo::setTwistBasis); empty: all six.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> twistBasis;
   std::size_t minInliers = 8;      // a matching is accepted with at least this many inliers
   std::size_t minTracked = 6;      // fewer tracked features with depth → re-match
   double replanMinDuration = 0.5;  // s, shortest t_f of a re-planned reference

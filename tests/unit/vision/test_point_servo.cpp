@@ -106,3 +106,68 @@ TEST(PointServo, FeatureCountMayChangeBetweenSteps) {
 }
 
 }  // namespace
+
+namespace {
+
+// The planar-arm case: the camera may translate along x and y and turn about z only.
+Eigen::Matrix<double, 6, Eigen::Dynamic> planarBasis() {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> b = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, 3);
+  b(0, 0) = 1.0;  // v_x
+  b(1, 1) = 1.0;  // v_y
+  b(5, 2) = 1.0;  // ω_z
+  return b;
+}
+
+TEST(PointServo, ReducedBasisMovesOnlyWithinItAndConverges) {
+  PointServo servo(1.0, ServoErrorNorm::ReachableRms);
+  servo.setTwistBasis(planarBasis());
+  const auto desired = grid();
+  // The current view: off by a reachable motion (x, y, a turn about z) and an unreachable one
+  // (along z, i.e. the optical axis, and a tilt about x).
+  std::vector<Eigen::Vector3d> current = desired;
+  Eigen::Matrix<double, 6, 1> offset;
+  offset << 0.01, -0.008, 0.006, 0.03, 0.0, 0.05;
+  moveCamera(current, offset, 1.0);
+  double firstReachable = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const auto out = servo.compute(current, desired);
+    EXPECT_NEAR(out.twist[2], 0.0, 1e-12);  // v_z, ω_x, ω_y: not in the basis
+    EXPECT_NEAR(out.twist[3], 0.0, 1e-12);
+    EXPECT_NEAR(out.twist[4], 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(out.errorNorm, out.reachableErrorNorm);
+    if (k == 0) firstReachable = out.reachableErrorNorm;
+    moveCamera(current, out.twist, 0.02);
+  }
+  const auto last = servo.compute(current, desired);
+  // The reachable part has gone; what is left is the unreachable offset (~ the 6 mm along z).
+  EXPECT_GT(firstReachable, 5e-3);
+  EXPECT_LT(last.reachableErrorNorm, 1e-4);
+  EXPECT_GT(PointServo::errorNorm(current, desired, ServoErrorNorm::RmsPerFeature), 4e-3);
+}
+
+TEST(PointServo, ErrorOutsideTheBasisIsNotReachable) {
+  PointServo servo(1.0, ServoErrorNorm::ReachableRms);
+  servo.setTwistBasis(planarBasis());
+  const auto desired = grid();
+  std::vector<Eigen::Vector3d> current = desired;
+  for (auto& p : current) p.z() += 0.004;  // only along z: no x, y or z-turn motion reduces it
+  const auto out = servo.compute(current, desired);
+  EXPECT_LT(out.reachableErrorNorm, 1e-9);
+  EXPECT_LT(out.twist.norm(), 1e-9);
+  // Without a basis the same error is all reachable (the camera can move along z).
+  PointServo full(1.0, ServoErrorNorm::ReachableRms);
+  const auto all = full.compute(current, desired);
+  EXPECT_NEAR(all.reachableErrorNorm, 0.004, 1e-9);
+}
+
+TEST(PointServo, RejectsABadTwistBasis) {
+  PointServo servo;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> dependent = planarBasis();
+  dependent.col(2) = dependent.col(0);
+  EXPECT_THROW(servo.setTwistBasis(dependent), std::invalid_argument);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> nan = planarBasis();
+  nan(0, 0) = std::nan("");
+  EXPECT_THROW(servo.setTwistBasis(nan), std::invalid_argument);
+}
+
+}  // namespace
