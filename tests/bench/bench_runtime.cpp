@@ -68,17 +68,23 @@ class SyntheticTask : public TickTask {
   double state_ = 0.5;
 };
 
-// A consumer draining the telemetry and event rings at ~50 Hz, as the GUI would.
-void drainRings(Worker& worker) {
+// A consumer draining the telemetry and event rings at ~50 Hz, as the GUI would; counts the
+// state-machine transitions it sees.
+int drainRings(Worker& worker) {
   TelemetryRecord record;
   while (worker.telemetry().pop(record)) benchmark::DoNotOptimize(record.tick);
   RuntimeEvent event;
-  while (worker.events().pop(event)) benchmark::DoNotOptimize(event.time);
+  int transitions = 0;
+  while (worker.events().pop(event)) {
+    if (event.kind == RuntimeEvent::Kind::Transition) ++transitions;
+  }
+  return transitions;
 }
 
-// The handover task on the simulated world (the H2R → R2H handover of object A), kept ticking
-// until `seconds` of its clock have passed: once the handover has ended the robot holds the
-// object, so the plant and the controller still run every tick.
+// The handover task on the simulated world (the H2R → R2H handover of object A, the camera
+// pipeline in its vision thread), kept ticking until `seconds` of its clock have passed: once
+// the handover has ended the robot holds the object, so the plant and the controller still run
+// every tick.
 class SimulatedWorldTask : public TickTask {
  public:
   SimulatedWorldTask(double rate, double seconds) : seconds_(seconds) {
@@ -90,8 +96,11 @@ class SimulatedWorldTask : public TickTask {
     handover::core::ControlParameters parameters =
         ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
     parameters.loopRate = rate;
+    SimTaskOptions options;
+    options.vision.mode = VisionMode::Thread;  // the camera pipeline on its own thread, as live
     inner_ = std::make_unique<SimHandoverTask>(
-        scenario, parameters, std::make_shared<const handover::core::LimitSurfaceCurves>(4.0));
+        scenario, parameters, std::make_shared<const handover::core::LimitSurfaceCurves>(4.0),
+        options);
     inner_->setEventSink(
         [](void* self, const RuntimeEvent& event) {
           static_cast<SimulatedWorldTask*>(self)->forward(event);
@@ -121,6 +130,7 @@ void runRealTime(benchmark::State& state, MakeTask makeTask) {
   const double seconds = envSeconds();
   LoopStatistics statistics;
   RealtimeReport report;
+  int transitions = 0;
   for (auto _ : state) {
     state.PauseTiming();
     auto task = makeTask(rate, seconds);
@@ -134,14 +144,15 @@ void runRealTime(benchmark::State& state, MakeTask makeTask) {
     worker.start();
     report = worker.realtimeReport();
     while (!worker.finished()) {
-      drainRings(worker);
+      transitions += drainRings(worker);
       timespec pause{0, 20'000'000};
       nanosleep(&pause, nullptr);
     }
     worker.stop();
-    drainRings(worker);
+    transitions += drainRings(worker);
     statistics = worker.statistics();
   }
+  state.counters["transitions"] = transitions;
   state.counters["ticks"] = static_cast<double>(statistics.ticks);
   state.counters["period_mean_us"] = statistics.period.mean * 1e6;
   state.counters["period_min_us"] = statistics.period.min * 1e6;
