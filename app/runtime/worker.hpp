@@ -1,6 +1,8 @@
 // The realtime worker: runs a TickTask at a fixed rate with absolute deadlines (or back to back in
 // lockstep with a simulated world), adopts versioned parameter snapshots and operator commands at
 // tick boundaries, publishes telemetry and events into lock-free rings, and keeps loop statistics.
+// In lockstep it also runs the task's betweenTicks() (non-realtime work such as a simulated
+// camera frame) after each tick; the real-time loop never does.
 #pragma once
 
 #include <atomic>
