@@ -20,7 +20,6 @@ RunMetadata recordingMetadata(const drivers::sim::ScenarioSpec& scenario,
   m.robotCount = std::min<int>(static_cast<int>(scenario.robots.size()), kMaxRobots);
   m.period = 1.0 / parameters.loopRate;
   m.parameters = parameters;
-  m.motion = core::fsm::motionParameters(parameters);
   for (int i = 0; i < m.robotCount; ++i) {
     const drivers::sim::RobotSpec& spec = scenario.robots[static_cast<std::size_t>(i)];
     RobotRunInfo robot;

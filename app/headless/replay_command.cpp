@@ -139,13 +139,10 @@ int runReplayCommand(const QStringList& arguments, const QString& defaultResourc
     }
     const Recording recording = readRecording(options.recordingPath);
     ReplayOptions replay = recordedReplayOptions(recording);
-    bool motionChanged = false;
     for (const std::string& assignment : options.assignments) {
       schema.applyAssignment(replay.parameters, assignment, QStringLiteral("--set"));
-      motionChanged = motionChanged || assignment.starts_with("motion.");
     }
     ParameterSchema::checkConsistency(replay.parameters, QStringLiteral("--set"));
-    if (motionChanged) replay.motion = core::fsm::motionParameters(replay.parameters);
     const ReplayResult result = replayRecording(recording, replay);
     out << formatReplayReport(result);
     if (report) {

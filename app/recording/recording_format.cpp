@@ -53,30 +53,6 @@ RuntimeEvent::Kind eventKindFromName(const std::string& name, const JsonFields& 
               QStringLiteral("unknown event kind \"") + text(name) + QStringLiteral("\""));
 }
 
-QJsonObject motionJson(const core::fsm::FsmMotionParameters& m) {
-  return QJsonObject{{QStringLiteral("cue_distance"), m.cueDistance},
-                     {QStringLiteral("cue_duration"), m.cueDuration},
-                     {QStringLiteral("move_back_distance"), m.moveBackDistance},
-                     {QStringLiteral("move_back_duration"), m.moveBackDuration},
-                     {QStringLiteral("regrasp_duration"), m.regraspDuration},
-                     {QStringLiteral("present_duration"), m.presentDuration},
-                     {QStringLiteral("settle_time"), m.settleTime},
-                     {QStringLiteral("pivot_min_duration"), m.pivotMinDuration}};
-}
-
-core::fsm::FsmMotionParameters parseMotion(const JsonFields& f) {
-  core::fsm::FsmMotionParameters m;
-  m.cueDistance = f.number(QStringLiteral("cue_distance"), 0.0, kAnyNumber);
-  m.cueDuration = f.number(QStringLiteral("cue_duration"), 0.0, kAnyNumber);
-  m.moveBackDistance = f.number(QStringLiteral("move_back_distance"), 0.0, kAnyNumber);
-  m.moveBackDuration = f.number(QStringLiteral("move_back_duration"), 0.0, kAnyNumber);
-  m.regraspDuration = f.number(QStringLiteral("regrasp_duration"), 0.0, kAnyNumber);
-  m.presentDuration = f.number(QStringLiteral("present_duration"), 0.0, kAnyNumber);
-  m.settleTime = f.number(QStringLiteral("settle_time"), 0.0, kAnyNumber);
-  m.pivotMinDuration = f.number(QStringLiteral("pivot_min_duration"), 0.0, kAnyNumber);
-  return m;
-}
-
 QJsonObject eventJson(const RecordedEvent& e) {
   QJsonObject json{{QStringLiteral("kind"), QLatin1String(runtimeEventKindName(e.kind))},
                    {QStringLiteral("time"), jsonNumber(e.time)},
@@ -275,7 +251,6 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
       {QStringLiteral("robot_count"), metadata.robotCount},
       {QStringLiteral("period"), metadata.period},
       {QStringLiteral("parameters"), parameters},
-      {QStringLiteral("motion"), motionJson(metadata.motion)},
       {QStringLiteral("robots"), robots},
       {QStringLiteral("events"), eventArray},
       {QStringLiteral("rows"), static_cast<double>(summary.rowsWritten)},
@@ -311,7 +286,6 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
           QString::fromUtf8(binding.key.data(), static_cast<int>(binding.key.size())), -kAnyNumber,
           kAnyNumber);
     }
-    m.motion = parseMotion(f.child(QStringLiteral("motion")));
     const QJsonArray robots = f.array(QStringLiteral("robots"));
     if (robots.size() != m.robotCount) {
       f.fail(QStringLiteral("robots"), QStringLiteral("has ") + QString::number(robots.size()) +

@@ -9,8 +9,8 @@
 //             readtable("run.csv", "VariableNamingRule", "preserve"); PlotJuggler: CSV loader,
 //             time column "time [s]".
 //   run.json  the sidecar (sidecarPathFor): format and software version, scenario, task, loop
-//             period, robot count, the full parameter set (every key of core::parameterBindings()),
-//             the state machines' motion parameters, per robot the machines it runs and the
+//             period, robot count, the full parameter set (every key of core::parameterBindings(),
+//             the state machines' motions included), per robot the machines it runs and the
 //             object's friction, every event (transitions with time, robot, machine, from, to,
 //             guard and values), rows written, dropped rows and events, and whether the run ended
 //             normally. Always replaced atomically (temporary file + rename).
@@ -67,9 +67,8 @@ struct RunMetadata {
   std::string object;     // object id, e.g. "A"
   int robotCount = 1;     // 1..kMaxRobots
   double period = 0.002;  // s, the nominal loop period the controller integrated with
-  core::ControlParameters parameters;
-  core::fsm::FsmMotionParameters motion;
-  std::vector<RobotRunInfo> robots;  // robotCount entries
+  core::ControlParameters parameters;  // incl. the state machines' motions (motion.* keys)
+  std::vector<RobotRunInfo> robots;    // robotCount entries
 };
 
 // One recorded event with owned strings (RuntimeEvent holds string literals).

@@ -136,10 +136,8 @@ const char* comparisonStatusName(TransitionComparison::Status status) {
 
 RobotController::RobotController(const core::LimitSurfaceCurves& curves,
                                  const core::ControlParameters& parameters,
-                                 const core::fsm::FsmMotionParameters& motion,
                                  const RobotRunInfo& robot)
     : parameters_(parameters),
-      motion_(motion),
       estimator_(curves, core::graspEstimatorParameters(parameters, robot.mu, robot.delta,
                                                         robot.viscousPerArea, robot.fingerOffset)),
       grip_(core::gripControllerParameters(parameters)) {
@@ -151,16 +149,16 @@ void RobotController::selectMachine(MachineKind kind) {
   kind_ = kind;
   switch (kind) {
     case MachineKind::H2R:
-      machine_.emplace<core::fsm::H2rFsm>(parameters_, motion_);
+      machine_.emplace<core::fsm::H2rFsm>(parameters_);
       break;
     case MachineKind::R2H:
-      machine_.emplace<core::fsm::R2hFsm>(parameters_, motion_);
+      machine_.emplace<core::fsm::R2hFsm>(parameters_);
       break;
     case MachineKind::R2RGiver:
-      machine_.emplace<core::fsm::R2rGiverFsm>(parameters_, motion_);
+      machine_.emplace<core::fsm::R2rGiverFsm>(parameters_);
       break;
     case MachineKind::R2RReceiver:
-      machine_.emplace<core::fsm::R2rReceiverFsm>(parameters_, motion_);
+      machine_.emplace<core::fsm::R2rReceiverFsm>(parameters_);
       break;
     case MachineKind::None:
       machine_.emplace<std::monostate>();
@@ -244,7 +242,7 @@ core::fsm::FsmOutput RobotController::step(RobotTelemetry& robot, double time, d
 }
 
 ReplayOptions recordedReplayOptions(const Recording& recording) {
-  return {recording.parameters(), recording.metadata().motion};
+  return {recording.parameters()};
 }
 
 ReplayResult replayRecording(const Recording& recording, const ReplayOptions& options) {
@@ -281,8 +279,7 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
       throw RecordingError(recording.sidecarPath.toStdString() + ": robots[" + std::to_string(i) +
                            "].machines is empty: nothing to replay");
     }
-    controllers.push_back(
-        std::make_unique<RobotController>(curves, options.parameters, options.motion, info));
+    controllers.push_back(std::make_unique<RobotController>(curves, options.parameters, info));
     controllers.back()->selectMachine(machineKindFromName(info.machines.front()));
     arms.emplace_back(recordedMotions(recording.records, i), period);
   }

@@ -32,7 +32,7 @@ namespace handover::app {
 class RobotController {
  public:
   RobotController(const core::LimitSurfaceCurves& curves, const core::ControlParameters& parameters,
-                  const core::fsm::FsmMotionParameters& motion, const RobotRunInfo& robot);
+                  const RobotRunInfo& robot);
 
   // Starts `kind` from its initial state when it is not the running machine (estimator and grip
   // controller keep their state: "h2r+r2h" goes on holding the object).
@@ -55,7 +55,6 @@ class RobotController {
                                core::fsm::R2rGiverFsm, core::fsm::R2rReceiverFsm>;
 
   core::ControlParameters parameters_;
-  core::fsm::FsmMotionParameters motion_;
   core::GraspEstimator estimator_;
   core::GripController grip_;
   Machine machine_;
@@ -63,10 +62,9 @@ class RobotController {
 };
 
 struct ReplayOptions {
-  core::ControlParameters parameters;     // the parameters to try
-  core::fsm::FsmMotionParameters motion;  // usually the recorded ones
+  core::ControlParameters parameters;  // the parameters to try (motion.* keys included)
 };
-// The recording's own parameters and motion parameters (edit a copy to try others).
+// The recording's own parameters (edit a copy to try others).
 ReplayOptions recordedReplayOptions(const Recording& recording);
 
 struct TransitionComparison {

@@ -168,15 +168,10 @@ void SimHandoverTask::adopt(const core::ControlParameters& parameters,
     core::GripControllerParameters grip = core::gripControllerParameters(parameters);
     grip.maxForce = std::min(grip.maxForce, spec.gripper.maxForce);  // the device's own limit
     robot.grip.setParameters(grip);
-    const core::fsm::FsmMotionParameters motion = core::fsm::motionParameters(parameters);
     robot.h2r.setParameters(parameters);
-    robot.h2r.setMotionParameters(motion);
     robot.r2h.setParameters(parameters);
-    robot.r2h.setMotionParameters(motion);
     robot.giver.setParameters(parameters);
-    robot.giver.setMotionParameters(motion);
     robot.receiver.setParameters(parameters);
-    robot.receiver.setMotionParameters(motion);
   }
 }
 

@@ -50,7 +50,6 @@
 #include <optional>
 
 #include "control/grip_controller.hpp"
-#include "params/control_parameters.hpp"
 
 namespace handover::core::fsm {
 
@@ -102,35 +101,6 @@ struct ArmDirective {
            kind == ArmMotionKind::Regrasp || kind == ArmMotionKind::Present;
   }
 };
-
-// Magnitudes of the arm motions and timings the paper leaves open (schema group "motion").
-struct FsmMotionParameters {
-  double cueDistance = 0.01;         // m, each haptic cue (out and back)
-  double cueDuration = 0.2;          // s, each way
-  double moveBackDistance = 0.02;    // m, H2R MoveBack
-  double moveBackDuration = 0.3;     // s
-  double regraspDuration = 1.0;      // s, for regraspDistance (2.5 cm/s)
-  double presentDuration = 1.0;      // s, R2R giver presentation
-  double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
-  double contactConfirmTime = 0.03;  // s the grasp contact must hold before it counts: with
-                                     // 0.2 N sensor noise a single sample over 0.5 N is no contact
-  double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
-};
-
-// The machines' motion parameters from the flat parameter set (keys motion.* of parameters.json).
-inline FsmMotionParameters motionParameters(const ControlParameters& p) {
-  FsmMotionParameters m;
-  m.cueDistance = p.cueDistance;
-  m.cueDuration = p.cueDuration;
-  m.moveBackDistance = p.moveBackDistance;
-  m.moveBackDuration = p.moveBackDuration;
-  m.regraspDuration = p.regraspDuration;
-  m.presentDuration = p.presentDuration;
-  m.settleTime = p.settleTime;
-  m.contactConfirmTime = p.contactConfirmTime;
-  m.pivotMinDuration = p.pivotMinDuration;
-  return m;
-}
 
 // One named value that fired a guard. Names are string literals.
 struct GuardValue {

@@ -23,8 +23,7 @@ const char* stateName(H2rState state) {
   return "unknown";
 }
 
-H2rFsm::H2rFsm(const ControlParameters& parameters, const FsmMotionParameters& motion)
-    : parameters_(parameters), motion_(motion) {}
+H2rFsm::H2rFsm(const ControlParameters& parameters) : parameters_(parameters) {}
 
 void H2rFsm::reset() {
   state_ = H2rState::Init;
@@ -78,7 +77,7 @@ void H2rFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       break;
     case H2rState::Grasp:
       if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
-                          in.period, motion_.contactConfirmTime)) {
+                          in.period, parameters_.contactConfirmTime)) {
         enter(H2rState::MoveBack, in, out, "contact at min grip force",
               {{"f_n", in.gripForce},
                {"contacts", static_cast<double>(in.contacts)},
@@ -87,7 +86,7 @@ void H2rFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       break;
     case H2rState::MoveBack: {
       const bool stable = settle_.update(slipQuiet(in.slipVelocity, p.slipVelocityThreshold),
-                                         in.period, motion_.settleTime);
+                                         in.period, parameters_.settleTime);
       if (moveBack_.done() && stable) {
         const double stableFor = settle_.elapsed();
         enter(H2rState::Holding, in, out, "move back done, load stable",
@@ -116,8 +115,8 @@ void H2rFsm::command(const FsmInputs& in, FsmOutput& out) {
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
       // Away from the giver along the retreat direction (the haptic cue of §3.1).
       out.arm = moveBack_.driveAlong(ArmMotionKind::MoveBack, in.retreatDirection,
-                                     motion_.moveBackDistance, motion_.moveBackDuration, false,
-                                     in.completedMotionId);
+                                     parameters_.moveBackDistance, parameters_.moveBackDuration,
+                                     false, in.completedMotionId);
       break;
     }
     case H2rState::Holding:

@@ -23,13 +23,11 @@ class H2rFsm {
  public:
   static constexpr const char* kMachineName = "H2R";
 
-  explicit H2rFsm(const ControlParameters& parameters = {}, const FsmMotionParameters& motion = {});
+  explicit H2rFsm(const ControlParameters& parameters = {});
 
   // New thresholds take effect at the next step() (the runtime swaps snapshots between ticks).
   void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
-  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
   const ControlParameters& parameters() const { return parameters_; }
-  const FsmMotionParameters& motionParameters() const { return motion_; }
 
   void reset();
   // One tick: guards on the tick's estimates, then the directive of the (possibly new) state.
@@ -46,7 +44,6 @@ class H2rFsm {
              std::initializer_list<GuardValue> values);
 
   ControlParameters parameters_;
-  FsmMotionParameters motion_;
   H2rState state_ = H2rState::Init;
   detail::RelativeMotionTracker moveBack_;
   detail::SettleTimer settle_;

@@ -24,10 +24,8 @@ const char* stateName(R2hState state) {
   return "unknown";
 }
 
-R2hFsm::R2hFsm(const ControlParameters& parameters, const FsmMotionParameters& motion)
-    : parameters_(parameters),
-      motion_(motion),
-      initialVerticalForce_(std::numeric_limits<double>::quiet_NaN()) {}
+R2hFsm::R2hFsm(const ControlParameters& parameters)
+    : parameters_(parameters), initialVerticalForce_(std::numeric_limits<double>::quiet_NaN()) {}
 
 void R2hFsm::reset() {
   state_ = R2hState::Init;
@@ -68,8 +66,8 @@ void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       // Stable load: both fingers hold the object and it does not rotate in them.
       const bool quiet = in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
       if (initPhase_ == R2hInitPhase::Pivoting) {
-        const bool settled = settle_.update(quiet, in.period, motion_.settleTime);
-        if (phaseTime_ >= motion_.pivotMinDuration && settled) {
+        const bool settled = settle_.update(quiet, in.period, parameters_.settleTime);
+        if (phaseTime_ >= parameters_.pivotMinDuration && settled) {
           initPhase_ = R2hInitPhase::Weighing;
           phaseTime_ = 0.0;
           restartWeighing();
@@ -82,7 +80,7 @@ void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       }
       weightSum_ += in.verticalForce;
       ++weightSamples_;
-      if (settle_.update(quiet, in.period, motion_.settleTime)) {
+      if (settle_.update(quiet, in.period, parameters_.settleTime)) {
         const double weight = weightSum_ / weightSamples_;
         // The robot must feel a weight above the force noise, or Eqs. 14–15 mean nothing.
         if (weight < -p.forceNoise) {

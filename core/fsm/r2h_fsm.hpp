@@ -30,12 +30,10 @@ class R2hFsm {
  public:
   static constexpr const char* kMachineName = "R2H";
 
-  explicit R2hFsm(const ControlParameters& parameters = {}, const FsmMotionParameters& motion = {});
+  explicit R2hFsm(const ControlParameters& parameters = {});
 
   void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
-  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
   const ControlParameters& parameters() const { return parameters_; }
-  const FsmMotionParameters& motionParameters() const { return motion_; }
 
   void reset();
   FsmOutput step(const FsmInputs& in) noexcept;
@@ -54,7 +52,6 @@ class R2hFsm {
   void restartWeighing();
 
   ControlParameters parameters_;
-  FsmMotionParameters motion_;
   R2hState state_ = R2hState::Init;
   R2hInitPhase initPhase_ = R2hInitPhase::Pivoting;
   double phaseTime_ = 0.0;  // s in the current Init phase

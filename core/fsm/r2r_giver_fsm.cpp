@@ -23,10 +23,8 @@ const char* stateName(R2rGiverState state) {
   return "unknown";
 }
 
-R2rGiverFsm::R2rGiverFsm(const ControlParameters& parameters, const FsmMotionParameters& motion)
-    : parameters_(parameters),
-      motion_(motion),
-      initialGripForce_(std::numeric_limits<double>::quiet_NaN()) {}
+R2rGiverFsm::R2rGiverFsm(const ControlParameters& parameters)
+    : parameters_(parameters), initialGripForce_(std::numeric_limits<double>::quiet_NaN()) {}
 
 void R2rGiverFsm::reset() {
   state_ = R2rGiverState::Init;
@@ -69,7 +67,7 @@ void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
     case R2rGiverState::Init:
       if (initPhase_ == R2rGiverInitPhase::Settling) {
         const bool quiet = in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
-        if (settle_.update(quiet, in.period, motion_.settleTime)) {
+        if (settle_.update(quiet, in.period, parameters_.settleTime)) {
           initialGripForce_ = in.gripForce;  // f_n,i: what SA needs in this configuration
           initPhase_ = R2rGiverInitPhase::Presenting;
           motionTracker_.clear();
@@ -116,7 +114,7 @@ void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
       if (initPhase_ == R2rGiverInitPhase::Presenting) {
         out.arm = motionTracker_.drive(ArmMotionKind::Present, in.presentDisplacement,
-                                       motion_.presentDuration, false, in.completedMotionId);
+                                       parameters_.presentDuration, false, in.completedMotionId);
       }
       break;
     case R2rGiverState::Wait:
@@ -128,8 +126,8 @@ void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
           // SA again, and a forward-and-back cue towards the receiver (against the retreat).
           out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
           out.arm = motionTracker_.driveAlong(ArmMotionKind::Cue, -in.retreatDirection,
-                                              motion_.cueDistance, motion_.cueDuration, true,
-                                              in.completedMotionId);
+                                              parameters_.cueDistance, parameters_.cueDuration,
+                                              true, in.completedMotionId);
           break;
         case R2rGiverWaitPhase::Recovered:
           out.grip = detail::gripMode(GripMode::FixedForce, initialGripForce_);  // back to f_n,i

@@ -38,13 +38,10 @@ class R2rGiverFsm {
  public:
   static constexpr const char* kMachineName = "R2R giver";
 
-  explicit R2rGiverFsm(const ControlParameters& parameters = {},
-                       const FsmMotionParameters& motion = {});
+  explicit R2rGiverFsm(const ControlParameters& parameters = {});
 
   void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
-  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
   const ControlParameters& parameters() const { return parameters_; }
-  const FsmMotionParameters& motionParameters() const { return motion_; }
 
   void reset();
   FsmOutput step(const FsmInputs& in) noexcept;
@@ -65,7 +62,6 @@ class R2rGiverFsm {
              std::initializer_list<GuardValue> values);
 
   ControlParameters parameters_;
-  FsmMotionParameters motion_;
   R2rGiverState state_ = R2rGiverState::Init;
   R2rGiverInitPhase initPhase_ = R2rGiverInitPhase::Settling;
   R2rGiverWaitPhase waitPhase_ = R2rGiverWaitPhase::Ready;

@@ -22,9 +22,7 @@ const char* stateName(R2rReceiverState state) {
   return "unknown";
 }
 
-R2rReceiverFsm::R2rReceiverFsm(const ControlParameters& parameters,
-                               const FsmMotionParameters& motion)
-    : parameters_(parameters), motion_(motion) {}
+R2rReceiverFsm::R2rReceiverFsm(const ControlParameters& parameters) : parameters_(parameters) {}
 
 void R2rReceiverFsm::reset() {
   state_ = R2rReceiverState::Init;
@@ -87,14 +85,14 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
           break;
         case R2rReceiverInitPhase::Closing:
           if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
-                              in.period, motion_.contactConfirmTime)) {
+                              in.period, parameters_.contactConfirmTime)) {
             enterInitPhase(R2rReceiverInitPhase::Securing);
           }
           break;
         case R2rReceiverInitPhase::Securing: {
           const bool quiet =
               in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
-          if (settle_.update(quiet, in.period, motion_.settleTime)) {
+          if (settle_.update(quiet, in.period, parameters_.settleTime)) {
             enterInitPhase(R2rReceiverInitPhase::Cue);
           }
           break;
@@ -153,8 +151,8 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
           // Backward (pulls the object out of the giver's fingers) and forward again.
           out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
           out.arm = motionTracker_.driveAlong(ArmMotionKind::Cue, in.retreatDirection,
-                                              motion_.cueDistance, motion_.cueDuration, true,
-                                              in.completedMotionId);
+                                              parameters_.cueDistance, parameters_.cueDuration,
+                                              true, in.completedMotionId);
           break;
       }
       break;
@@ -166,7 +164,7 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
       // The fingers slide along the object at the sliding force (1 N) towards its CoG.
       out.grip = detail::gripMode(GripMode::ControlledSliding);
       out.arm = motionTracker_.driveAlong(ArmMotionKind::Regrasp, in.regraspDirection,
-                                          parameters_.regraspDistance, motion_.regraspDuration,
+                                          parameters_.regraspDistance, parameters_.regraspDuration,
                                           false, in.completedMotionId);
       break;
   }

@@ -32,13 +32,10 @@ class R2rReceiverFsm {
  public:
   static constexpr const char* kMachineName = "R2R receiver";
 
-  explicit R2rReceiverFsm(const ControlParameters& parameters = {},
-                          const FsmMotionParameters& motion = {});
+  explicit R2rReceiverFsm(const ControlParameters& parameters = {});
 
   void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
-  void setMotionParameters(const FsmMotionParameters& motion) { motion_ = motion; }
   const ControlParameters& parameters() const { return parameters_; }
-  const FsmMotionParameters& motionParameters() const { return motion_; }
 
   void reset();
   FsmOutput step(const FsmInputs& in) noexcept;
@@ -57,7 +54,6 @@ class R2rReceiverFsm {
   void enterInitPhase(R2rReceiverInitPhase phase);
 
   ControlParameters parameters_;
-  FsmMotionParameters motion_;
   R2rReceiverState state_ = R2rReceiverState::Init;
   R2rReceiverInitPhase initPhase_ = R2rReceiverInitPhase::Servoing;
   detail::SettleTimer settle_;

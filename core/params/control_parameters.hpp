@@ -51,8 +51,9 @@ struct ControlParameters {
   double regraspDuration = 1.0;      // s, R2R receiver Regrasp slide
   double presentDuration = 1.0;      // s, R2R giver presentation
   double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
-  double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count
-  double pivotMinDuration = 1.0;     // s, R2H Init pivoting
+  double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count: with
+                                     // 0.2 N sensor noise one sample over 0.5 N is no contact
+  double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
   // sensing
   double forceNoise = 0.2;         // N, fingertip force error (for the ν_w − ν_s check)
   double guardFilterTime = 0.025;  // s, low-pass of f_z^w and f_pull read by the guards

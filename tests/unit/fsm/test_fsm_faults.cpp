@@ -373,12 +373,12 @@ template <typename Machine, typename Extra>
 void randomRun(unsigned seed, const Extra& extra, std::set<std::string>& guardsSeen,
                int& faultTicks) {
   SCOPED_TRACE(seed);
-  FsmMotionParameters fast;  // short motions, so that fault bursts rarely cut all of them
+  ControlParameters fast;  // short motions, so that fault bursts rarely cut all of them
   fast.presentDuration = 0.1;
   fast.cueDuration = 0.05;
   fast.moveBackDuration = 0.1;
   fast.regraspDuration = 0.1;
-  Machine fsm(ControlParameters{}, fast);
+  Machine fsm(fast);
   testing::IdealArm arm;
   RandomInputs random(seed);
   FsmInputs in;

@@ -75,7 +75,7 @@ QString makeR2hRecording(const QTemporaryDir& dir) {
   const QString csv = dir.filePath("r2h.csv");
   RecordingWriter writer(csv, metadata);
   const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
-  RobotController controller(curves, metadata.parameters, metadata.motion, metadata.robots[0]);
+  RobotController controller(curves, metadata.parameters, metadata.robots[0]);
   controller.selectMachine(MachineKind::R2H);
   double reference = metadata.robots[0].initialGripReference;
   const int rows = static_cast<int>(kDuration / kPeriod);
@@ -226,7 +226,7 @@ QString makeH2rRecording(const QTemporaryDir& dir) {
   const QString csv = dir.filePath("h2r.csv");
   RecordingWriter writer(csv, metadata);
   const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
-  RobotController controller(curves, metadata.parameters, metadata.motion, metadata.robots[0]);
+  RobotController controller(curves, metadata.parameters, metadata.robots[0]);
   controller.selectMachine(MachineKind::H2R);
   double reference = 0.0;
   std::uint32_t running = 0;
