@@ -98,7 +98,7 @@ Worker::~Worker() {
 
 void Worker::publishParameters(const core::ControlParameters& parameters,
                                std::uint32_t version) noexcept {
-  ParameterSnapshot& snapshot = parameters_.writeBuffer();
+  ParameterSnapshot& snapshot = parameters_.writeSlot();
   snapshot.parameters = parameters;
   snapshot.version = version;
   parameters_.publish();
@@ -318,7 +318,7 @@ void Worker::loop() noexcept {
 void Worker::runTick(std::int64_t startNs, bool late, double measuredPeriod) noexcept {
   tickStartNs_.store(startNs, std::memory_order_relaxed);
   if (parameters_.update()) {
-    const ParameterSnapshot& snapshot = parameters_.readBuffer();
+    const ParameterSnapshot& snapshot = parameters_.read();
     task_.adopt(snapshot.parameters, snapshot.version);
     parameterVersion_ = snapshot.version;
     RuntimeEvent event;

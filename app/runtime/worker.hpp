@@ -19,7 +19,7 @@
 #include "runtime/spsc_ring.hpp"
 #include "runtime/telemetry.hpp"
 #include "runtime/tick_task.hpp"
-#include "runtime/triple_buffer.hpp"
+#include "vision/triple_buffer.hpp"
 
 namespace handover::app {
 
@@ -126,7 +126,7 @@ class Worker {
   std::vector<std::unique_ptr<SpscRing<TelemetryRecord>>> telemetry_;
   std::vector<std::unique_ptr<SpscRing<RuntimeEvent>>> events_;
   SpscRing<WorkerCommand> commands_;
-  TripleBuffer<ParameterSnapshot> parameters_;
+  core::TripleBuffer<ParameterSnapshot> parameters_;
   SeqLock<LoopStatistics> statistics_;
   RealtimeReport realtimeReport_;
 

@@ -1,6 +1,7 @@
-// A lock-free single-producer/single-consumer triple buffer: the producer (vision thread)
-// publishes the newest value, the consumer (worker tick) reads the newest one; fixed size,
-// wait-free, no allocation after construction. T must be trivially copyable.
+// A lock-free single-producer/single-consumer triple buffer: the producer publishes the newest
+// value, the consumer reads the newest one; fixed size, wait-free, no allocation after
+// construction. T must be trivially copyable. The one triple buffer of the project: vision
+// outputs and camera poses (vision thread ↔ worker tick), parameter snapshots (GUI → worker).
 #pragma once
 
 #include <array>

@@ -8,7 +8,7 @@
 
 #include "runtime/loop_statistics.hpp"
 #include "runtime/seq_lock.hpp"
-#include "runtime/triple_buffer.hpp"
+#include "vision/triple_buffer.hpp"
 
 namespace handover::app {
 namespace {
@@ -57,7 +57,7 @@ struct Block {
 };
 
 TEST(TripleBuffer, ReaderGetsTheNewestWholeValue) {
-  TripleBuffer<Block> buffer;
+  core::TripleBuffer<Block> buffer;
   EXPECT_FALSE(buffer.update());
   Block block{};
   for (auto& word : block.words) word = 3;
@@ -65,13 +65,13 @@ TEST(TripleBuffer, ReaderGetsTheNewestWholeValue) {
   for (auto& word : block.words) word = 4;
   buffer.publish(block);
   ASSERT_TRUE(buffer.update());
-  EXPECT_EQ(buffer.readBuffer().words[23], 4u);
+  EXPECT_EQ(buffer.read().words[23], 4u);
   EXPECT_FALSE(buffer.update());
 
   std::atomic<bool> done{false};
   std::thread writer([&] {
     for (std::uint64_t value = 5; value < 200000; ++value) {
-      Block& slot = buffer.writeBuffer();
+      Block& slot = buffer.writeSlot();
       for (auto& word : slot.words) word = value;
       buffer.publish();
     }
@@ -86,7 +86,7 @@ TEST(TripleBuffer, ReaderGetsTheNewestWholeValue) {
       if (writerDone) break;
       continue;
     }
-    const Block& value = buffer.readBuffer();
+    const Block& value = buffer.read();
     for (auto word : value.words) torn += word != value.words[0] ? 1 : 0;
     regressions += value.words[0] <= last ? 1 : 0;
     last = value.words[0];
