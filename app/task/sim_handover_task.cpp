@@ -2,10 +2,10 @@
 #include "task/sim_handover_task.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "config/json_fields.hpp"
 #include "fsm/estimate_inputs.hpp"
 #include "vision/target_image.hpp"
 
@@ -34,9 +34,7 @@ Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
 }
 
 std::string formatted(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
+  return formatNumber(value).toStdString();
 }
 
 // The H2R robot's camera: the object's textured shape, its target image (rendered at build time
