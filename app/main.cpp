@@ -90,10 +90,7 @@ int main(int argc, char** argv) {
     const auto objects =
         handover::app::ObjectDatabase::load(folder.filePath(QStringLiteral("objects.json")));
     handover::core::ControlParameters parameters = schema.defaults();
-    for (const std::string& assignment : assignments) {
-      schema.applyAssignment(parameters, assignment, QStringLiteral("--set"));
-    }
-    handover::app::ParameterSchema::checkConsistency(parameters, QStringLiteral("--set"));
+    schema.applyAssignments(parameters, assignments, QStringLiteral("--set"));
     handover::app::printCoreDemo(std::cout, objects, parameters);
   } catch (const std::exception& error) {
     std::cerr << "handover-studio: " << error.what() << "\n";

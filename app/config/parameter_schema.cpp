@@ -117,6 +117,13 @@ void ParameterSchema::applyAssignment(core::ControlParameters& parameters,
   set(parameters, key, value, origin);
 }
 
+void ParameterSchema::applyAssignments(core::ControlParameters& parameters,
+                                       const std::vector<std::string>& assignments,
+                                       const QString& origin) const {
+  for (const std::string& assignment : assignments) applyAssignment(parameters, assignment, origin);
+  checkConsistency(parameters, origin);
+}
+
 void ParameterSchema::checkConsistency(const core::ControlParameters& p, const QString& origin) {
   if (!(p.shareRatio < p.withdrawRatio)) {
     raise(origin + QStringLiteral(": fsm.share_ratio (ν_s = ") + formatNumber(p.shareRatio) +

@@ -47,6 +47,9 @@ class ParameterSchema {
   // Parses and applies "key=value".
   void applyAssignment(core::ControlParameters& parameters, const std::string& assignment,
                        const QString& origin) const;
+  // Every "key=value" in order, then checkConsistency(): what each command's --set list does.
+  void applyAssignments(core::ControlParameters& parameters,
+                        const std::vector<std::string>& assignments, const QString& origin) const;
 
   // Relations between parameters: ν_s < ν_w (Eqs. 14–15) and f_n,min < f_n,max. Throws.
   static void checkConsistency(const core::ControlParameters& parameters, const QString& origin);

@@ -2,6 +2,7 @@
 # `handover-studio --headless` and its recording observer (--record, via handover_recording), and
 # the `--replay` command.
 add_library(handover_headless STATIC
+  command_line.cpp
   headless_runner.cpp
   recording_observer.cpp
   replay_command.cpp

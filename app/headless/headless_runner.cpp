@@ -22,6 +22,7 @@
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"
+#include "headless/command_line.hpp"
 #include "headless/recording_observer.hpp"
 #include "task/sim_handover_task.hpp"
 
@@ -40,10 +41,6 @@ constexpr int kMaxJobs = 2;
 RunObserverFactory& observerFactory() {
   static RunObserverFactory factory = recordingObserverFactory();
   return factory;
-}
-
-[[noreturn]] void usageError(const QString& message) {
-  throw ConfigError(message.toStdString());
 }
 
 // Student t quantile t_{0.975, df}.
@@ -86,26 +83,6 @@ std::string outcome(const RunResult& run) {
     }
   }
   return text;
-}
-
-void parseInteger(const QStringList& arguments, int& i, const QString& option, long long min,
-                  long long max, long long& value) {
-  if (i + 1 >= arguments.size()) usageError(option + QStringLiteral(": a value is missing"));
-  const QString text = arguments[++i];
-  bool ok = false;
-  value = text.toLongLong(&ok);
-  if (!ok || value < min || value > max) {
-    usageError(option + QStringLiteral(": \"") + text +
-               QStringLiteral("\" is not an integer in [") + QString::number(min) +
-               QStringLiteral(", ") + QString::number(max) + QStringLiteral("]"));
-  }
-}
-
-QString parseText(const QStringList& arguments, int& i, const QString& option) {
-  if (i + 1 >= arguments.size() || arguments[i + 1].isEmpty()) {
-    usageError(option + QStringLiteral(": a value is missing"));
-  }
-  return arguments[++i];
 }
 
 // FILE as given, or resources/scenarios/FILE when only that exists.
@@ -283,30 +260,26 @@ HeadlessOptions parseHeadlessArguments(const QStringList& arguments,
   options.resources = defaultResources;
   for (int i = 0; i < arguments.size(); ++i) {
     const QString& a = arguments[i];
-    long long value = 0;
     if (a == QStringLiteral("--headless")) {
       continue;
     } else if (a == QStringLiteral("--scenario")) {
-      options.scenarioPath = parseText(arguments, i, a);
+      options.scenarioPath = optionText(arguments, i, a);
     } else if (a == QStringLiteral("--set")) {
-      options.assignments.push_back(parseText(arguments, i, a).toStdString());
+      options.assignments.push_back(optionText(arguments, i, a).toStdString());
     } else if (a == QStringLiteral("--seeds")) {
-      parseInteger(arguments, i, a, 1, kMaxSeeds, value);
-      options.seeds = static_cast<int>(value);
+      options.seeds = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxSeeds));
     } else if (a == QStringLiteral("--seed")) {
-      parseInteger(arguments, i, a, 0, 4294967295LL, value);
-      options.seed = static_cast<std::uint64_t>(value);
+      options.seed = static_cast<std::uint64_t>(optionInteger(arguments, i, a, 0, 4294967295LL));
     } else if (a == QStringLiteral("--record")) {
-      options.recordPath = parseText(arguments, i, a);
+      options.recordPath = optionText(arguments, i, a);
     } else if (a == QStringLiteral("--report")) {
-      options.reportPath = parseText(arguments, i, a);
+      options.reportPath = optionText(arguments, i, a);
     } else if (a == QStringLiteral("--fail-on-failure")) {
       options.failOnFailure = true;
     } else if (a == QStringLiteral("--jobs")) {
-      parseInteger(arguments, i, a, 1, kMaxJobs, value);
-      options.jobs = static_cast<int>(value);
+      options.jobs = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxJobs));
     } else if (a == QStringLiteral("--resources")) {
-      options.resources = parseText(arguments, i, a);
+      options.resources = optionText(arguments, i, a);
     } else {
       usageError(QStringLiteral("unknown argument \"") + a +
                  QStringLiteral("\" for --headless; try --headless --help"));
@@ -341,10 +314,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     scenarioFile = resolveScenario(options.scenarioPath, options.resources);
     base = loadScenario(scenarioFile, objects);
     parameters = schema.defaults();
-    for (const std::string& assignment : options.assignments) {
-      schema.applyAssignment(parameters, assignment, QStringLiteral("--set"));
-    }
-    ParameterSchema::checkConsistency(parameters, QStringLiteral("--set"));
+    schema.applyAssignments(parameters, options.assignments, QStringLiteral("--set"));
     for (const ParameterSpec& spec : schema.parameters()) {
       parameterJson[QString::fromStdString(spec.key)] =
           parameters.*(core::findParameterBinding(spec.key)->member);

@@ -14,23 +14,13 @@
 
 #include "config/json_fields.hpp"
 #include "config/parameter_schema.hpp"
+#include "headless/command_line.hpp"
 #include "recording/recording_reader.hpp"
 #include "recording/replay.hpp"
 
 namespace handover::app {
 
 namespace {
-
-[[noreturn]] void replayUsageError(const QString& message) {
-  throw ConfigError(message.toStdString());
-}
-
-QString optionValue(const QStringList& arguments, int& i, const QString& option) {
-  if (i + 1 >= arguments.size() || arguments[i + 1].startsWith(QStringLiteral("--"))) {
-    replayUsageError(option + QStringLiteral(" needs a value; try --replay --help"));
-  }
-  return arguments[++i];
-}
 
 QJsonValue timeOrNull(double seconds) {
   return std::isfinite(seconds) ? QJsonValue(seconds) : QJsonValue(QJsonValue::Null);
@@ -85,20 +75,20 @@ ReplayCommandOptions parseReplayArguments(const QStringList& arguments,
   for (int i = 0; i < arguments.size(); ++i) {
     const QString& a = arguments[i];
     if (a == QStringLiteral("--replay")) {
-      options.recordingPath = optionValue(arguments, i, a);
+      options.recordingPath = optionText(arguments, i, a);
     } else if (a == QStringLiteral("--set")) {
-      options.assignments.push_back(optionValue(arguments, i, a).toStdString());
+      options.assignments.push_back(optionText(arguments, i, a).toStdString());
     } else if (a == QStringLiteral("--report")) {
-      options.reportPath = optionValue(arguments, i, a);
+      options.reportPath = optionText(arguments, i, a);
     } else if (a == QStringLiteral("--resources")) {
-      options.resources = optionValue(arguments, i, a);
+      options.resources = optionText(arguments, i, a);
     } else {
-      replayUsageError(QStringLiteral("unknown argument \"") + a +
-                       QStringLiteral("\" for --replay; try --replay --help"));
+      usageError(QStringLiteral("unknown argument \"") + a +
+                 QStringLiteral("\" for --replay; try --replay --help"));
     }
   }
   if (options.recordingPath.isEmpty()) {
-    replayUsageError(QStringLiteral("--replay needs a recording (the .csv file)"));
+    usageError(QStringLiteral("--replay needs a recording (the .csv file)"));
   }
   return options;
 }
@@ -133,16 +123,13 @@ int runReplayCommand(const QStringList& arguments, const QString& defaultResourc
     if (!options.reportPath.isEmpty()) {
       report = std::make_unique<QSaveFile>(options.reportPath);
       if (!report->open(QIODevice::WriteOnly)) {
-        replayUsageError(QStringLiteral("--report: cannot write \"") + options.reportPath +
-                         QStringLiteral("\": ") + report->errorString());
+        usageError(QStringLiteral("--report: cannot write \"") + options.reportPath +
+                   QStringLiteral("\": ") + report->errorString());
       }
     }
     const Recording recording = readRecording(options.recordingPath);
     ReplayOptions replay = recordedReplayOptions(recording);
-    for (const std::string& assignment : options.assignments) {
-      schema.applyAssignment(replay.parameters, assignment, QStringLiteral("--set"));
-    }
-    ParameterSchema::checkConsistency(replay.parameters, QStringLiteral("--set"));
+    schema.applyAssignments(replay.parameters, options.assignments, QStringLiteral("--set"));
     const ReplayResult result = replayRecording(recording, replay);
     out << formatReplayReport(result);
     if (report) {
