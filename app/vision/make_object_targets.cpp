@@ -7,9 +7,8 @@
 #include <iostream>
 
 #include "config/object_database.hpp"
-#include "drivers/sim_camera/sim_rgbd_camera.hpp"
+#include "drivers/sim_camera/target_capture.hpp"
 #include "vision/eye_in_hand.hpp"
-#include "vision/target_image.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -24,16 +23,11 @@ int main(int argc, char** argv) {
     const Eigen::Isometry3d gMc = app::gripperFromCamera();
     for (const app::ObjectSpec& object : database.objects()) {
       const Eigen::Vector3d size(object.size[0], object.size[1], object.size[2]);
-      drivers::SimRgbdCamera camera(app::simulatedObject(object.id, size),
-                                    app::eyeInHandCameraConfig());
       const drivers::sim::Vector2 graspPoint(-object.graspToCog[0], -object.graspToCog[1]);
-      drivers::RgbdFrame frame;
-      // The averaged (noise-free) offline capture at the grasp configuration.
-      camera.render(app::graspCameraFromObject(graspPoint, app::kTargetGraspAngle, gMc), frame,
-                    false);
-      const core::TargetImage target{frame.color, frame.depth, frame.intrinsics};
       const auto path = dir / app::objectTargetFileName(object.id);
-      core::saveTargetImage(path.string(), target);
+      drivers::writeTargetImage(app::simulatedObject(object.id, size), app::eyeInHandCameraConfig(),
+                                app::graspCameraFromObject(graspPoint, app::kTargetGraspAngle, gMc),
+                                path.string());
       std::cout << "wrote " << path.string() << "\n";
     }
   } catch (const std::exception& e) {

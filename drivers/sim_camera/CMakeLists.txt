@@ -6,6 +6,7 @@ add_library(handover_sim_camera STATIC
   sim_rgbd_camera.cpp
   giver_motion.cpp
   sim_objects.cpp
+  target_capture.cpp
 )
 target_link_libraries(handover_sim_camera PUBLIC handover_vision handover_drivers
   PRIVATE handover_warnings)

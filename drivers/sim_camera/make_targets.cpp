@@ -5,8 +5,7 @@
 #include <iostream>
 
 #include "drivers/sim_camera/sim_objects.hpp"
-#include "drivers/sim_camera/sim_rgbd_camera.hpp"
-#include "vision/target_image.hpp"
+#include "drivers/sim_camera/target_capture.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -19,12 +18,8 @@ int main(int argc, char** argv) {
     for (const auto& o : handover::drivers::simObjectCatalog()) {
       handover::drivers::SimCameraConfig config;
       config.seed = 4242;
-      handover::drivers::SimRgbdCamera camera(o.object, config);
-      handover::drivers::RgbdFrame frame;
-      camera.render(o.graspPose, frame, false);  // the averaged (noise-free) offline capture
-      handover::core::TargetImage target{frame.color, frame.depth, frame.intrinsics};
       const auto path = dir / (o.object.id + ".hvt");
-      handover::core::saveTargetImage(path.string(), target);
+      handover::drivers::writeTargetImage(o.object, config, o.graspPose, path.string());
       std::cout << "wrote " << path.string() << "\n";
     }
   } catch (const std::exception& e) {
