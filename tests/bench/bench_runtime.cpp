@@ -115,6 +115,7 @@ class SimulatedWorldTask : public TickTask {
     inner_->adopt(p, v);
   }
   void command(const WorkerCommand& c) noexcept override { inner_->command(c); }
+  void betweenTicks() noexcept override { inner_->betweenTicks(); }
   bool finished() const noexcept override { return inner_->time() >= seconds_; }
   double time() const noexcept override { return inner_->time(); }
 
