@@ -13,7 +13,7 @@ option(HANDOVER_BUILD_TESTS "Build the tests" ON)
 option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
 # --- dependencies (all from Debian 12 packages; scripts/common.sh installs them) ---------------
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)

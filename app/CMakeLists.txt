@@ -6,12 +6,14 @@ add_library(handover_app STATIC
   config/parameter_schema.cpp
   config/object_database.cpp
   config/scenario_file.cpp
+  config/scenario_catalog.cpp
   core_demo.cpp
   runtime/telemetry.cpp
   runtime/tick_task.cpp
   runtime/machine_kind.cpp
   task/pose_servo.cpp
   task/sim_handover_task.cpp
+  vision/camera_snapshot.cpp
   vision/eye_in_hand.cpp
   vision/sim_vision_stage.cpp
   vision/vision_thread.cpp
@@ -44,7 +46,28 @@ add_subdirectory(headless)
 add_subdirectory(runtime)
 
 add_executable(handover-studio main.cpp)
-target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
+target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}"
+  HANDOVER_TARGET_DIR="${HANDOVER_TARGET_DIR}" HANDOVER_VERSION="${PROJECT_VERSION}")
 add_dependencies(handover-studio handover_object_targets)
 target_link_libraries(handover-studio PRIVATE handover_headless handover_app handover_ui
   handover_warnings)
+
+# cmake --install: the program, its resources and target images (found beside the binary as
+# <prefix>/share/handover-studio), the desktop entry and the icon.
+include(GNUInstallDirs)
+install(TARGETS handover-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_SOURCE_DIR}/resources/parameters.json ${CMAKE_SOURCE_DIR}/resources/objects.json
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/scenarios
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio)
+install(DIRECTORY ${HANDOVER_TARGET_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio/targets
+  FILES_MATCHING PATTERN "*.hvt")
+install(FILES ${CMAKE_SOURCE_DIR}/resources/handover-studio.desktop
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/handover-studio.svg
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+
+# The window's live run: task, worker, camera and recorder of one run (handover_session).
+add_library(handover_session STATIC session/live_run.cpp)
+target_link_libraries(handover_session PUBLIC handover_runtime handover_headless handover_recording
+  PRIVATE handover_warnings)

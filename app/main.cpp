@@ -1,12 +1,17 @@
-// Entry point of Handover Studio. Until the GUI lands: with no arguments it runs the H2R-then-R2H
-// handover of object A on the simulated world and prints its summary; --headless runs any
-// scenario or batch (app/headless/headless_runner.hpp); --replay re-runs a recording with other
-// parameters (app/headless/replay_command.hpp); --demo prints the core demonstration.
+// Entry point of Handover Studio. With no mode option it opens the operator window on the
+// simulated world (ui/main_window.hpp); --headless runs any scenario or batch
+// (app/headless/headless_runner.hpp); --replay re-runs a recording with other parameters
+// (app/headless/replay_command.hpp); --demo prints the core demonstration.
+#include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QString>
+#include <QTimer>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,67 +20,205 @@
 #include "core_demo.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"
+#include "main_window.hpp"
 
 #ifndef HANDOVER_RESOURCE_DIR
 #error "HANDOVER_RESOURCE_DIR must be defined by the build"
 #endif
+#ifndef HANDOVER_TARGET_DIR
+#error "HANDOVER_TARGET_DIR must be defined by the build"
+#endif
 
 namespace {
 
+constexpr const char* kNoDisplay =
+    "handover-studio: no display to open the window on (DISPLAY and WAYLAND_DISPLAY are not "
+    "set, or the display cannot be reached); run without the window with --headless, e.g. "
+    "handover-studio --headless --scenario h2r_r2h_object_A.json\n";
+
 void printUsage() {
-  std::cout << "usage: handover-studio                 (the H2R+R2H handover of object A,\n"
-               "                                        simulated, with its summary)\n"
+  std::cout << "usage: handover-studio [--scenario FILE] [--speed S] [--start]\n"
+               "                                       (the operator window, simulated world)\n"
                "       handover-studio --headless --scenario FILE [options]"
                " (see --headless --help)\n"
                "       handover-studio --replay RECORDING.csv [--set key=value ...]"
                " (see --replay --help)\n"
                "       handover-studio --demo [--resources DIR] [--set key=value ...]\n"
                "\n"
+               "  --scenario FILE   the window opens on this scenario (a file, or the name of\n"
+               "                    a shipped one, e.g. r2r_object_C.json)\n"
+               "  --speed S         realtime, 2, 5 or max (as fast as possible)\n"
+               "  --start           start the run as soon as the window is open\n"
                "  --demo            print the grip force the control core computes for each\n"
                "                    Table 1 object under a few loads\n"
-               "  --resources DIR   folder with parameters.json and objects.json\n"
+               "  --resources DIR   folder with parameters.json, objects.json and scenarios/\n"
                "                    (default: " HANDOVER_RESOURCE_DIR
                ")\n"
                "  --set key=value   override a parameter of resources/parameters.json\n"
                "  --help            this text\n";
 }
 
+// Where the resources are: beside an installed binary (<prefix>/share/handover-studio), else
+// the source tree's (the build).
+QString installedShare(const char* argv0) {
+  const QFileInfo executable(QString::fromLocal8Bit(argv0));
+  const QDir share(executable.absoluteDir().filePath(QStringLiteral("../share/handover-studio")));
+  return share.exists(QStringLiteral("parameters.json")) ? share.absolutePath() : QString();
+}
+
+// A window needs a display; offscreen and other non-display platforms are fine.
+bool displayAvailable() {
+  const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+  if (!platform.isEmpty() && !platform.startsWith("xcb") && !platform.startsWith("wayland")) {
+    return true;
+  }
+  return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
+// Qt ends a process whose platform plugin cannot connect with qFatal (an abort): say it in one
+// line instead, with status 2. What Qt says while it starts is kept until it has started (then
+// printed), so that the refusal is the only line.
+QStringList& startupMessages() {
+  static QStringList messages;
+  return messages;
+}
+
+void startupMessageHandler(QtMsgType type, const QMessageLogContext& context,
+                           const QString& message) {
+  if (type == QtFatalMsg) {
+    std::fputs(kNoDisplay, stderr);
+    std::_Exit(2);
+  }
+  const QByteArray category(context.category != nullptr ? context.category : "");
+  if (category.startsWith("qt.qpa")) return;  // the platform plugin's own complaints
+  startupMessages() << message;
+}
+
+struct WindowArguments {
+  QString scenario;
+  std::optional<handover::app::RunSpeed> speed;
+  bool start = false;
+};
+
+// The window's own options; nullopt (after a message) for anything else.
+std::optional<WindowArguments> parseWindowArguments(const std::vector<std::string>& arguments) {
+  WindowArguments parsed;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string& a = arguments[i];
+    const bool hasValue = i + 1 < arguments.size();
+    if (a == "--start") {
+      parsed.start = true;
+    } else if (a == "--scenario" && hasValue) {
+      parsed.scenario = QString::fromStdString(arguments[++i]);
+    } else if (a == "--speed" && hasValue) {
+      const std::string& v = arguments[++i];
+      using handover::app::RunSpeed;
+      if (v == "realtime") {
+        parsed.speed = RunSpeed::RealTime;
+      } else if (v == "2") {
+        parsed.speed = RunSpeed::Double;
+      } else if (v == "5") {
+        parsed.speed = RunSpeed::Quintuple;
+      } else if (v == "max") {
+        parsed.speed = RunSpeed::AsFastAsPossible;
+      } else {
+        std::cerr << "handover-studio: --speed \"" << v
+                  << "\" is not allowed; allowed realtime, 2, 5 or max\n";
+        return std::nullopt;
+      }
+    } else {
+      std::cerr << "handover-studio: unknown or incomplete argument \"" << a << "\"; try --help\n";
+      return std::nullopt;
+    }
+  }
+  return parsed;
+}
+
+int runWindow(int argc, char** argv, const QString& resources, const QString& targets,
+              const WindowArguments& arguments) {
+  if (!displayAvailable()) {
+    std::fputs(kNoDisplay, stderr);
+    return 2;
+  }
+  qInstallMessageHandler(startupMessageHandler);
+  QApplication application(argc, argv);
+  qInstallMessageHandler(nullptr);
+  for (const QString& message : startupMessages()) {
+    std::fprintf(stderr, "%s\n", message.toLocal8Bit().constData());
+  }
+  QApplication::setApplicationName(QStringLiteral("Handover Studio"));
+  QApplication::setOrganizationName(QStringLiteral("Handover Studio"));
+  QApplication::setApplicationVersion(QStringLiteral(HANDOVER_VERSION));
+  QApplication::setDesktopFileName(QStringLiteral("handover-studio"));
+  handover::ui::MainWindowOptions options;
+  options.resources = resources;
+  options.targetDirectory = targets;
+  try {
+    handover::ui::MainWindow window(options);
+    window.resize(1600, 1000);
+    if (!arguments.scenario.isEmpty()) {
+      const QString shipped =
+          QDir(resources).filePath(QStringLiteral("scenarios/") + arguments.scenario);
+      const bool ok = QFileInfo::exists(arguments.scenario)
+                          ? window.openScenarioFile(arguments.scenario)
+                          : window.selectShippedScenario(QFileInfo(shipped).fileName());
+      if (!ok) {
+        std::cerr << "handover-studio: --scenario: " << window.bannerText().toStdString() << "\n";
+        return 2;
+      }
+    }
+    if (arguments.speed) window.setSpeed(*arguments.speed);
+    window.show();
+    if (arguments.start) QTimer::singleShot(0, &window, [&window] { window.startRun(); });
+    return application.exec();
+  } catch (const std::exception& error) {
+    std::cerr << "handover-studio: " << error.what() << "\n";
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const QString share = installedShare(argv[0]);
+  QString resources = share.isEmpty() ? QStringLiteral(HANDOVER_RESOURCE_DIR) : share;
+  const QString targets =
+      share.isEmpty() ? QStringLiteral(HANDOVER_TARGET_DIR) : share + QStringLiteral("/targets");
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  const auto has = [&](const char* option) {
+    for (const std::string& a : arguments) {
+      if (a == option) return true;
+    }
+    return false;
+  };
+  if (!has("--headless") && !has("--replay") && !has("--demo") && !has("--help") && !has("-h")) {
+    const std::optional<WindowArguments> window = parseWindowArguments(arguments);
+    if (!window) return 2;
+    return runWindow(argc, argv, resources, targets, *window);
+  }
+
   QCoreApplication application(argc, argv);
-  QString resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+  const QStringList list = QCoreApplication::arguments();
+  if (list.contains(QStringLiteral("--headless"))) {
+    return handover::app::runHeadless(list.mid(1), resources, std::cout, std::cerr);
+  }
+  if (list.contains(QStringLiteral("--replay"))) {
+    return handover::app::runReplayCommand(list.mid(1), resources, std::cout, std::cerr);
+  }
   std::vector<std::string> assignments;
-  const QStringList arguments = QCoreApplication::arguments();
-  if (arguments.size() == 1) {
-    // The main job until the GUI lands: one handover on the simulated world.
-    std::cout << "Handover Studio: H2R then R2H with object A on the simulated world "
-                 "(scripts/run --help for more)\n";
-    return handover::app::runHeadless({QStringLiteral("--headless"), QStringLiteral("--scenario"),
-                                       QStringLiteral("h2r_r2h_object_A.json")},
-                                      QStringLiteral(HANDOVER_RESOURCE_DIR), std::cout, std::cerr);
-  }
-  if (arguments.contains(QStringLiteral("--headless"))) {
-    return handover::app::runHeadless(arguments.mid(1), QStringLiteral(HANDOVER_RESOURCE_DIR),
-                                      std::cout, std::cerr);
-  }
-  if (arguments.contains(QStringLiteral("--replay"))) {
-    return handover::app::runReplayCommand(arguments.mid(1), QStringLiteral(HANDOVER_RESOURCE_DIR),
-                                           std::cout, std::cerr);
-  }
-  for (int i = 1; i < arguments.size(); ++i) {
-    const QString& argument = arguments[i];
+  for (int i = 1; i < list.size(); ++i) {
+    const QString& argument = list[i];
     if (argument == QStringLiteral("--help") || argument == QStringLiteral("-h")) {
       printUsage();
       return 0;
     }
     if (argument == QStringLiteral("--demo")) continue;
     if ((argument == QStringLiteral("--resources") || argument == QStringLiteral("--set")) &&
-        i + 1 < arguments.size()) {
+        i + 1 < list.size()) {
       if (argument == QStringLiteral("--resources")) {
-        resources = arguments[++i];
+        resources = list[++i];
       } else {
-        assignments.push_back(arguments[++i].toStdString());
+        assignments.push_back(list[++i].toStdString());
       }
       continue;
     }

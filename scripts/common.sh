@@ -7,7 +7,7 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # Every build and test dependency, by Debian 12 package name.
 required_packages=(
   cmake ninja-build g++ pkg-config
-  qt6-base-dev libqcustomplot-dev
+  qt6-base-dev qt6-svg-dev libqcustomplot-dev
   libeigen3-dev libceres-dev libvisp-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

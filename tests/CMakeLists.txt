@@ -26,6 +26,7 @@ target_link_libraries(handover_allocation_counter PRIVATE handover_warnings)
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(ui)
 if(HANDOVER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,5 +1,24 @@
-# handover_ui: the Qt widgets (QCustomPlot plots, parameter panel, state view, camera view, main
-# window); filled by the GUI issue. Linked now so the build already finds Widgets and QCustomPlot.
-add_library(handover_ui INTERFACE)
-target_link_libraries(handover_ui INTERFACE handover_app Qt6::Widgets Qt6::PrintSupport
-  QCustomPlotQt6::QCustomPlotQt6)
+# handover_ui: the window. model/ (signal store, event log, parameter set, run controller: no
+# widgets), plots/ (QCustomPlot views), panels/ (parameters, event log, loop health, camera,
+# cursor) and the main window that composes them.
+add_library(handover_ui STATIC
+  model/signal_catalog.cpp
+  model/signal_store.cpp
+  model/event_log.cpp
+  model/parameter_set.cpp
+  model/run_controller.cpp
+  plots/time_plots.cpp
+  plots/limit_surface_plot.cpp
+  panels/parameter_editor.cpp
+  panels/parameter_panel.cpp
+  panels/loop_health_panel.cpp
+  panels/camera_view.cpp
+  panels/event_log_view.cpp
+  panels/cursor_readout.cpp
+  main_window.cpp
+  ui_resources.qrc
+)
+set_target_properties(handover_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(handover_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handover_ui PUBLIC handover_session Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+  QCustomPlotQt6::QCustomPlotQt6 PRIVATE handover_warnings)

@@ -236,7 +236,12 @@ sim::HumanReceiverSpec readReceiver(const JsonFields& f, double duration) {
 }  // namespace
 
 sim::ScenarioSpec loadScenario(const QString& path, const ObjectDatabase& objects) {
-  const JsonFields root(path, QString(), readJsonObjectFile(path));
+  return loadScenario(readJsonObjectFile(path), path, objects);
+}
+
+sim::ScenarioSpec loadScenario(const QJsonObject& json, const QString& origin,
+                               const ObjectDatabase& objects) {
+  const JsonFields root(origin, QString(), json);
   root.rejectUnknownKeys({"schema", "version", "name", "description", "task", "object", "duration",
                           "seed", "plant_step", "object_start", "robots", "human_giver",
                           "human_receiver", "partner_grip_profile"});

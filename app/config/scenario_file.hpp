@@ -3,6 +3,7 @@
 // field and resolved against the object database into a drivers::sim::ScenarioSpec.
 #pragma once
 
+#include <QJsonObject>
 #include <QString>
 
 #include "config/json_fields.hpp"
@@ -17,5 +18,9 @@ constexpr int kScenarioVersion = 1;
 // unreadable or malformed file, a missing or unknown field, a wrong type, a value out of range,
 // an unknown object or robot, or times that do not fit the duration.
 drivers::sim::ScenarioSpec loadScenario(const QString& path, const ObjectDatabase& objects);
+// The same for a scenario already read (or composed, config/scenario_catalog.hpp); `origin`
+// stands for the file in messages.
+drivers::sim::ScenarioSpec loadScenario(const QJsonObject& json, const QString& origin,
+                                        const ObjectDatabase& objects);
 
 }  // namespace handover::app

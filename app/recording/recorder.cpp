@@ -10,8 +10,18 @@ Recorder::Recorder(const QString& csvPath, RunMetadata metadata, RecorderOptions
     : options_(options),
       writer_(std::make_unique<RecordingWriter>(csvPath, std::move(metadata),
                                                 RecordingWriterOptions{options.flushInterval})),
-      records_(options.recordCapacity),
-      events_(options.eventCapacity) {}
+      ownedRecords_(std::make_unique<SpscRing<TelemetryRecord>>(options.recordCapacity)),
+      ownedEvents_(std::make_unique<SpscRing<RuntimeEvent>>(options.eventCapacity)),
+      records_(ownedRecords_.get()),
+      events_(ownedEvents_.get()) {}
+
+Recorder::Recorder(const QString& csvPath, RunMetadata metadata, SpscRing<TelemetryRecord>& records,
+                   SpscRing<RuntimeEvent>& events, RecorderOptions options)
+    : options_(options),
+      writer_(std::make_unique<RecordingWriter>(csvPath, std::move(metadata),
+                                                RecordingWriterOptions{options.flushInterval})),
+      records_(&records),
+      events_(&events) {}
 
 Recorder::~Recorder() {
   try {
@@ -39,19 +49,19 @@ void Recorder::stop(bool endedNormally) {
   // is left in the rings is written here, on the control thread.
   while (drain()) {
   }
-  writer_->finish(endedNormally, records_.dropped(), events_.dropped());
+  writer_->finish(endedNormally, records_->dropped(), events_->dropped());
 }
 
 bool Recorder::drain() {
   bool wrote = false;
   RuntimeEvent event;
-  while (events_.pop(event)) {
+  while (events_->pop(event)) {
     writer_->appendEvent(event);
     wrote = true;
   }
   TelemetryRecord record;
   // Bounded batches so events stay close to their rows.
-  for (int i = 0; i < 256 && records_.pop(record); ++i) {
+  for (int i = 0; i < 256 && records_->pop(record); ++i) {
     writer_->append(record);
     wrote = true;
   }

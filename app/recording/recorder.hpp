@@ -31,10 +31,16 @@ struct RecorderOptions {
 //   recorder.start();
 //   worker, each tick: recorder.pushRecord(record);    // never blocks
 //   recorder.stop(endedNormally);                      // drains, joins, final sidecar
+// Or on a worker's own rings (one of its consumers, WorkerOptions::consumers):
+//   Recorder recorder("run.csv", metadata, worker.telemetry(1), worker.events(1));
 // One producer thread (the worker) and the recorder thread; start/stop from one control thread.
 class Recorder {
  public:
   Recorder(const QString& csvPath, RunMetadata metadata, RecorderOptions options = {});
+  // Drains rings owned by someone else (they must outlive the recorder); the capacities of
+  // `options` are not used.
+  Recorder(const QString& csvPath, RunMetadata metadata, SpscRing<TelemetryRecord>& records,
+           SpscRing<RuntimeEvent>& events, RecorderOptions options = {});
   // Stops (endedNormally = false) if still running.
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -46,15 +52,15 @@ class Recorder {
   void stop(bool endedNormally);
 
   // Producer side (the worker): lock-free, no allocation; false when the ring was full (counted).
-  bool pushRecord(const TelemetryRecord& record) noexcept { return records_.push(record); }
-  bool pushEvent(const RuntimeEvent& event) noexcept { return events_.push(event); }
+  bool pushRecord(const TelemetryRecord& record) noexcept { return records_->push(record); }
+  bool pushEvent(const RuntimeEvent& event) noexcept { return events_->push(event); }
   // A TickTask::EventSink: task.setEventSink(&Recorder::eventSink, &recorder).
   static bool eventSink(void* recorder, const RuntimeEvent& event) {
     return static_cast<Recorder*>(recorder)->pushEvent(event);
   }
 
-  std::uint64_t droppedRows() const noexcept { return records_.dropped(); }
-  std::uint64_t droppedEvents() const noexcept { return events_.dropped(); }
+  std::uint64_t droppedRows() const noexcept { return records_->dropped(); }
+  std::uint64_t droppedEvents() const noexcept { return events_->dropped(); }
   bool running() const noexcept { return running_.load(std::memory_order_acquire); }
   const RecordingWriter& writer() const { return *writer_; }
 
@@ -64,8 +70,10 @@ class Recorder {
 
   RecorderOptions options_;
   std::unique_ptr<RecordingWriter> writer_;
-  SpscRing<TelemetryRecord> records_;
-  SpscRing<RuntimeEvent> events_;
+  std::unique_ptr<SpscRing<TelemetryRecord>> ownedRecords_;  // null: the rings are external
+  std::unique_ptr<SpscRing<RuntimeEvent>> ownedEvents_;
+  SpscRing<TelemetryRecord>* records_;
+  SpscRing<RuntimeEvent>* events_;
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> stopRequested_{false};

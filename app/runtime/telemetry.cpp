@@ -136,6 +136,21 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("present_dx", "m", r.presentDisplacement[0]),
       HANDOVER_ROBOT_COLUMN("present_dy", "m", r.presentDisplacement[1]),
       HANDOVER_ROBOT_COLUMN("present_dz", "m", r.presentDisplacement[2]),
+      HANDOVER_ROBOT_COLUMN("f0_normal_force", "N", r.fingerNormalForce[0]),
+      HANDOVER_ROBOT_COLUMN("f1_normal_force", "N", r.fingerNormalForce[1]),
+      HANDOVER_ROBOT_COLUMN("f0_ls_force", "1", r.fingerNormalisedForce[0]),
+      HANDOVER_ROBOT_COLUMN("f1_ls_force", "1", r.fingerNormalisedForce[1]),
+      HANDOVER_ROBOT_COLUMN("f0_ls_torque", "1", r.fingerNormalisedTorque[0]),
+      HANDOVER_ROBOT_COLUMN("f1_ls_torque", "1", r.fingerNormalisedTorque[1]),
+      HANDOVER_ROBOT_COLUMN("f0_min_grip_force", "N", r.fingerMinGripForce[0]),
+      HANDOVER_ROBOT_COLUMN("f1_min_grip_force", "N", r.fingerMinGripForce[1]),
+      HANDOVER_ROBOT_COLUMN("f0_ls_loaded", "1", r.fingerLoaded[0]),
+      HANDOVER_ROBOT_COLUMN("f1_ls_loaded", "1", r.fingerLoaded[1]),
+      HANDOVER_ROBOT_COLUMN("f0_ls_inside", "1", r.fingerInside[0]),
+      HANDOVER_ROBOT_COLUMN("f1_ls_inside", "1", r.fingerInside[1]),
+      HANDOVER_ROBOT_COLUMN("initial_vertical_force", "N", r.initialVerticalForce),
+      HANDOVER_ROBOT_COLUMN("initial_grip_force", "N", r.initialGripForce),
+      HANDOVER_ROBOT_COLUMN("vision_stamp", "s", r.visionStamp),
   };
   for (int robot = 0; robot < robotCount && robot < kMaxRobots; ++robot) {
     for (TelemetryColumn column : perRobot) {

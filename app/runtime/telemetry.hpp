@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,19 @@ struct RobotTelemetry {
   double retreatDirection[3] = {};      // FsmInputs::retreatDirection (unit, world)
   double regraspDirection[3] = {};      // FsmInputs::regraspDirection (unit, world)
   double presentDisplacement[3] = {};   // FsmInputs::presentDisplacement (m, world)
+  // Per finger, the load on its own limit surface (SPEC §1, the paper's Figure 3): normalised
+  // by the finger's maximum loads of Eq. 8, f̃_t = f_t/(μ·f_n) ≥ 0 and τ̃_n = τ_n/τ_nmax (signed),
+  // the LS point at the finger's CoR c̃ (fingerCor) and the f_nLS it implies.
+  double fingerNormalForce[2] = {};       // f_n,i (N)
+  double fingerNormalisedForce[2] = {};   // f̃_t,i
+  double fingerNormalisedTorque[2] = {};  // τ̃_n,i
+  double fingerMinGripForce[2] = {};      // f_nLS,i (N, without the margin m_s)
+  bool fingerLoaded[2] = {};              // ContactStatus::Loaded (the normalised load exists)
+  bool fingerInside[2] = {};              // the load is inside the finger's LS
+  // Values the guards compare against (NaN until the machine has captured them).
+  double initialVerticalForce = std::numeric_limits<double>::quiet_NaN();  // f_z,i^w (N), R2H
+  double initialGripForce = std::numeric_limits<double>::quiet_NaN();      // f_n,i (N), R2R giver
+  double visionStamp = 0.0;  // s, frame time of the VisionOutput read this tick (0: none)
 };
 
 struct TelemetryRecord {

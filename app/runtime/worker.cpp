@@ -82,6 +82,7 @@ Worker::Worker(TickTask& task, const WorkerOptions& options)
   if (options_.statisticsInterval < 1)
     throw std::invalid_argument("worker statistics interval must be at least 1 tick");
   periodNs_ = std::llround(1e9 / options_.rate);
+  setLockstepSpeed(options_.lockstepSpeed);
   for (int i = 0; i < options_.consumers; ++i) {
     telemetry_.push_back(std::make_unique<SpscRing<TelemetryRecord>>(options_.telemetryCapacity));
     events_.push_back(std::make_unique<SpscRing<RuntimeEvent>>(options_.eventCapacity));
@@ -131,6 +132,23 @@ void Worker::threadMain() noexcept {
   prefaultStack();
   loop();
   running_.store(false, std::memory_order_release);
+}
+
+void Worker::setLockstepSpeed(double speed) noexcept {
+  lockstepSpeed_.store(std::isfinite(speed) && speed > 0.0 ? speed : 0.0,
+                       std::memory_order_relaxed);
+}
+
+bool Worker::ringsHaveRoom() const noexcept {
+  // A tick pushes one record and at most a few events per robot.
+  constexpr std::size_t kEventsPerTick = 16;
+  for (const auto& ring : telemetry_) {
+    if (ring->size() + 1 > ring->capacity()) return false;
+  }
+  for (const auto& ring : events_) {
+    if (ring->size() + kEventsPerTick > ring->capacity()) return false;
+  }
+  return true;
 }
 
 void Worker::requestStop() noexcept {
@@ -257,6 +275,13 @@ void Worker::loop() noexcept {
   std::uint64_t release = 0;  // grid index of the next tick
   std::int64_t previousStart = 0;
   bool endedByTask = false;
+  // Lockstep pacing: tick k of a pace anchored at (paceTick, paceOrigin) is due at
+  // paceOrigin + (k − paceTick)·period/speed; re-anchored when the speed changes or the loop
+  // fell behind by more than kPaceSlackNs (no catch-up burst).
+  constexpr std::int64_t kPaceSlackNs = 100'000'000;
+  double paceSpeed = 0.0;
+  std::uint64_t paceTick = 0;
+  std::int64_t paceOrigin = origin;
 
   while (!stopRequested_.load(std::memory_order_acquire)) {
     if (task_.finished()) {
@@ -268,6 +293,28 @@ void Worker::loop() noexcept {
     bool late = false;
     std::int64_t start = 0;
     if (lockstep) {
+      if (options_.lockstepBackpressure && !ringsHaveRoom()) {
+        sleepUntil(monotonicNow() + 200'000);  // a reader catches up: no record is lost
+        continue;
+      }
+      const double speed = lockstepSpeed_.load(std::memory_order_relaxed);
+      if (speed != paceSpeed) {
+        paceSpeed = speed;
+        paceTick = current_.ticks;
+        paceOrigin = monotonicNow();
+      }
+      if (paceSpeed > 0.0) {
+        const std::int64_t due =
+            paceOrigin + static_cast<std::int64_t>(static_cast<double>(current_.ticks - paceTick) *
+                                                   static_cast<double>(periodNs_) / paceSpeed);
+        const std::int64_t now = monotonicNow();
+        if (now - due > kPaceSlackNs) {
+          paceTick = current_.ticks;
+          paceOrigin = now;
+        } else if (due > now) {
+          sleepUntil(due);
+        }
+      }
       start = monotonicNow();
     } else {
       std::int64_t releaseNs = origin + static_cast<std::int64_t>(release) * periodNs_;

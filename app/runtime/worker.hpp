@@ -45,6 +45,14 @@ struct WorkerOptions {
   std::size_t eventCapacity = 1024;
   std::size_t commandCapacity = 64;
   int statisticsInterval = 50;  // ticks between published statistics
+  // Lockstep only. Speed: 0 runs the ticks back to back; s > 0 paces them so that the task's
+  // clock runs s times the wall clock (the GUI's 2× and 5×; setLockstepSpeed changes it live).
+  // A loop slower than that just runs as fast as it can (it never bursts to catch up).
+  double lockstepSpeed = 0.0;
+  // Lockstep only: before a tick, wait while a telemetry or event ring has no room for it, so
+  // that a simulated run loses no record for its readers (the GUI, a recorder); the real-time
+  // loop never waits and drops instead.
+  bool lockstepBackpressure = false;
 };
 
 // What start() got from the operating system.
@@ -87,6 +95,10 @@ class Worker {
 
   // A thread running the loop; applies realtimePriority. Throws std::logic_error if running.
   void start();
+  // Lockstep pacing (see WorkerOptions::lockstepSpeed); any thread, adopted at the next tick.
+  // Negative or non-finite values are taken as 0.
+  void setLockstepSpeed(double speed) noexcept;
+  double lockstepSpeed() const noexcept { return lockstepSpeed_.load(std::memory_order_relaxed); }
   void requestStop() noexcept;  // the loop ends after the current tick
   void stop();                  // requestStop() and join
   bool running() const noexcept { return running_.load(std::memory_order_acquire); }
@@ -118,6 +130,7 @@ class Worker {
   bool pushEvent(const RuntimeEvent& event) noexcept;
   static bool eventSink(void* context, const RuntimeEvent& event);
   void applyRealtime();
+  bool ringsHaveRoom() const noexcept;
   void threadMain() noexcept;
 
   TickTask& task_;
@@ -139,6 +152,7 @@ class Worker {
   int streak_ = 0;
 
   std::thread thread_;
+  std::atomic<double> lockstepSpeed_{0.0};
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> running_{false};
   std::atomic<bool> loopEnded_{false};

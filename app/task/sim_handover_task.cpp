@@ -2,6 +2,7 @@
 #include "task/sim_handover_task.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -294,6 +295,7 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
       servoTwist = gripperTwistFromCamera(vision.twist, pose.angle, vision_->gripperFromCamera());
     }
     out.visionFrames = vision.frameCount;
+    out.visionStamp = vision.stamp;
     out.visionGraspReached = servoAvailable && vision.graspReached;
   } else if (robot.servo.active()) {
     const PoseServo::Output servo =
@@ -403,8 +405,23 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
       out.wrench[finger][axis] = sample.fingers[finger].force[axis];
       out.wrench[finger][axis + 3] = sample.fingers[finger].torque[axis];
     }
-    out.fingerCor[finger] = e.fingers[finger].limitSurface.cor;
+    const core::FingerEstimate& f = e.fingers[finger];
+    const core::ContactLimitSurface& ls = f.limitSurface;
+    out.fingerCor[finger] = ls.cor;
+    out.fingerNormalForce[finger] = f.load.normalForce;
+    out.fingerLoaded[finger] = ls.status == core::ContactStatus::Loaded;
+    out.fingerNormalisedForce[finger] =
+        ls.maxTangentialForce > 0.0 ? f.load.tangentialForce / ls.maxTangentialForce : 0.0;
+    out.fingerNormalisedTorque[finger] = ls.maxTorsion > 0.0 ? f.load.torsion / ls.maxTorsion : 0.0;
+    out.fingerMinGripForce[finger] = ls.minGripForce;
+    out.fingerInside[finger] = ls.inside;
   }
+  out.initialVerticalForce = robot.machine == MachineKind::R2H
+                                 ? robot.r2h.initialVerticalForce()
+                                 : std::numeric_limits<double>::quiet_NaN();
+  out.initialGripForce = robot.machine == MachineKind::R2RGiver
+                             ? robot.giver.initialGripForce()
+                             : std::numeric_limits<double>::quiet_NaN();
   out.sensorStamp = sample.stamp;
   out.sensorSequence = sample.sequence;
   out.sensorStatus = static_cast<std::uint8_t>(sample.status);

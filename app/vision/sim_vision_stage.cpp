@@ -49,6 +49,13 @@ core::VisionOutput SimVisionStage::processFrame(const CameraPoses& poses) {
     frame_.stamp = poses.time;
     ++frame_.sequence;
     out = pipeline_.processFrame(frame_, poses.time);
+    if (snapshots_ != nullptr && start - lastSnapshot_ >= snapshotInterval_) {
+      lastSnapshot_ = start;
+      CameraSnapshot& snapshot = snapshots_->writeSlot();
+      fillCameraSnapshot(frame_.color, frame_.intrinsics, pipeline_, poses.time, snapshot);
+      snapshot.sequence = ++snapshotSequence_;
+      snapshots_->publish();
+    }
   } catch (const std::exception&) {
     // A failing frame (OpenCV, Ceres) is a lost object: the safe command, never a guess.
     out = pipeline_.output();
@@ -65,6 +72,17 @@ core::VisionOutput SimVisionStage::processFrame(const CameraPoses& poses) {
   timing_.total += elapsed;
   timing_.max = std::max(timing_.max, elapsed);
   return out;
+}
+
+void SimVisionStage::enableSnapshots(double minInterval) {
+  snapshotInterval_ = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(std::max(0.0, minInterval)));
+  if (snapshots_ == nullptr) snapshots_ = std::make_unique<core::TripleBuffer<CameraSnapshot>>();
+}
+
+const CameraSnapshot* SimVisionStage::latestSnapshot() {
+  if (snapshots_ == nullptr) return nullptr;
+  return &snapshots_->readLatest();
 }
 
 bool SimVisionStage::stepLockstep() {

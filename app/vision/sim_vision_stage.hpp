@@ -5,10 +5,13 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
+#include <memory>
 
 #include "drivers/sim/planar.hpp"
 #include "drivers/sim_camera/sim_rgbd_camera.hpp"
+#include "vision/camera_snapshot.hpp"
 #include "vision/eye_in_hand.hpp"
 #include "vision/target_image.hpp"
 #include "vision/triple_buffer.hpp"
@@ -87,6 +90,13 @@ class SimVisionStage {
   // background, so the pipeline loses the object. For tests and demonstrations.
   void setCameraCovered(bool covered) { covered_ = covered; }
 
+  // The camera view (GUI): from now on processFrame() also publishes a CameraSnapshot, at most
+  // one per `minInterval` of wall time (the copy of a 640 × 480 image is not free). Call before
+  // the vision side starts; the snapshots are read by one other thread (latestSnapshot()).
+  void enableSnapshots(double minInterval = 1.0 / 30.0);
+  // Reader side: the newest snapshot (sequence 0: none yet), nullptr unless enabled.
+  const CameraSnapshot* latestSnapshot();
+
   const FrameTiming& timing() const { return timing_; }
   std::uint64_t failedFrames() const { return failedFrames_; }
   const core::VisionPipeline& pipeline() const { return pipeline_; }
@@ -104,6 +114,10 @@ class SimVisionStage {
   std::size_t pendingHead_ = 0;
   std::size_t pendingCount_ = 0;
   std::uint64_t nextFrameIndex_ = 0;
+  std::unique_ptr<core::TripleBuffer<CameraSnapshot>> snapshots_;  // 3 × 1.2 MB: on the heap
+  std::chrono::steady_clock::duration snapshotInterval_{};
+  std::chrono::steady_clock::time_point lastSnapshot_{};
+  std::uint64_t snapshotSequence_ = 0;
   FrameTiming timing_;
   std::uint64_t failedFrames_ = 0;
   bool covered_ = false;

@@ -99,6 +99,9 @@ class VisionPipeline {
   const RigidFitResult& lastFit() const { return fit_; }
   const ServoReference& reference() const { return reference_; }
   const PointTracker& tracker() const { return tracker_; }
+  // s and s*(t) of the last servoed frame (camera frame, m), one pair per feature used.
+  const std::vector<Eigen::Vector3d>& currentPoints() const { return current_; }
+  const std::vector<Eigen::Vector3d>& desiredPoints() const { return desired_; }
 
  private:
   bool acquire(const vpImage<float>& depth, const vpCameraParameters& intrinsics, double time,

@@ -35,3 +35,6 @@ endforeach()
 # The vision stage wired to the task: the real-time vision thread, object lost.
 handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime)
 add_dependencies(test_vision_wiring handover_object_targets)
+
+# The window's live run: lockstep speeds, the owner's ring, finish() and its recording.
+handover_add_gtest(test_live_run SOURCES test_live_run.cpp LIBS handover_session)

@@ -326,6 +326,77 @@ TEST(WorkerRings, OverflowCountsDropsInsteadOfBlocking) {
   EXPECT_EQ(record.tick, 0u);  // the oldest kept, the newest dropped
 }
 
+TEST(WorkerLockstep, PacedRunNeverRunsTheTaskClockFasterThanSpeedTimesTheWallClock) {
+  auto task = std::make_unique<ScriptedTask>();
+  task->finishAfter = 251;  // 0.5 s of task time after the first tick at 500 Hz
+  WorkerOptions options = lockstepOptions();
+  options.lockstepSpeed = 5.0;
+  Worker worker(*task, options);
+  EXPECT_EQ(worker.lockstepSpeed(), 5.0);
+  const auto begin = Clock::now();
+  worker.runUntilFinished();
+  const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
+  EXPECT_EQ(task->ticks, 251u);
+  // Tick k is not started before k·period/speed: 250 · 2 ms / 5 = 100 ms at the least (a busy
+  // machine only makes it longer). The task still sees the nominal period.
+  EXPECT_GE(elapsed, 0.0999);
+  EXPECT_EQ(task->contexts[250].measuredPeriod, 0.002);
+  worker.setLockstepSpeed(-3.0);  // nonsense is "unpaced"
+  EXPECT_EQ(worker.lockstepSpeed(), 0.0);
+}
+
+TEST(WorkerLockstep, BackpressureLosesNoRecordOrEventForASlowReader) {
+  auto task = std::make_unique<ScriptedTask>();
+  task->finishAfter = 3000;
+  task->emitEachTick = true;
+  WorkerOptions options = lockstepOptions();
+  options.telemetryCapacity = 8;
+  options.eventCapacity = 32;
+  options.lockstepBackpressure = true;
+  Worker worker(*task, options);
+  worker.start();
+  std::vector<std::uint64_t> ticks;
+  std::vector<double> eventTimes;
+  const auto limit = Clock::now() + std::chrono::seconds(120);  // a safety net only
+  while (Clock::now() < limit) {
+    TelemetryRecord record;
+    while (worker.telemetry().pop(record)) {
+      ticks.push_back(record.tick);
+      if (ticks.size() % 100 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    RuntimeEvent event;
+    while (worker.events().pop(event)) {
+      if (event.kind == RuntimeEvent::Kind::Transition) eventTimes.push_back(event.time);
+    }
+    if (worker.finished() && worker.telemetry().size() == 0 && worker.events().size() == 0) break;
+  }
+  worker.stop();
+  ASSERT_EQ(ticks.size(), 3000u);
+  for (std::uint64_t i = 0; i < ticks.size(); ++i) ASSERT_EQ(ticks[i], i);
+  ASSERT_EQ(eventTimes.size(), 3000u);
+  for (std::size_t i = 0; i < eventTimes.size(); ++i)
+    ASSERT_EQ(eventTimes[i], static_cast<double>(i));
+  EXPECT_EQ(worker.statistics().telemetryDropped, 0u);
+  EXPECT_EQ(worker.statistics().eventsDropped, 0u);
+}
+
+TEST(WorkerLockstep, StopEndsALoopThatWaitsForItsReader) {
+  auto task = std::make_unique<ScriptedTask>();
+  WorkerOptions options = lockstepOptions();
+  options.telemetryCapacity = 8;
+  options.lockstepBackpressure = true;
+  Worker worker(*task, options);
+  worker.start();
+  const auto limit = Clock::now() + std::chrono::seconds(60);
+  while (worker.telemetry().size() < 8 && Clock::now() < limit)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(worker.telemetry().size(), 8u);
+  worker.stop();  // returns: the waiting loop sees the request
+  EXPECT_FALSE(worker.running());
+  EXPECT_EQ(task->ticks, 8u);  // nothing ran without room for its record
+  EXPECT_EQ(worker.telemetry().dropped(), 0u);
+}
+
 TEST(WorkerOptionsCheck, RejectsRatesAndCountsOutOfRange) {
   ScriptedTask* task = new ScriptedTask;
   std::unique_ptr<ScriptedTask> owner(task);

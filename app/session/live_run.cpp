@@ -1,0 +1,149 @@
+// LiveRun: building the task, worker and recorder of a window's run, and ending it safely.
+#include "session/live_run.hpp"
+
+#include <chrono>
+#include <exception>
+#include <thread>
+
+#include "headless/recording_observer.hpp"
+
+namespace handover::app {
+
+const char* runSpeedName(RunSpeed speed) {
+  switch (speed) {
+    case RunSpeed::RealTime:
+      return "real time";
+    case RunSpeed::Double:
+      return "2×";
+    case RunSpeed::Quintuple:
+      return "5×";
+    case RunSpeed::AsFastAsPossible:
+      return "as fast as possible";
+  }
+  return "?";
+}
+
+double lockstepSpeedOf(RunSpeed speed) {
+  switch (speed) {
+    case RunSpeed::RealTime:
+      return 1.0;
+    case RunSpeed::Double:
+      return 2.0;
+    case RunSpeed::Quintuple:
+      return 5.0;
+    case RunSpeed::AsFastAsPossible:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+LiveRun::LiveRun(const drivers::sim::ScenarioSpec& scenario,
+                 const core::ControlParameters& parameters,
+                 std::shared_ptr<const core::LimitSurfaceCurves> curves, LiveRunOptions options)
+    : scenario_(scenario),
+      parameters_(parameters),
+      curves_(std::move(curves)),
+      options_(std::move(options)) {
+  const bool realTime = options_.speed == RunSpeed::RealTime;
+  SimTaskOptions taskOptions;
+  taskOptions.vision.mode = realTime ? VisionMode::Thread : VisionMode::Lockstep;
+  taskOptions.targetDirectory = options_.targetDirectory;
+  task_ = std::make_unique<SimHandoverTask>(scenario_, parameters_, curves_, taskOptions);
+  if (options_.cameraSnapshots && task_->vision() != nullptr) task_->vision()->enableSnapshots();
+
+  WorkerOptions worker;
+  worker.rate = parameters_.loopRate;
+  worker.mode = realTime ? LoopMode::RealTime : LoopMode::Lockstep;
+  worker.lockstepSpeed = lockstepSpeedOf(options_.speed);
+  worker.lockstepBackpressure = true;  // lockstep: the plots and the recording lose nothing
+  worker.realtimePriority = options_.realtimePriority;
+  worker.consumers = options_.recordPath.isEmpty() ? 1 : 2;
+  worker.telemetryCapacity = options_.telemetryCapacity;
+  worker_ = std::make_unique<Worker>(*task_, worker);
+  if (worker.consumers == 2) {
+    recorder_ = std::make_unique<Recorder>(
+        options_.recordPath, recordingMetadata(scenario_, parameters_, options_.scenarioFile),
+        worker_->telemetry(1), worker_->events(1));
+  }
+  worker_->publishParameters(parameters_, version_);
+}
+
+LiveRun::~LiveRun() {
+  try {
+    finish(false);
+  } catch (...) {
+    // A destructor must not throw; finish() reports errors to callers that call it.
+  }
+}
+
+void LiveRun::start() {
+  if (started_ || finished_) return;
+  started_ = true;
+  if (recorder_ != nullptr) recorder_->start();
+  worker_->start();
+}
+
+void LiveRun::post(WorkerCommand::Kind kind) {
+  WorkerCommand command;
+  command.kind = kind;
+  worker_->postCommand(command);
+}
+
+std::uint32_t LiveRun::publishParameters(const core::ControlParameters& parameters) {
+  parameters_ = parameters;
+  worker_->publishParameters(parameters_, ++version_);
+  return version_;
+}
+
+bool LiveRun::setSpeed(RunSpeed speed) {
+  if (speed == RunSpeed::RealTime || options_.speed == RunSpeed::RealTime) return false;
+  options_.speed = speed;
+  worker_->setLockstepSpeed(lockstepSpeedOf(speed));
+  return true;
+}
+
+std::optional<std::string> LiveRun::finish(bool endedNormally) {
+  if (finished_) return std::nullopt;
+  finished_ = true;
+  if (started_ && !worker_->finished()) {
+    // The safe hold first (grip kept, arm stopped), then Stop: the task's last tick holds.
+    post(WorkerCommand::Kind::Hold);
+    post(WorkerCommand::Kind::Stop);
+    const auto limit = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    while (!worker_->finished() && std::chrono::steady_clock::now() < limit) {
+      // A lockstep worker may be waiting for room in the owner's ring: make some (only then;
+      // the owner drains the rest after this returns).
+      SpscRing<TelemetryRecord>& ring = worker_->telemetry(0);
+      TelemetryRecord record;
+      if (ring.size() + 1 > ring.capacity()) ring.pop(record);
+      SpscRing<RuntimeEvent>& events = worker_->events(0);
+      RuntimeEvent event;
+      if (events.size() + 16 > events.capacity()) events.pop(event);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  worker_->stop();
+  if (task_->visionThread() != nullptr) task_->visionThread()->stop();
+  if (recorder_ != nullptr) {
+    try {
+      recorder_->stop(endedNormally);
+    } catch (const std::exception& error) {
+      return std::string(error.what());
+    }
+  }
+  return std::nullopt;
+}
+
+const CameraSnapshot* LiveRun::latestCameraSnapshot() {
+  return task_->vision() != nullptr ? task_->vision()->latestSnapshot() : nullptr;
+}
+
+int LiveRun::robotCount() const {
+  return std::min<int>(static_cast<int>(scenario_.robots.size()), kMaxRobots);
+}
+
+std::uint64_t LiveRun::recordedRowsDropped() const {
+  return recorder_ != nullptr ? recorder_->droppedRows() : 0;
+}
+
+}  // namespace handover::app

@@ -1,0 +1,106 @@
+// One live run as the window drives it: the task on the simulated world, the worker thread that
+// ticks it (real time at its deadlines, or lockstep paced at 2×/5× or as fast as possible), the
+// camera (its own thread in real time, between ticks in lockstep), and optionally the threaded
+// recorder on a second pair of the worker's rings. The owner (the GUI thread) drains consumer 0,
+// sends operator commands and parameter snapshots, and ends the run with finish(), which holds
+// the object safely, stops the worker and completes the recording. No call here blocks on the
+// worker's tick.
+#pragma once
+
+#include <QString>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "contact/limit_surface.hpp"
+#include "drivers/sim/scenario_spec.hpp"
+#include "params/control_parameters.hpp"
+#include "recording/recorder.hpp"
+#include "runtime/worker.hpp"
+#include "task/sim_handover_task.hpp"
+
+namespace handover::app {
+
+// How fast the run goes. RealTime: the worker at its deadlines, the camera in its own thread.
+// The others tick in lockstep (the camera between ticks, results reproducible per seed), paced
+// to 2× or 5× the wall clock or unpaced.
+enum class RunSpeed : std::uint8_t { RealTime, Double, Quintuple, AsFastAsPossible };
+const char* runSpeedName(RunSpeed speed);  // "real time", "2×", "5×", "as fast as possible"
+double lockstepSpeedOf(RunSpeed speed);    // 2, 5, 0 (unpaced); 1 for RealTime
+
+struct LiveRunOptions {
+  RunSpeed speed = RunSpeed::RealTime;
+  QString recordPath;           // empty: not recorded; else CSV path (sidecar beside it)
+  QString scenarioFile;         // for the recording's sidecar
+  std::string targetDirectory;  // the objects' target images; empty: the build's
+  bool cameraSnapshots = true;  // publish frames for the camera view
+  bool realtimePriority = false;
+  std::size_t telemetryCapacity = 4096;  // the owner's ring (≈ 8 s at 500 Hz)
+  std::size_t recorderCapacity = 8192;   // the recorder's ring
+};
+
+class LiveRun {
+ public:
+  // Builds the task and the worker (not started). Throws ConfigError / std::invalid_argument /
+  // RecordingError with a message naming what is wrong (scenario, target image, record path).
+  LiveRun(const drivers::sim::ScenarioSpec& scenario, const core::ControlParameters& parameters,
+          std::shared_ptr<const core::LimitSurfaceCurves> curves, LiveRunOptions options);
+  ~LiveRun();  // finish() if still running
+  LiveRun(const LiveRun&) = delete;
+  LiveRun& operator=(const LiveRun&) = delete;
+
+  void start();
+  bool started() const { return started_; }
+  // The task ended on its own (duration, drop) or after finish(); the rings may still hold data.
+  bool workerFinished() const { return worker_->finished(); }
+
+  // Operator commands (queued to the next tick boundary).
+  void hold() { post(WorkerCommand::Kind::Hold); }
+  void resume() { post(WorkerCommand::Kind::Resume); }
+  void emergencyStop() { post(WorkerCommand::Kind::EmergencyStop); }
+
+  // A validated parameter snapshot; returns the version the worker will echo.
+  std::uint32_t publishParameters(const core::ControlParameters& parameters);
+  std::uint32_t publishedVersion() const { return version_; }
+  const core::ControlParameters& parameters() const { return parameters_; }
+
+  // Lockstep speeds only (2×, 5×, unpaced) while running; false for RealTime either way.
+  bool setSpeed(RunSpeed speed);
+  RunSpeed speed() const { return options_.speed; }
+
+  // Ends the run: the safe hold, then Stop, the worker joined (it stops within a tick; a
+  // lockstep worker waiting for room in a ring is stopped too), the recording completed.
+  // `endedNormally` is recorded in the sidecar. Returns the recording's error message, if any.
+  // Idempotent.
+  std::optional<std::string> finish(bool endedNormally);
+  bool finishedRun() const { return finished_; }
+
+  SpscRing<TelemetryRecord>& telemetry() { return worker_->telemetry(0); }
+  SpscRing<RuntimeEvent>& events() { return worker_->events(0); }
+  LoopStatistics statistics() const { return worker_->statistics(); }
+  const RealtimeReport& realtimeReport() const { return worker_->realtimeReport(); }
+  // The camera view's newest frame (nullptr without a camera or snapshots); reader: one thread.
+  const CameraSnapshot* latestCameraSnapshot();
+  const drivers::sim::ScenarioSpec& scenario() const { return scenario_; }
+  int robotCount() const;
+  const QString& recordPath() const { return options_.recordPath; }
+  std::uint64_t recordedRowsDropped() const;
+
+ private:
+  void post(WorkerCommand::Kind kind);
+
+  drivers::sim::ScenarioSpec scenario_;
+  core::ControlParameters parameters_;
+  std::shared_ptr<const core::LimitSurfaceCurves> curves_;
+  LiveRunOptions options_;
+  std::unique_ptr<SimHandoverTask> task_;
+  std::unique_ptr<Worker> worker_;
+  std::unique_ptr<Recorder>
+      recorder_;  // after worker_: destroyed first (its rings are the worker's)
+  std::uint32_t version_ = 0;
+  bool started_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace handover::app

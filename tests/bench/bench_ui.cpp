@@ -1,0 +1,268 @@
+// The window's figures (reported, never asserted), with Qt on the offscreen platform:
+// - BM_GuiFrame: one 60 Hz frame (new samples in, every plot redrawn) with every plot live, two
+//   robots (an R2R layout) and a 10 s window of 500 Hz data: median and p99 frame time, fps.
+// - BM_WorkerPeriodWindowVsHeadless: the worker's period p99 and overruns at 500 Hz real time on
+//   the simulated world, once drained by a plain thread (headless) and once with the window open
+//   and redrawing, in the same run (HANDOVER_BENCH_RUNTIME_SECONDS each, default 20).
+// - BM_ResidentMemoryOverALongRun: resident memory of the window running as fast as possible
+//   after 1 and after 10 minutes of the task's clock (HANDOVER_BENCH_LONG_RUN_MINUTES, default 10).
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QThread>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "config/object_database.hpp"
+#include "config/parameter_schema.hpp"
+#include "config/scenario_file.hpp"
+#include "main_window.hpp"
+#include "plots/limit_surface_plot.hpp"
+#include "plots/time_plots.hpp"
+#include "session/live_run.hpp"
+
+namespace {
+
+using namespace handover;
+
+double envNumber(const char* name, double fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return fallback;
+  const double value = std::atof(text);
+  return value > 0.0 ? value : fallback;
+}
+
+ui::MainWindowOptions windowOptions(const QTemporaryDir& folder) {
+  ui::MainWindowOptions o;
+  o.resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+  o.settingsFile = QDir(folder.path()).filePath(QStringLiteral("settings.ini"));
+  o.recordFolder = folder.path();
+  return o;
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto index = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * (values.size() - 1));
+  return values[index];
+}
+
+// Telemetry of two robots with signals that move (so every graph and the LS trail are busy).
+app::TelemetryRecord syntheticRecord(std::uint64_t tick) {
+  app::TelemetryRecord r;
+  r.tick = tick;
+  r.time = static_cast<double>(tick) * 0.002;
+  r.robotCount = 2;
+  for (int i = 0; i < 2; ++i) {
+    app::RobotTelemetry& robot = r.robots[i];
+    const double t = r.time + i;
+    robot.machine = static_cast<std::uint8_t>(i == 0 ? app::MachineKind::R2RReceiver
+                                                     : app::MachineKind::R2RGiver);
+    robot.fsmState = static_cast<std::uint8_t>(static_cast<int>(t / 3.0) % 3);
+    robot.gripForce = 8.0 + 3.0 * std::sin(t);
+    robot.gripReference = robot.gripForce + 0.2;
+    robot.minGripForce = 6.0 + 2.0 * std::sin(1.3 * t);
+    robot.tangentialForce = 1.0 + 0.3 * std::cos(2.0 * t);
+    robot.pullForce = 0.5 * std::sin(0.7 * t);
+    robot.verticalForce = -0.8 + 0.1 * std::sin(5.0 * t);
+    robot.torsion = 0.02 * std::sin(3.0 * t);
+    robot.slipVelocity = 0.05 * std::sin(11.0 * t);
+    robot.virtualSlipVelocity = 0.03 * std::sin(7.0 * t);
+    robot.virtualAngle = 0.05 * std::sin(0.5 * t);
+    robot.servoError = 0.01 * std::exp(-0.1 * t);
+    for (int f = 0; f < 2; ++f) {
+      robot.fingerLoaded[f] = true;
+      robot.fingerNormalForce[f] = robot.gripForce / 2;
+      robot.fingerNormalisedForce[f] = 0.5 + 0.3 * std::sin(t + f);
+      robot.fingerNormalisedTorque[f] = 0.5 * std::cos(t + f);
+      robot.fingerInside[f] = std::sin(t + f) < 0.5;
+      robot.fingerCor[f] = 1.0 + std::sin(t);
+    }
+  }
+  return r;
+}
+
+void BM_GuiFrame(benchmark::State& state) {
+  QTemporaryDir folder;
+  ui::MainWindow window(windowOptions(folder));
+  window.resize(1600, 1000);
+  window.show();
+  window.selectShippedScenario(QStringLiteral("r2r_object_C.json"));  // two robot columns
+  window.timePlots()->setWindow(10.0);
+  ui::SignalStore& store = window.store();
+  std::uint64_t tick = 0;
+  for (; tick < 5000; ++tick) store.append(syntheticRecord(tick));  // a full 10 s window
+  QApplication::processEvents();
+  std::vector<double> frames;
+  for (auto _ : state) {
+    QElapsedTimer timer;
+    timer.start();
+    for (int i = 0; i < 8; ++i) store.append(syntheticRecord(tick++));  // 1/60 s at 500 Hz
+    window.frame();
+    window.timePlots()->replot(QCustomPlot::rpImmediateRefresh);
+    window.limitSurfacePlot()->replot(QCustomPlot::rpImmediateRefresh);
+    QApplication::processEvents();
+    frames.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-9);
+  }
+  state.counters["median_ms"] = quantile(frames, 0.5) * 1e3;
+  state.counters["p99_ms"] = quantile(frames, 0.99) * 1e3;
+  state.counters["fps_at_median"] = 1.0 / std::max(1e-9, quantile(frames, 0.5));
+  state.counters["points_per_graph"] =
+      window.timePlots()->graph(ui::SignalId::GripForce, 0)->dataCount();
+}
+BENCHMARK(BM_GuiFrame)->Unit(benchmark::kMillisecond);
+
+drivers::sim::ScenarioSpec r2hScenario(double duration) {
+  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const auto objects =
+      app::ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
+  auto spec = app::loadScenario(
+      resources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")), objects);
+  spec.task = drivers::sim::TaskKind::R2H;
+  spec.giver.enabled = false;
+  spec.robots[0].startsHolding = true;
+  spec.robots[0].initialGrip = 6.0;
+  spec.robots[0].startOffset.setZero();
+  spec.duration = duration;
+  return spec;
+}
+
+void setLoopCounters(benchmark::State& state, const std::string& prefix,
+                     const app::LoopStatistics& s) {
+  state.counters[prefix + "period_mean_us"] = s.period.mean * 1e6;
+  state.counters[prefix + "period_p99_us"] = s.period.p99 * 1e6;
+  state.counters[prefix + "period_max_us"] = s.period.max * 1e6;
+  state.counters[prefix + "exec_p99_us"] = s.execution.p99 * 1e6;
+  state.counters[prefix + "overruns"] = static_cast<double>(s.overruns);
+  state.counters[prefix + "ticks"] = static_cast<double>(s.ticks);
+}
+
+void BM_WorkerPeriodWindowVsHeadless(benchmark::State& state) {
+  const double seconds = envNumber("HANDOVER_BENCH_RUNTIME_SECONDS", 20.0);
+  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const auto parameters =
+      app::ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  for (auto _ : state) {
+    // Headless: the same run drained by a plain loop at 60 Hz.
+    app::LiveRunOptions options;
+    options.speed = app::RunSpeed::RealTime;
+    app::LoopStatistics headless;
+    {
+      app::LiveRun run(r2hScenario(seconds), parameters, curves, options);
+      run.start();
+      while (!run.workerFinished()) {
+        app::TelemetryRecord record;
+        while (run.telemetry().pop(record)) benchmark::DoNotOptimize(record.tick);
+        app::RuntimeEvent event;
+        while (run.events().pop(event)) benchmark::DoNotOptimize(event.time);
+        std::this_thread::sleep_for(std::chrono::milliseconds(16));
+      }
+      headless = run.statistics();
+      run.finish(true);
+    }
+    // The window: the same scenario file's R2H, composed, started from the window.
+    app::LoopStatistics windowed;
+    {
+      QTemporaryDir folder;
+      ui::MainWindow window(windowOptions(folder));
+      window.resize(1600, 1000);
+      window.show();
+      window.selectTaskAndObject("r2h", "A");
+      window.setSpeed(app::RunSpeed::RealTime);
+      window.startRun();
+      QElapsedTimer timer;
+      timer.start();
+      while (timer.elapsed() < static_cast<qint64>(seconds * 1000.0)) {
+        QApplication::processEvents(QEventLoop::AllEvents, 5);
+        QThread::msleep(1);
+      }
+      windowed = window.controller().statistics();
+      window.stopRun();
+    }
+    setLoopCounters(state, "headless_", headless);
+    setLoopCounters(state, "window_", windowed);
+    state.counters["p99_ratio"] = windowed.period.p99 / std::max(1e-12, headless.period.p99);
+  }
+}
+BENCHMARK(BM_WorkerPeriodWindowVsHeadless)->Unit(benchmark::kSecond)->Iterations(1);
+
+double residentMegabytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+
+void BM_ResidentMemoryOverALongRun(benchmark::State& state) {
+  const double minutes = envNumber("HANDOVER_BENCH_LONG_RUN_MINUTES", 10.0);
+  for (auto _ : state) {
+    QTemporaryDir folder;
+    const QString scenario = QDir(folder.path()).filePath(QStringLiteral("long.json"));
+    {
+      // The object A experiment, lasting the whole measurement: after R2H End the world goes on
+      // and every plot keeps receiving data.
+      QJsonObject json =
+          app::readJsonObjectFile(QStringLiteral(HANDOVER_RESOURCE_DIR) +
+                                  QStringLiteral("/scenarios/h2r_r2h_object_A.json"));
+      json[QStringLiteral("duration")] = minutes * 60.0 + 5.0;
+      QFile file(scenario);
+      file.open(QIODevice::WriteOnly);
+      file.write(QJsonDocument(json).toJson());
+    }
+    ui::MainWindow window(windowOptions(folder));
+    window.resize(1600, 1000);
+    window.show();
+    window.openScenarioFile(scenario);
+    window.timePlots()->setWindow(60.0);
+    window.setSpeed(app::RunSpeed::AsFastAsPossible);
+    window.startRun();
+    double atOne = 0.0;
+    double atTen = 0.0;
+    QElapsedTimer wall;
+    wall.start();
+    while (window.controller().running()) {
+      QApplication::processEvents(QEventLoop::AllEvents, 5);
+      const double t = window.controller().simulatedTime();
+      if (atOne == 0.0 && t >= 60.0) atOne = residentMegabytes();
+      if (t >= minutes * 60.0) {
+        atTen = residentMegabytes();
+        break;
+      }
+    }
+    state.counters["rss_after_1_min_MB"] = atOne;
+    state.counters["rss_after_run_MB"] = atTen;
+    state.counters["minutes_of_task_time"] = minutes;
+    state.counters["change_percent"] = atOne > 0.0 ? 100.0 * (atTen - atOne) / atOne : 0.0;
+    state.counters["wall_s"] = static_cast<double>(wall.elapsed()) * 1e-3;
+    window.stopRun();
+  }
+}
+BENCHMARK(BM_ResidentMemoryOverALongRun)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? QByteArray("offscreen")
+                                                                  : qgetenv("QT_QPA_PLATFORM"));
+  QApplication application(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,151 @@
+// The window's live run (app/session/live_run) on the simulated world, driven as the GUI drives
+// it: lockstep speeds, the owner draining its ring, operator commands, and finish() — which holds
+// the object safely before stopping and leaves a complete recording with every tick in it.
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QTemporaryDir>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "recording/recording_reader.hpp"
+#include "scenario_runner_support.hpp"
+#include "session/live_run.hpp"
+
+namespace handover::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// R2H of object A from the robot holding the bottle (no camera phase), `duration` seconds.
+drivers::sim::ScenarioSpec r2hScenario(double duration) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
+  spec.task = drivers::sim::TaskKind::R2H;
+  spec.giver.enabled = false;
+  spec.robots[0].startsHolding = true;
+  spec.robots[0].initialGrip = 6.0;
+  spec.robots[0].startOffset.setZero();
+  spec.duration = duration;
+  return spec;
+}
+
+std::shared_ptr<const core::LimitSurfaceCurves> curves() {
+  static const auto shared = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  return shared;
+}
+
+// Drains the owner's ring until `done` holds for the records so far (or the safety net).
+template <typename Done>
+void drainUntil(LiveRun& run, std::vector<TelemetryRecord>& records, Done done) {
+  const auto limit = Clock::now() + std::chrono::seconds(300);
+  while (Clock::now() < limit) {
+    TelemetryRecord record;
+    while (run.telemetry().pop(record)) records.push_back(record);
+    RuntimeEvent event;
+    while (run.events().pop(event)) {
+    }
+    if (done(records)) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+TEST(LiveRun, UnpacedRunToItsEndRecordsEveryTickTheOwnerSaw) {
+  QTemporaryDir folder;
+  ASSERT_TRUE(folder.isValid());
+  LiveRunOptions options;
+  options.speed = RunSpeed::AsFastAsPossible;
+  options.recordPath = QDir(folder.path()).filePath(QStringLiteral("run.csv"));
+  options.scenarioFile = QStringLiteral("r2h (test)");
+  options.telemetryCapacity = 64;  // small: the lockstep worker waits for the owner
+  LiveRun run(r2hScenario(3.0), testing::defaultParameters(), curves(), options);
+  run.start();
+  std::vector<TelemetryRecord> records;
+  drainUntil(run, records,
+             [&](const auto&) { return run.workerFinished() && run.telemetry().size() == 0; });
+  ASSERT_TRUE(run.workerFinished());
+  EXPECT_FALSE(run.finish(true).has_value());
+  ASSERT_EQ(records.size(), run.statistics().ticks);  // every tick, none lost
+  EXPECT_GE(records.back().time, 3.0 - 0.002 - 1e-9);
+  for (std::size_t i = 0; i < records.size(); ++i) ASSERT_EQ(records[i].tick, i);
+  EXPECT_EQ(run.statistics().telemetryDropped, 0u);
+
+  const Recording recording = readRecording(options.recordPath);
+  EXPECT_TRUE(recording.sidecar.summary.complete);
+  EXPECT_TRUE(recording.sidecar.summary.endedNormally);
+  EXPECT_EQ(recording.sidecar.summary.droppedRows, 0u);
+  ASSERT_EQ(recording.records.size(), records.size());
+  EXPECT_EQ(recording.records.back().time, records.back().time);
+  EXPECT_EQ(recording.records.back().robots[0].gripForce, records.back().robots[0].gripForce);
+}
+
+TEST(LiveRun, FinishMidRunHoldsTheObjectFirstAndCompletesTheRecording) {
+  QTemporaryDir folder;
+  LiveRunOptions options;
+  options.speed = RunSpeed::Quintuple;
+  options.recordPath = QDir(folder.path()).filePath(QStringLiteral("cut.csv"));
+  LiveRun run(r2hScenario(60.0), testing::defaultParameters(), curves(), options);
+  run.start();
+  std::vector<TelemetryRecord> records;
+  // The robot presents the bottle and waits for the receiver (R2H Wait, state 1).
+  drainUntil(run, records, [](const auto& r) {
+    return !r.empty() && r.back().robots[0].machine == 2 && r.back().robots[0].fsmState == 1;
+  });
+  ASSERT_FALSE(records.empty());
+  const double gripBefore = records.back().robots[0].gripReference;
+  EXPECT_FALSE(run.finish(false).has_value());
+  TelemetryRecord record;
+  while (run.telemetry().pop(record)) records.push_back(record);
+  EXPECT_EQ(records.back().robots[0].holdReason, static_cast<std::uint8_t>(HoldReason::Operator))
+      << "the last tick is the safe hold";
+  EXPECT_GE(records.back().robots[0].gripReference, gripBefore - 1e-9);
+  EXPECT_FALSE(records.back().dropped);
+
+  const Recording recording = readRecording(options.recordPath);
+  EXPECT_TRUE(recording.sidecar.summary.complete);
+  EXPECT_FALSE(recording.sidecar.summary.endedNormally);
+  EXPECT_EQ(recording.records.size(), records.size());
+  EXPECT_EQ(recording.records.back().robots[0].holdReason,
+            static_cast<std::uint8_t>(HoldReason::Operator));
+  EXPECT_EQ(run.finish(false), std::nullopt);  // idempotent
+}
+
+TEST(LiveRun, SpeedChangesAmongLockstepSpeedsOnlyAndParametersAreEchoed) {
+  LiveRunOptions options;
+  options.speed = RunSpeed::Double;
+  LiveRun run(r2hScenario(60.0), testing::defaultParameters(), curves(), options);
+  EXPECT_FALSE(run.setSpeed(RunSpeed::RealTime));
+  EXPECT_TRUE(run.setSpeed(RunSpeed::AsFastAsPossible));
+  EXPECT_EQ(run.speed(), RunSpeed::AsFastAsPossible);
+  run.start();
+  core::ControlParameters changed = testing::defaultParameters();
+  changed.pullThreshold = 0.9;
+  EXPECT_EQ(run.publishParameters(changed), 1u);
+  std::vector<TelemetryRecord> records;
+  drainUntil(run, records,
+             [](const auto& r) { return !r.empty() && r.back().parameterVersion == 1; });
+  ASSERT_FALSE(records.empty());
+  EXPECT_EQ(records.back().parameterVersion, 1u);
+  run.finish(false);
+  EXPECT_EQ(run.statistics().parameterVersion, 1u);
+
+  LiveRunOptions realTime;
+  realTime.speed = RunSpeed::RealTime;
+  LiveRun timed(r2hScenario(1.0), testing::defaultParameters(), curves(), realTime);
+  EXPECT_FALSE(timed.setSpeed(RunSpeed::Quintuple));
+}
+
+TEST(LiveRun, ABadRecordPathIsRefusedWithItsName) {
+  LiveRunOptions options;
+  options.recordPath = QStringLiteral("/nonexistent-folder/run.csv");
+  try {
+    LiveRun run(r2hScenario(1.0), testing::defaultParameters(), curves(), options);
+    FAIL() << "expected a RecordingError";
+  } catch (const RecordingError& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent-folder/run.csv"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace handover::app

@@ -1,0 +1,169 @@
+// EventLog: entries from worker events, their one-line texts, the table model.
+#include "model/event_log.hpp"
+
+#include <QBrush>
+#include <QColor>
+#include <QFont>
+#include <algorithm>
+
+namespace handover::ui {
+namespace {
+
+QString number(double value) {
+  return QString::number(value, 'g', 4);
+}
+
+}  // namespace
+
+QString LogEntry::summary() const {
+  switch (kind) {
+    case Kind::Transition:
+      return QStringLiteral("%1 %2 → %3").arg(machine, from, to);
+    default:
+      return text;
+  }
+}
+
+QString LogEntry::valuesText() const {
+  QStringList parts;
+  for (const auto& [name, value] : values)
+    parts << QStringLiteral("%1 = %2").arg(name, number(value));
+  return parts.join(QStringLiteral(", "));
+}
+
+EventLog::EventLog(QObject* parent, int maxEntries)
+    : QAbstractTableModel(parent), maxEntries_(std::max(1, maxEntries)) {}
+
+void EventLog::clear() {
+  beginResetModel();
+  entries_.clear();
+  endResetModel();
+  ++revision_;
+}
+
+void EventLog::add(LogEntry entry) {
+  if (static_cast<int>(entries_.size()) >= maxEntries_) {
+    beginRemoveRows({}, 0, 0);
+    entries_.pop_front();
+    endRemoveRows();
+  }
+  const int row = static_cast<int>(entries_.size());
+  beginInsertRows({}, row, row);
+  entries_.push_back(std::move(entry));
+  endInsertRows();
+  ++revision_;
+}
+
+void EventLog::addRuntimeEvent(const app::RuntimeEvent& event) {
+  LogEntry entry;
+  entry.time = event.time;
+  entry.robot = event.robot;
+  switch (event.kind) {
+    case app::RuntimeEvent::Kind::Transition: {
+      const core::fsm::TransitionEvent& t = event.transition;
+      entry.kind = LogEntry::Kind::Transition;
+      entry.machine = QString::fromUtf8(t.machine);
+      entry.from = QString::fromUtf8(t.from);
+      entry.to = QString::fromUtf8(t.to);
+      entry.guard = QString::fromUtf8(t.guard);
+      for (int i = 0; i < t.valueCount && i < core::fsm::TransitionEvent::kMaxValues; ++i) {
+        const core::fsm::GuardValue& v = t.values[static_cast<std::size_t>(i)];
+        entry.values.emplace_back(QString::fromUtf8(v.name != nullptr ? v.name : "?"), v.value);
+      }
+      break;
+    }
+    case app::RuntimeEvent::Kind::HoldEntered:
+      entry.kind = LogEntry::Kind::HoldEntered;
+      entry.text = QStringLiteral("safe hold: %1 (grip kept, arm stopped)")
+                       .arg(QString::fromUtf8(app::holdReasonName(event.reason)));
+      break;
+    case app::RuntimeEvent::Kind::HoldCleared:
+      entry.kind = LogEntry::Kind::HoldCleared;
+      entry.text = QStringLiteral("hold cleared: %1")
+                       .arg(QString::fromUtf8(app::holdReasonName(event.reason)));
+      break;
+    case app::RuntimeEvent::Kind::ParametersAdopted:
+    case app::RuntimeEvent::Kind::Finished:
+      return;
+  }
+  add(std::move(entry));
+}
+
+int EventLog::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(entries_.size());
+}
+
+int EventLog::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant EventLog::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= static_cast<int>(entries_.size())) return {};
+  const LogEntry& e = entries_[static_cast<std::size_t>(index.row())];
+  if (role == Qt::DisplayRole) {
+    switch (index.column()) {
+      case TimeColumn:
+        return QString::number(e.time, 'f', 3);
+      case RobotColumn:
+        return e.robot < 0 ? QString() : QString::number(e.robot);
+      case MachineColumn:
+        return e.machine;
+      case EventColumn:
+        return e.kind == LogEntry::Kind::Transition ? QStringLiteral("%1 → %2").arg(e.from, e.to)
+                                                    : e.text;
+      case GuardColumn:
+        return e.guard;
+      case ValuesColumn:
+        return e.valuesText();
+      default:
+        return {};
+    }
+  }
+  if (role == Qt::ToolTipRole) {
+    QString tip = QStringLiteral("t = %1 s").arg(number(e.time));
+    if (e.robot >= 0) tip += QStringLiteral(", robot %1").arg(e.robot);
+    tip += QStringLiteral("\n") + e.summary();
+    if (!e.guard.isEmpty()) tip += QStringLiteral("\nguard: ") + e.guard;
+    if (!e.values.empty()) tip += QStringLiteral("\n") + e.valuesText();
+    return tip;
+  }
+  if (role == Qt::ForegroundRole) {
+    switch (e.kind) {
+      case LogEntry::Kind::HoldEntered:
+        return QBrush(QColor(180, 30, 30));
+      case LogEntry::Kind::ParameterChange:
+        return QBrush(QColor(0, 90, 160));
+      case LogEntry::Kind::RunStarted:
+      case LogEntry::Kind::RunEnded:
+        return QBrush(QColor(90, 90, 90));
+      default:
+        return {};
+    }
+  }
+  if (role == Qt::TextAlignmentRole && index.column() == TimeColumn) {
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  }
+  return {};
+}
+
+QVariant EventLog::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  switch (section) {
+    case TimeColumn:
+      return QStringLiteral("t [s]");
+    case RobotColumn:
+      return QStringLiteral("robot");
+    case MachineColumn:
+      return QStringLiteral("machine");
+    case EventColumn:
+      return QStringLiteral("event");
+    case GuardColumn:
+      return QStringLiteral("guard");
+    case ValuesColumn:
+      return QStringLiteral("values that fired it");
+    default:
+      return {};
+  }
+}
+
+}  // namespace handover::ui

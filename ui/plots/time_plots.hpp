@@ -1,0 +1,154 @@
+// The live time plots (paper Figures 6–14 as they happen): one column per robot, rows for the
+// forces, the torsional moment, the slip velocity (and the R2R giver's ω_g, ϑ_g) and the servo
+// error on one shared, scrolling time axis, a band under them with each machine's state over
+// time, every threshold as a line (bound to its parameter), transitions and parameter changes as
+// markers (hover: guard and values; old → new value), and a cursor. Draws straight from the
+// signal store's containers; redraws only when the store, the log or the view changed.
+#pragma once
+
+#include <qcustomplot.h>
+
+#include <QString>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "model/event_log.hpp"
+#include "model/signal_store.hpp"
+#include "params/control_parameters.hpp"
+#include "plots/item_pool.hpp"
+
+namespace handover::ui {
+
+// The thresholds drawn on the plots, with the guard each belongs to.
+enum class ThresholdKind : std::uint8_t {
+  ShareLevel,      // ν_s·f_z,i^w (Eq. 14), forces row, once f_z,i^w is captured
+  WithdrawLevel,   // ν_w·f_z,i^w (Eq. 15)
+  Lift,            // ψ_z (Eq. 16) on f_z^w
+  Pull,            // ψ_p (Eqs. 16, 17) on f_pull
+  PushBack,        // −ψ_p (Eq. 19, R2R receiver)
+  VirtualAngle,    // ±ψ_ϑ (Eq. 18, R2R giver) on ϑ_g
+  SlipVelocity,    // ±ψ_ω (Eq. 20, R2R receiver) on ω
+  ServoTolerance,  // ε_v (grasp guard) on ‖e‖
+};
+const char* thresholdSymbol(ThresholdKind kind);        // "ψ_p" …
+const char* thresholdParameterKey(ThresholdKind kind);  // the schema key it is bound to
+
+class TimePlots : public QCustomPlot {
+  Q_OBJECT
+
+ public:
+  static constexpr double kMinWindow = 2.0;   // s
+  static constexpr double kMaxWindow = 60.0;  // s
+
+  TimePlots(const SignalStore& store, const EventLog& log, QWidget* parent = nullptr);
+
+  // One column per robot with the machines it runs (they decide which signals and thresholds it
+  // shows); `titles` heads the columns. Clears the markers and the cursor.
+  void configure(const std::vector<std::vector<app::MachineKind>>& machines,
+                 const QStringList& titles);
+  int columns() const { return static_cast<int>(columns_.size()); }
+
+  void setWindow(double seconds);  // clamped to [kMinWindow, kMaxWindow]
+  double window() const { return window_; }
+  // Following: the time axis scrolls with the newest data. Not following (paused): the view
+  // stays, zoom and pan are on, a click places the cursor.
+  void setFollowing(bool following);
+  bool following() const { return following_; }
+
+  void setParameters(const core::ControlParameters& parameters);
+  // The cursor (a vertical line through every plot); nullopt hides it.
+  void setCursorTime(std::optional<double> time);
+  std::optional<double> cursorTime() const { return cursor_; }
+  // Centres the (paused) view on t.
+  void centreOn(double time);
+
+  // Called by the window's frame timer: scrolls, rescales, re-draws what changed.
+  void refresh();
+  // Forces a full redraw now (exports, tests).
+  void redrawNow();
+
+  // Export of the whole figure by suffix: .png, .pdf or .svg. False with a message on failure.
+  bool exportTo(const QString& path, QString* error = nullptr);
+
+  // For tests and the legend: the graph of a signal (nullptr when that robot does not show it),
+  // a threshold's displayed value (NaN when hidden), the axis rect of a row.
+  QCPGraph* graph(SignalId id, int robot) const;
+  double thresholdValue(ThresholdKind kind, int robot) const;
+  bool thresholdVisible(ThresholdKind kind, int robot) const;
+  QCPAxisRect* rowRect(PlotRow row, int robot) const;
+  QCPAxisRect* bandRect(int robot) const;
+  QCPRange timeRange() const;
+  int markerCount(int robot) const;  // markers drawn in the column
+  std::uint64_t redraws() const { return redraws_; }
+
+  // The tooltip text at a widget position (empty: none); used on hover.
+  QString toolTipAt(const QPoint& position) const;
+
+ signals:
+  void followingChanged(bool following);
+  void cursorMoved(double time);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  struct Threshold {
+    ThresholdKind kind;
+    PlotRow row;
+    bool rightAxis = false;
+    bool mirrored = false;  // ± the value
+    QColor color;
+    QCPItemStraightLine* lines[2] = {nullptr, nullptr};
+    QCPItemText* label = nullptr;
+    double value = 0.0;  // display units; NaN: hidden
+  };
+  struct Marker {
+    double time = 0.0;
+    QString text;
+    QColor color;
+  };
+  struct Column {
+    std::vector<app::MachineKind> machines;
+    std::array<QCPAxisRect*, kPlotRowCount> rects{};
+    QCPAxisRect* band = nullptr;
+    std::array<QCPGraph*, kSignalCount> graphs{};
+    std::vector<Threshold> thresholds;
+    std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1> markerLines;
+    std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1> cursorLines;
+    ItemPool<QCPItemRect> stateRects;
+    ItemPool<QCPItemText> stateLabels;
+    std::vector<Marker> markers;
+  };
+
+  void buildColumn(int index, const QString& title);
+  void addThreshold(Column& column, ThresholdKind kind);
+  std::vector<QCPAxisRect*> rectsOf(const Column& column) const;
+  void updateThresholds();
+  void updateMarkers();
+  void updateStateBand(Column& column, int robot);
+  void updateCursor();
+  void rescaleValues();
+  void applyTimeRange(const QCPRange& range);
+  void onTimeRangeChanged(const QCPRange& range);
+  int columnAt(const QPointF& position) const;
+
+  const SignalStore& store_;
+  const EventLog& log_;
+  core::ControlParameters parameters_;
+  std::vector<Column> columns_;
+  QCPMarginGroup* marginGroup_ = nullptr;
+  double window_ = 10.0;
+  bool following_ = true;
+  std::optional<double> cursor_;
+  std::uint64_t seenStoreRevision_ = ~0ull;
+  std::uint64_t seenLogRevision_ = ~0ull;
+  bool dirty_ = true;
+  bool settingRange_ = false;
+  std::uint64_t redraws_ = 0;
+};
+
+}  // namespace handover::ui
