@@ -48,8 +48,8 @@ LiveRun::LiveRun(const drivers::sim::ScenarioSpec& scenario,
   SimTaskOptions taskOptions;
   taskOptions.vision.mode = realTime ? VisionMode::Thread : VisionMode::Lockstep;
   taskOptions.targetDirectory = options_.targetDirectory;
+  taskOptions.cameraSnapshots = options_.cameraSnapshots;
   task_ = std::make_unique<SimHandoverTask>(scenario_, parameters_, curves_, taskOptions);
-  if (options_.cameraSnapshots && task_->vision() != nullptr) task_->vision()->enableSnapshots();
 
   WorkerOptions worker;
   worker.rate = parameters_.loopRate;

@@ -128,7 +128,8 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
     vision_ = makeVisionStage(scenario, parameters, options_);
     visionStaleLimit_ =
         options_.vision.latency + options_.visionStalePeriods / options_.vision.frameRate;
-    publishCameraPoses();  // the scene at t = 0
+    publishCameraPoses();                                      // the scene at t = 0
+    if (options_.cameraSnapshots) vision_->enableSnapshots();  // before a vision thread starts
     if (options_.vision.mode == VisionMode::Thread) {
       visionThread_ = std::make_unique<VisionThread>(*vision_);
       visionThread_->start();

@@ -34,6 +34,7 @@ struct SimTaskOptions {
   double visionStalePeriods = 3.0;  // an output older than latency + this many frame periods
                                     // is stale: vision invalid (the arm stops)
   std::string targetDirectory;      // object_<id>.hvt; empty: the build's resources/targets
+  bool cameraSnapshots = false;     // the camera stage publishes frames for a camera view
 };
 
 class SimHandoverTask : public TickTask {
