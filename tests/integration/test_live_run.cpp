@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -92,14 +93,21 @@ TEST(LiveRun, FinishMidRunHoldsTheObjectFirstAndCompletesTheRecording) {
     return !r.empty() && r.back().robots[0].machine == 2 && r.back().robots[0].fsmState == 1;
   });
   ASSERT_FALSE(records.empty());
-  const double gripBefore = records.back().robots[0].gripReference;
   EXPECT_FALSE(run.finish(false).has_value());
   TelemetryRecord record;
   while (run.telemetry().pop(record)) records.push_back(record);
   EXPECT_EQ(records.back().robots[0].holdReason, static_cast<std::uint8_t>(HoldReason::Operator))
       << "the last tick is the safe hold";
-  EXPECT_GE(records.back().robots[0].gripReference, gripBefore - 1e-9);
+  // From the hold's first tick on, the grip reference never drops and the gripper stays shut.
+  const auto held = std::find_if(records.begin(), records.end(), [](const TelemetryRecord& r) {
+    return r.robots[0].holdReason != 0;
+  });
+  ASSERT_NE(held, records.end());
+  for (auto it = held; it != records.end(); ++it) {
+    EXPECT_GE(it->robots[0].gripReference, held->robots[0].gripReference - 1e-9);
+  }
   EXPECT_FALSE(records.back().dropped);
+  EXPECT_TRUE(records.back().robots[0].trueContact);
 
   const Recording recording = readRecording(options.recordPath);
   EXPECT_TRUE(recording.sidecar.summary.complete);

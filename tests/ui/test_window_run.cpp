@@ -2,7 +2,9 @@
 // The event log and the state band go through the paper's sequence (§4.2) to R2H End, every
 // plot has data in both phases, the limit-surface and camera views and the loop health show the
 // run, the score is logged; a screenshot of the window mid-run is kept as a test artefact.
+#include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QTest>
 #include <cmath>
 
@@ -159,6 +161,16 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
   const QString shotEnd =
       QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("main_window_end.png"));
   QVERIFY(w.grab().save(shotEnd));
+  // The other bottom tabs as a user brings them up, each a screenshot of the whole window.
+  for (const char* dock : {"parameterDock", "healthDock", "cursorDock"}) {
+    auto* widget = w.findChild<QDockWidget*>(QString::fromLatin1(dock));
+    QVERIFY(widget != nullptr);
+    widget->raise();
+    QApplication::processEvents();
+    QVERIFY(w.grab().save(QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS))
+                              .filePath(QStringLiteral("main_window_%1.png")
+                                            .arg(QString::fromLatin1(dock)))));
+  }
 }
 
 QTEST_MAIN(WindowRun)

@@ -16,6 +16,7 @@ CursorReadout::CursorReadout(const SignalStore& store, QWidget* parent)
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   setAlternatingRowColors(true);
   verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 3);
+  verticalHeader()->setVisible(false);
   horizontalHeader()->setStretchLastSection(true);
   setToolTip(QStringLiteral("Every signal at the cursor (click the plots to pause and place it)"));
   configure(1);

@@ -12,7 +12,9 @@ template <typename Item>
 class ItemPool {
  public:
   ItemPool() = default;
-  ItemPool(QCustomPlot* plot, QCPAxisRect* rect) : plot_(plot), rect_(rect) {}
+  // `layer`: where new items go (nullptr: the plot's current layer).
+  ItemPool(QCustomPlot* plot, QCPAxisRect* rect, QCPLayer* layer = nullptr)
+      : plot_(plot), rect_(rect), layer_(layer) {}
 
   // Starts a frame: every item becomes available again.
   void begin() { used_ = 0; }
@@ -20,6 +22,7 @@ class ItemPool {
   Item* next() {
     if (used_ == items_.size()) {
       auto* item = new Item(plot_);
+      if (layer_ != nullptr) item->setLayer(layer_);
       item->setClipAxisRect(rect_);
       item->setClipToAxisRect(true);
       for (QCPItemPosition* position : item->positions()) {
@@ -41,6 +44,7 @@ class ItemPool {
  private:
   QCustomPlot* plot_ = nullptr;
   QCPAxisRect* rect_ = nullptr;
+  QCPLayer* layer_ = nullptr;
   std::vector<Item*> items_;  // owned by the plot
   std::size_t used_ = 0;
 };

@@ -126,6 +126,8 @@ TimePlots::TimePlots(const SignalStore& store, const EventLog& log, QWidget* par
   setMouseTracking(true);
   setAutoAddPlottableToLegend(false);
   setMinimumSize(480, 360);
+  // Texts and markers above the state rectangles, however many of those the pools create.
+  addLayer(QStringLiteral("markers"), layer(QStringLiteral("main")), QCustomPlot::limAbove);
   configure({{app::MachineKind::None}}, {QStringLiteral("robot 0")});
 }
 
@@ -254,16 +256,17 @@ void TimePlots::buildColumn(int index, const QString& title) {
   bandY->setLabel(QStringLiteral("state"));
   bandY->setLabelFont(smallFont(8.5));
 
+  QCPLayer* markers = layer(QStringLiteral("markers"));
   for (int r = 0; r < kPlotRowCount; ++r) {
     column.markerLines[static_cast<std::size_t>(r)] =
-        ItemPool<QCPItemStraightLine>(this, column.rects[static_cast<std::size_t>(r)]);
+        ItemPool<QCPItemStraightLine>(this, column.rects[static_cast<std::size_t>(r)], markers);
     column.cursorLines[static_cast<std::size_t>(r)] =
-        ItemPool<QCPItemStraightLine>(this, column.rects[static_cast<std::size_t>(r)]);
+        ItemPool<QCPItemStraightLine>(this, column.rects[static_cast<std::size_t>(r)], markers);
   }
-  column.markerLines[kPlotRowCount] = ItemPool<QCPItemStraightLine>(this, column.band);
-  column.cursorLines[kPlotRowCount] = ItemPool<QCPItemStraightLine>(this, column.band);
+  column.markerLines[kPlotRowCount] = ItemPool<QCPItemStraightLine>(this, column.band, markers);
+  column.cursorLines[kPlotRowCount] = ItemPool<QCPItemStraightLine>(this, column.band, markers);
   column.stateRects = ItemPool<QCPItemRect>(this, column.band);
-  column.stateLabels = ItemPool<QCPItemText>(this, column.band);
+  column.stateLabels = ItemPool<QCPItemText>(this, column.band, markers);
 
   // Thresholds of the machines this robot runs.
   const auto& m = column.machines;
@@ -382,6 +385,7 @@ void TimePlots::centreOn(double time) {
   const QCPRange range = timeRange();
   const double half = 0.5 * range.size();
   applyTimeRange(QCPRange(time - half, time + half));
+  rescaleValues();  // the values there, whatever the view showed before
   dirty_ = true;
 }
 
