@@ -12,6 +12,9 @@ option(HANDOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(HANDOVER_BUILD_TESTS "Build the tests" ON)
 option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
+# ccache and the faster linker (cmake/build_speed.cmake).
+include(cmake/build_speed.cmake)
+
 # --- dependencies (all from Debian 12 packages; scripts/common.sh installs them) ---------------
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test)
 find_package(QCustomPlotQt6 REQUIRED)
@@ -67,6 +70,9 @@ if(HANDOVER_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(handover_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+
+# Precompiled third-party headers, reused by every target of a level (handover_pch_* targets).
+include(cmake/precompiled_headers.cmake)
 
 set(HANDOVER_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 

@@ -19,14 +19,19 @@ add_library(handover_app STATIC
 target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim
   handover_sim_camera Qt6::Core Threads::Threads PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_app)
 # Where the task finds the objects' target images by default (SimTaskOptions::targetDirectory).
-target_compile_definitions(handover_app PRIVATE HANDOVER_TARGET_DIR="${HANDOVER_TARGET_DIR}")
+# On the one file that reads it: an absolute path of this build in every file's definitions would
+# keep another clone from sharing the ccache entries of the whole library.
+set_source_files_properties(task/sim_handover_task.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HANDOVER_TARGET_DIR=\"${HANDOVER_TARGET_DIR}\"")
 
 # The target image of every object of resources/objects.json at its grasp configuration, seen
 # by the simulated eye-in-hand camera (app/vision/eye_in_hand.hpp), rendered at build time into
 # the same folder as the simulated catalogue's (drivers/sim_camera).
 add_executable(handover_make_object_targets vision/make_object_targets.cpp)
 target_link_libraries(handover_make_object_targets PRIVATE handover_app handover_warnings)
+handover_use_precompiled_headers(handover_make_object_targets)
 set(HANDOVER_OBJECTS_JSON "${CMAKE_SOURCE_DIR}/resources/objects.json")
 add_custom_command(
   OUTPUT "${HANDOVER_TARGET_DIR}/object_targets.stamp"
@@ -48,3 +53,4 @@ target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HAND
 add_dependencies(handover-studio handover_object_targets)
 target_link_libraries(handover-studio PRIVATE handover_headless handover_app handover_ui
   handover_warnings)
+handover_use_precompiled_headers(handover-studio)

@@ -14,6 +14,7 @@ target_link_libraries(handover_core PUBLIC Eigen3::Eigen PRIVATE handover_warnin
 # The visual-servo math of SPEC §4 (a later issue) builds on these; linked now so the core's
 # dependency set is complete.
 target_link_libraries(handover_core PUBLIC Ceres::ceres handover_visp)
+handover_use_precompiled_headers(handover_core)
 
 # The handover state machines (SPEC §5) and the visual-servo math (SPEC §4): own libraries on top
 # of handover_core, so each area builds and is tested on its own.

@@ -5,6 +5,7 @@ add_library(handover_drivers STATIC
 )
 target_include_directories(handover_drivers PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_drivers PUBLIC handover_core handover_visp PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_drivers)
 
 add_subdirectory(sim)
 add_subdirectory(sim_camera)

@@ -6,7 +6,7 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # Every build and test dependency, by Debian 12 package name.
 required_packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config ccache mold
   qt6-base-dev libqcustomplot-dev
   libeigen3-dev libceres-dev libvisp-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev

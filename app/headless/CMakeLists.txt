@@ -12,3 +12,4 @@ target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(handover_headless PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handover_headless PUBLIC handover_app handover_recording Qt6::Core
   PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_headless)

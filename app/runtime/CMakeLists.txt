@@ -6,3 +6,4 @@ add_library(handover_runtime STATIC
   worker.cpp
 )
 target_link_libraries(handover_runtime PUBLIC handover_app Threads::Threads PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_runtime)

@@ -10,3 +10,4 @@ add_library(handover_fsm STATIC
 )
 target_include_directories(handover_fsm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(handover_fsm PUBLIC handover_core PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_fsm)

@@ -13,3 +13,4 @@ add_library(handover_vision STATIC
 target_link_libraries(handover_vision
   PUBLIC handover_core Ceres::ceres handover_visp ${OpenCV_LIBS}
   PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_vision)

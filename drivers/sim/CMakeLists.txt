@@ -11,3 +11,4 @@ add_library(handover_sim STATIC
   sim_world.cpp
 )
 target_link_libraries(handover_sim PUBLIC handover_drivers PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_sim)

@@ -10,10 +10,12 @@ add_library(handover_sim_camera STATIC
 )
 target_link_libraries(handover_sim_camera PUBLIC handover_vision handover_drivers
   PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_sim_camera)
 
 # Writes the offline target image of every simulated object (resources/targets/README.md).
 add_executable(handover_make_targets make_targets.cpp)
 target_link_libraries(handover_make_targets PRIVATE handover_sim_camera handover_warnings)
+handover_use_precompiled_headers(handover_make_targets)
 
 # The target images are generated at build time from the simulated camera (not committed).
 set(HANDOVER_TARGET_DIR "${CMAKE_BINARY_DIR}/resources/targets" CACHE INTERNAL "")
