@@ -3,7 +3,7 @@
 # and lockstep overhead per tick. The smoke test runs only the quick lockstep one.
 add_executable(bench_runtime ${CMAKE_CURRENT_SOURCE_DIR}/bench_runtime.cpp)
 target_link_libraries(bench_runtime PRIVATE handover_runtime handover_app benchmark::benchmark
-  handover_warnings)
-target_compile_definitions(bench_runtime PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
-add_test(NAME bench_runtime_smoke COMMAND bench_runtime --benchmark_min_time=0.001
+  handover_build_paths handover_warnings)
+handover_use_precompiled_headers(bench_runtime)
+handover_add_test(NAME bench_runtime_smoke COMMAND bench_runtime --benchmark_min_time=0.001
   --benchmark_repetitions=1 --benchmark_filter=BM_LockstepTickOverhead)

@@ -13,6 +13,7 @@
 #include <QDir>
 #include <memory>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"

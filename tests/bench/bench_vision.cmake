@@ -2,5 +2,6 @@
 add_executable(bench_vision ${CMAKE_CURRENT_SOURCE_DIR}/bench_vision.cpp)
 target_link_libraries(bench_vision PRIVATE handover_sim_camera handover_vision
   benchmark::benchmark handover_warnings)
-add_test(NAME bench_vision_smoke
+handover_use_precompiled_headers(bench_vision)
+handover_add_test(NAME bench_vision_smoke
   COMMAND bench_vision --benchmark_min_time=0.001 --benchmark_repetitions=1)

@@ -1,10 +1,15 @@
-# End-to-end tests: every shipped scenario through the task controller on the simulated world.
-add_executable(explore_e2e explore_e2e.cpp)
-target_link_libraries(explore_e2e PRIVATE handover_app handover_warnings)
-target_compile_definitions(explore_e2e PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
+# End-to-end tests: every shipped scenario through the task controller on the simulated world,
+# the headless and replay commands. Labelled `integration`; the longest also `slow` (README).
+set(HANDOVER_TEST_KIND integration)
 
-handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app)
-set_tests_properties(${test_end_to_end_TESTS} PROPERTIES TIMEOUT 600)
+# A tool for exploring the shipped scenarios by hand (not a test).
+add_executable(explore_e2e explore_e2e.cpp)
+target_link_libraries(explore_e2e PRIVATE handover_app handover_build_paths handover_warnings)
+handover_use_precompiled_headers(explore_e2e)
+
+# Each shipped scenario's sequence runs once per process and is shared by the cases that read it.
+handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app
+  LABELS slow TIMEOUT 600)
 
 # The SPEC §8 score on synthetic record streams.
 handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_headless)
@@ -12,16 +17,17 @@ handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_h
 # The headless command: errors, a short real batch and its report.
 handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)
 handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp
-  LIBS handover_headless handover_recording)
+  LIBS handover_headless handover_recording LABELS slow)
 handover_add_gtest(test_task_allocation SOURCES test_task_allocation.cpp
   LIBS handover_app handover_allocation_counter)
 
 # The --replay command on a real recorded run: same transitions, moved transitions, bad input.
-handover_add_gtest(test_replay_cli ONE_PROCESS SOURCES test_replay_cli.cpp LIBS handover_headless)
+handover_add_gtest(test_replay_cli ONE_PROCESS SOURCES test_replay_cli.cpp LIBS handover_headless
+  LABELS slow)
 
 # A reduced seed batch of each shipped H2R → R2H scenario: no drops, no premature releases.
-handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless)
-set_tests_properties(${test_batch_TESTS} PROPERTIES TIMEOUT 900)
+handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless LABELS slow
+  TIMEOUT 900)
 
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
 handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)
@@ -32,6 +38,8 @@ foreach(test_target test_end_to_end test_headless_cli test_record_replay_sim tes
   add_dependencies(${test_target} handover_object_targets)
 endforeach()
 
-# The vision stage wired to the task: the real-time vision thread, object lost.
-handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime)
+# The vision stage wired to the task: the real-time vision thread (label realtime: proven on a
+# loaded machine), object lost, stale outputs counted.
+handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime
+  LABELS realtime)
 add_dependencies(test_vision_wiring handover_object_targets)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"

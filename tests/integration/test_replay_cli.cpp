@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "command_outcome.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"

@@ -1,4 +1,6 @@
-# Unit tests of the control core and the configuration loaders.
+# Unit tests of the control core and the configuration loaders, and (folders below) of each area.
+# Every test here is labelled `unit` (the inner loop: scripts/test -L unit).
+set(HANDOVER_TEST_KIND unit)
 handover_add_gtest(test_limit_surface SOURCES test_limit_surface.cpp LIBS handover_core)
 handover_add_gtest(test_slip_observer SOURCES test_slip_observer.cpp LIBS handover_core)
 handover_add_gtest(test_grip_controller SOURCES test_grip_controller.cpp LIBS handover_core)

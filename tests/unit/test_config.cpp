@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 

@@ -4,7 +4,8 @@ handover_add_gtest(test_vision_fit SOURCES test_rigid_fit.cpp LIBS handover_visi
 handover_add_gtest(test_vision_servo SOURCES test_servo_reference.cpp test_point_servo.cpp
   test_triple_buffer.cpp LIBS handover_vision)
 
-# Tests on the simulated camera read the target images generated at build time.
+# Tests on the simulated camera read the target images generated at build time (their folder:
+# HANDOVER_TARGET_DIR of build_paths.hpp).
 foreach(name test_vision_sim test_vision_closed_loop)
   if(name STREQUAL test_vision_sim)
     set(sources test_target_image.cpp test_matching.cpp test_pipeline_states.cpp)
@@ -12,6 +13,5 @@ foreach(name test_vision_sim test_vision_closed_loop)
     set(sources test_closed_loop.cpp)
   endif()
   handover_add_gtest(${name} SOURCES ${sources} LIBS handover_sim_camera handover_vision)
-  target_compile_definitions(${name} PRIVATE HANDOVER_TARGET_DIR="${HANDOVER_TARGET_DIR}")
   add_dependencies(${name} handover_targets)
 endforeach()

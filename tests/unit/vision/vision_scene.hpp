@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "drivers/sim_camera/giver_motion.hpp"
 #include "drivers/sim_camera/sim_objects.hpp"
 #include "drivers/sim_camera/sim_rgbd_camera.hpp"
