@@ -105,6 +105,8 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("servo_error", "m", r.servoError),
       HANDOVER_ROBOT_COLUMN("vision_frames", "1", r.visionFrames),
       HANDOVER_ROBOT_COLUMN("vision_grasp_reached", "1", r.visionGraspReached),
+      HANDOVER_ROBOT_COLUMN("vision_stale", "1", r.visionStale),
+      HANDOVER_ROBOT_COLUMN("vision_stale_ticks", "1", r.visionStaleTicks),
       HANDOVER_ROBOT_COLUMN("gripper_width", "m", r.gripperWidth),
       HANDOVER_ROBOT_COLUMN("gripper_force", "N", r.gripperMeasuredForce),
       HANDOVER_ROBOT_COLUMN("arm_x", "m", r.armPosition[0]),

@@ -42,6 +42,10 @@ struct RobotTelemetry {
   double servoError = 0.0;          // ‖e‖ (m)
   std::uint32_t visionFrames = 0;   // frameCount of the VisionOutput read this tick (0: none)
   bool visionGraspReached = false;  // that output's graspReached (and it was usable)
+  // Stale vision (SimHandoverTask::visionStaleTicks): the servo needed the camera and its newest
+  // output was too old, or none had come by then; it was not used and the arm stopped.
+  bool visionStale = false;
+  std::uint32_t visionStaleTicks = 0;  // such ticks since the task started (never reset)
   // Devices.
   double gripperWidth = 0.0;                        // m
   double gripperMeasuredForce = 0.0;                // N

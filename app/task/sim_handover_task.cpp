@@ -295,6 +295,15 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
     }
     out.visionFrames = vision.frameCount;
     out.visionGraspReached = servoAvailable && vision.graspReached;
+    // While the servo needs the camera (H2R Init/Grasp), an output too old to use — or none by
+    // the time one is due — is a counted, visible condition, not a silent stop: a slow vision
+    // thread (a loaded machine in real time) shows here.
+    const bool wanted =
+        robot.machine == MachineKind::H2R && (robot.h2r.state() == core::fsm::H2rState::Init ||
+                                              robot.h2r.state() == core::fsm::H2rState::Grasp);
+    out.visionStale = wanted && !fresh && now > visionStaleLimit_;
+    if (out.visionStale) ++visionStaleTicks_;
+    out.visionStaleTicks = visionStaleTicks_;
   } else if (robot.servo.active()) {
     const PoseServo::Output servo =
         robot.servo.step(now, pose, graspTarget(index), parameters_.servoGain);

@@ -58,6 +58,10 @@ class SimHandoverTask : public TickTask {
   // The H2R robot's camera stage (nullptr without an H2R phase) and its thread (Thread mode).
   SimVisionStage* vision() { return vision_.get(); }
   VisionThread* visionThread() { return visionThread_.get(); }
+  // Ticks in which the servo needed the camera and its newest output was stale (older than
+  // SimTaskOptions::visionStalePeriods allow, or none yet): the arm was stopped for want of
+  // vision. Also in every record (RobotTelemetry::visionStale, visionStaleTicks).
+  std::uint32_t visionStaleTicks() const noexcept { return visionStaleTicks_; }
 
  private:
   struct Robot {
@@ -100,6 +104,7 @@ class SimHandoverTask : public TickTask {
   std::array<drivers::sim::Vector2, kMaxRobots> graspPoints_{};  // current grasp, object frame
   int visionRobot_ = -1;           // the robot carrying the camera (H2R), −1: none
   double visionStaleLimit_ = 0.0;  // s, age beyond which an output is not used
+  std::uint32_t visionStaleTicks_ = 0;
   std::uint64_t posesSequence_ = 0;
   std::unique_ptr<SimVisionStage> vision_;
   std::unique_ptr<VisionThread> visionThread_;  // declared after vision_: stopped first

@@ -1,10 +1,14 @@
 // The vision stage wired to the task: a vision thread in real-time mode publishes outputs that
-// the worker's task reads (triple buffers both ways), and an object lost during the servo phase
-// keeps the gripper open and the arm stopped until the object is seen again.
+// the worker's task reads (triple buffers both ways), an object lost during the servo phase keeps
+// the gripper open and the arm stopped until the object is seen again, and outputs that come too
+// late (a stalled or slow vision side) are counted and shown, and stop the servo.
+// The real-time test asserts on what crossed the buffers and in which order, never on how fast:
+// it passes on a machine loaded by other processes (scripts/with-cpu-hogs, label realtime).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "runtime/worker.hpp"
@@ -18,6 +22,12 @@ TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
   const core::ControlParameters parameters = testing::defaultParameters();
   SimTaskOptions options;
   options.vision.mode = VisionMode::Thread;
+  // What is asserted here is the wiring: which output the task reads and in which order. How
+  // fresh the wall clock keeps them depends on the machine's load (a frame under ASan with two
+  // busy processes beside it takes longer than the 0.14 s the task accepts), so the staleness
+  // limit is a safety net of 10 s here; the limit itself is tested in lockstep below
+  // (StaleOutputsAreCountedShownAndStopTheServo), where time does not depend on the machine.
+  options.visionStalePeriods = 300.0;
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   SimHandoverTask task(spec, parameters, curves, options);
   ASSERT_NE(task.visionThread(), nullptr);
@@ -26,7 +36,10 @@ TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
   WorkerOptions worker;
   worker.rate = 250.0;  // real time, as the GUI runs it
   worker.mode = LoopMode::RealTime;
-  worker.deadlineMissLimit = 1000;  // a loaded CI machine must not trip the watchdog here
+  // Late ticks on a loaded machine must not trip the watchdog (its safe hold is tested in
+  // TaskWatchdog): the simulated clock advances by the nominal period per tick whatever the wall
+  // clock does, so a slow machine only slows the run down.
+  worker.deadlineMissLimit = std::numeric_limits<int>::max();
   std::vector<TelemetryRecord> records;
   {
     Worker loop(task, worker);
@@ -45,10 +58,16 @@ TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
   std::uint32_t lastFrames = 0;
   int valid = 0;
   bool moved = false;
+  std::uint32_t lastStaleTicks = 0;
   for (const TelemetryRecord& r : records) {
     const RobotTelemetry& robot = r.robots[0];
     EXPECT_GE(robot.visionFrames, lastFrames) << "the task reads the newest output";
     lastFrames = robot.visionFrames;
+    EXPECT_EQ(robot.visionStaleTicks, lastStaleTicks + (robot.visionStale ? 1u : 0u));
+    lastStaleTicks = robot.visionStaleTicks;
+    if (robot.visionStale) {
+      EXPECT_FALSE(robot.visionValid);
+    }
     if (robot.visionValid) {
       ++valid;
       EXPECT_TRUE(std::isfinite(robot.servoError));
@@ -61,6 +80,7 @@ TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
   }
   EXPECT_GT(lastFrames, 0u);
   EXPECT_LE(lastFrames, task.vision()->timing().frames);
+  EXPECT_EQ(lastStaleTicks, task.visionStaleTicks());
   EXPECT_GT(valid, 0);
   EXPECT_TRUE(moved) << "the arm followed the camera's servo";
   // The servo approached: the arm moved toward the object (start offset −0.15 m along x).
@@ -69,12 +89,14 @@ TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
 
 TEST(VisionWiring, ObjectLostKeepsTheGripperOpenAndTheArmStopped) {
   drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
-  spec.duration = 4.5;
+  constexpr double kCoverFrom = 1.0, kCoverTo = 2.5;  // s: the camera sees nothing
+  // Long enough to see the servo resume (asserted within 0.5 s of uncovering); every camera frame
+  // costs, and nothing after that is asserted.
+  spec.duration = kCoverTo + 0.8;
   const core::ControlParameters parameters = testing::defaultParameters();
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   SimHandoverTask task(spec, parameters, curves);
   ASSERT_NE(task.vision(), nullptr);
-  constexpr double kCoverFrom = 1.0, kCoverTo = 2.5;  // s: the camera sees nothing
   TickContext context;
   context.period = 1.0 / parameters.loopRate;
   TelemetryRecord record;
@@ -133,6 +155,77 @@ TEST(VisionWiring, ObjectLostKeepsTheGripperOpenAndTheArmStopped) {
   // Uncovered, the pipeline matches again and the servo resumes.
   ASSERT_FALSE(std::isnan(validAgainAt));
   EXPECT_LT(validAgainAt - kCoverTo, 0.5);
+  // A lost object is not a stale output: the outputs kept coming on time.
+  EXPECT_EQ(task.visionStaleTicks(), 0u);
+}
+
+// The vision side stalls (in lockstep: no camera step between ticks, as a vision thread starved
+// of CPU would): once the newest output is older than the limit (latency + visionStalePeriods
+// frame periods), every tick says so (visionStale) and counts it, the servo stops and the
+// gripper does not close; when frames come again the servo resumes and the count stays.
+TEST(VisionWiring, StaleOutputsAreCountedShownAndStopTheServo) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
+  constexpr double kStallFrom = 0.8, kStallTo = 1.4;  // s: no vision step
+  spec.duration = kStallTo + 0.6;
+  const core::ControlParameters parameters = testing::defaultParameters();
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  SimTaskOptions options;  // lockstep, 30 Hz, 40 ms latency, stale after 3 frame periods
+  SimHandoverTask task(spec, parameters, curves, options);
+  ASSERT_NE(task.vision(), nullptr);
+  const double limit =
+      options.vision.latency + options.visionStalePeriods / options.vision.frameRate;  // 0.14 s
+  TickContext context;
+  context.period = 1.0 / parameters.loopRate;
+  TelemetryRecord record;
+  std::vector<TelemetryRecord> records;
+  while (!task.finished()) {
+    task.tick(context, record);
+    records.push_back(record);
+    if (task.time() < kStallFrom || task.time() >= kStallTo) task.betweenTicks();
+    ++context.tick;
+  }
+
+  std::uint32_t count = 0;
+  double firstStale = NAN, lastStale = NAN, validAgainAt = NAN, widthAtStale = NAN;
+  for (const TelemetryRecord& r : records) {
+    const RobotTelemetry& robot = r.robots[0];
+    count += robot.visionStale ? 1u : 0u;
+    ASSERT_EQ(robot.visionStaleTicks, count) << "t=" << r.time;
+    if (r.time < kStallFrom + 1e-9) {
+      EXPECT_FALSE(robot.visionStale) << "t=" << r.time;  // frames on time: never stale
+      continue;
+    }
+    if (robot.visionStale) {
+      if (std::isnan(firstStale)) {
+        firstStale = r.time;
+        widthAtStale = robot.gripperWidth;
+      }
+      lastStale = r.time;
+      EXPECT_FALSE(robot.visionValid) << "t=" << r.time;
+      EXPECT_NE(robot.armMotion, static_cast<std::uint8_t>(core::fsm::ArmMotionKind::Servo));
+      EXPECT_EQ(robot.fsmState, static_cast<std::uint8_t>(core::fsm::H2rState::Init));
+      EXPECT_GE(robot.gripperWidth, widthAtStale - 1e-6) << "the gripper closed, t=" << r.time;
+    } else if (!std::isnan(lastStale) && std::isnan(validAgainAt) && robot.visionValid) {
+      validAgainAt = r.time;
+    }
+    if (r.time >= kStallTo) continue;
+    // Stalled: the newest output was published before the stall, so its frame is at least the
+    // latency and at most one more frame period older than the stall; stale once it is older
+    // than the limit, and from then on every tick.
+    if (r.time > kStallFrom - options.vision.latency + limit + context.period + 1e-9) {
+      EXPECT_TRUE(robot.visionStale) << "t=" << r.time;
+    }
+  }
+  ASSERT_FALSE(std::isnan(firstStale)) << "a stalled vision side must show as stale outputs";
+  const double frame = 1.0 / options.vision.frameRate;
+  EXPECT_GT(firstStale, kStallFrom - options.vision.latency - frame - context.period + limit);
+  EXPECT_LE(firstStale, kStallFrom - options.vision.latency + limit + 2.0 * context.period);
+  EXPECT_GT(count, static_cast<std::uint32_t>((kStallTo - kStallFrom - limit) / context.period));
+  EXPECT_EQ(task.visionStaleTicks(), count);
+  // Frames again: the next output (one frame period and the latency) ends the condition.
+  EXPECT_LT(lastStale, kStallTo + frame + options.vision.latency + 0.01);
+  ASSERT_FALSE(std::isnan(validAgainAt)) << "the servo must resume";
+  EXPECT_LT(validAgainAt - kStallTo, 0.2);
 }
 
 }  // namespace
