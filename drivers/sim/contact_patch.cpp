@@ -85,33 +85,51 @@ double ContactPatch::contactRadius(double normalForce) const {
   return properties_.radiusScale * std::pow(normalForce, properties_.radiusExponent);
 }
 
+// In plain numbers rather than Eigen's 2-vectors and 2 × 3 blocks: this loop is where the
+// end-to-end tests spend their time, and in the sanitized test build Eigen's expression machinery
+// cost several times the arithmetic. Every sum and product is the one of the vector form, in the
+// same order (a 2-vector norm is √(x² + y²), like Eigen's), so the response is the same to the
+// bit.
 ContactPatch::Response ContactPatch::respond(double normalForce, const Vector2& velocity,
                                              double angularRate, double h) const {
   Response response;
   const double rho = contactRadius(normalForce);
   if (rho <= 0.0) return response;
   const double rho2 = rho * rho;
+  const double vx = velocity.x(), vy = velocity.y();
+  double forceX = 0.0, forceY = 0.0, torsion = 0.0;
+  double jacobian[3][3] = {};  // ∂(f_x, f_y, τ)/∂(v_x, v_y, ω)
   for (std::size_t j = 0; j < unitOffsets_.size(); ++j) {
-    const Vector2 offset = rho * unitOffsets_[j];
-    const Vector2 lever = perpendicular(offset);
-    const Vector2 u = velocity + angularRate * lever;  // object surface w.r.t. pad at element j
+    const double ox = rho * unitOffsets_[j].x(), oy = rho * unitOffsets_[j].y();
+    const double lx = -oy, ly = ox;                                       // ⊥offset
+    const double ux = vx + angularRate * lx, uy = vy + angularRate * ly;  // surface w.r.t. pad
     const double area = unitAreas_[j] * rho2;
     const double stiffness = properties_.bristleStiffnessPerArea * area;         // σ0 of element
     const double coulomb = properties_.friction * normalForce * loadShares_[j];  // g of element
     const double damping = properties_.viscousPerArea * area;
-    const double speed = u.norm();
+    const double speed = std::sqrt(ux * ux + uy * uy);
     const double divisor = 1.0 + h * stiffness * speed / coulomb;
-    const Vector2 z = (bristles_[j] + h * u) / divisor;
-    const Vector2 force = -(stiffness * z + damping * u);  // on the object
-    response.onObject.force += force;
-    response.onObject.torsion += cross(offset, force);
+    const double zx = (bristles_[j].x() + h * ux) / divisor;
+    const double zy = (bristles_[j].y() + h * uy) / divisor;
+    const double fx = -(stiffness * zx + damping * ux);  // on the object
+    const double fy = -(stiffness * zy + damping * uy);
+    forceX += fx;
+    forceY += fy;
+    torsion += ox * fy - oy * fx;
     // ∂force/∂u with the divisor frozen: −(σ0·h/divisor + β·A)·I; u = v + ω·⊥r.
     const double gain = stiffness * h / divisor + damping;
-    Eigen::Matrix<double, 2, 3> du;
-    du << 1.0, 0.0, lever.x(), 0.0, 1.0, lever.y();
-    const Eigen::Matrix<double, 2, 3> dForce = -gain * du;
-    response.jacobian.topRows<2>() += dForce;
-    response.jacobian.row(2) += offset.x() * dForce.row(1) - offset.y() * dForce.row(0);
+    const double du[2][3] = {{1.0, 0.0, lx}, {0.0, 1.0, ly}};
+    for (int k = 0; k < 3; ++k) {
+      const double d0 = -gain * du[0][k], d1 = -gain * du[1][k];
+      jacobian[0][k] += d0;
+      jacobian[1][k] += d1;
+      jacobian[2][k] += ox * d1 - oy * d0;
+    }
+  }
+  response.onObject.force = Vector2(forceX, forceY);
+  response.onObject.torsion = torsion;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) response.jacobian(r, k) = jacobian[r][k];
   }
   return response;
 }

@@ -5,6 +5,7 @@
 #include <visp3/robot/vpImageSimulator.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -111,25 +112,49 @@ void SimRgbdCamera::render(const vpHomogeneousMatrix& cMo, RgbdFrame& frame, boo
     sim.setCameraPosition(cMo);
     sim.getImage(frame.color, intrinsics_);
   }
-  // Depth: Z of the nearest front face hit by each pixel ray.
+  // Depth: Z of the nearest front face hit by each pixel ray d = ((j − u0)/px, (i − v0)/py, 1).
+  // In plain numbers rather than Eigen vectors: in the sanitized test build Eigen's expression
+  // machinery took most of a frame's time (every camera-driven test pays it 30 times per
+  // simulated second). Each dot product keeps the order of Eigen's 3-vector dot,
+  // (x·x' + y·y') + z·z', so the depths are the same to the bit.
+  struct Face {
+    double nx, ny, nz;  // normal
+    double ox, oy, oz;  // origin
+    double ux, uy, uz, uu;
+    double vx, vy, vz, vv;
+    double nDotOrigin;
+  };
+  std::array<Face, 6> faces{};  // a box shows at most 3 front faces
+  std::size_t faceCount = 0;
+  for (const FacePlane& p : planes) {
+    if (faceCount == faces.size()) break;
+    faces[faceCount++] = {
+        p.normal.x(), p.normal.y(), p.normal.z(), p.origin.x(), p.origin.y(),
+        p.origin.z(), p.u.x(),      p.u.y(),      p.u.z(),      p.uu,
+        p.v.x(),      p.v.y(),      p.v.z(),      p.vv,         p.normal.dot(p.origin)};
+  }
   const double u0 = intrinsics_.get_u0(), v0 = intrinsics_.get_v0();
   const double ipx = 1.0 / intrinsics_.get_px(), ipy = 1.0 / intrinsics_.get_py();
+  const auto maxRange = static_cast<double>(config_.maxRange);
   for (unsigned int i = 0; i < H; ++i) {
+    const double dy = (i - v0) * ipy;
+    float* depthRow = frame.depth[i];
     for (unsigned int j = 0; j < W; ++j) {
-      const Eigen::Vector3d d((j - u0) * ipx, (i - v0) * ipy, 1.0);
+      const double dx = (j - u0) * ipx;
       double bestZ = std::numeric_limits<double>::infinity();
-      for (const FacePlane& p : planes) {
-        const double den = p.normal.dot(d);
+      for (std::size_t f = 0; f < faceCount; ++f) {
+        const Face& p = faces[f];
+        const double den = (p.nx * dx + p.ny * dy) + p.nz * 1.0;
         if (std::abs(den) < 1e-12) continue;
-        const double z = p.normal.dot(p.origin) / den;
+        const double z = p.nDotOrigin / den;
         if (!(z > 0.0) || z >= bestZ) continue;
-        const Eigen::Vector3d q = z * d - p.origin;
-        const double a = q.dot(p.u) / p.uu;
-        const double b = q.dot(p.v) / p.vv;
+        const double qx = z * dx - p.ox, qy = z * dy - p.oy, qz = z * 1.0 - p.oz;
+        const double a = ((qx * p.ux + qy * p.uy) + qz * p.uz) / p.uu;
+        const double b = ((qx * p.vx + qy * p.vy) + qz * p.vz) / p.vv;
         if (a < 0.0 || a > 1.0 || b < 0.0 || b > 1.0) continue;
         bestZ = z;
       }
-      frame.depth[i][j] = bestZ <= config_.maxRange ? static_cast<float>(bestZ) : 0.0f;
+      depthRow[j] = bestZ <= maxRange ? static_cast<float>(bestZ) : 0.0f;
     }
   }
   if (!noise) return;
@@ -142,13 +167,13 @@ void SimRgbdCamera::render(const vpHomogeneousMatrix& cMo, RgbdFrame& frame, boo
   };
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double holes = config_.depthHoleFraction;
+  const auto jitter = [&](unsigned char v) {
+    const double x = v + config_.colorNoise * next();
+    return static_cast<unsigned char>(std::clamp(std::lround(x), 0L, 255L));
+  };
   for (unsigned int i = 0; i < H; ++i) {
     for (unsigned int j = 0; j < W; ++j) {
       vpRGBa& c = frame.color[i][j];
-      const auto jitter = [&](unsigned char v) {
-        const double x = v + config_.colorNoise * next();
-        return static_cast<unsigned char>(std::clamp(std::lround(x), 0L, 255L));
-      };
       c.R = jitter(c.R);
       c.G = jitter(c.G);
       c.B = jitter(c.B);

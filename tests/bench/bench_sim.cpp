@@ -1,10 +1,13 @@
 // Throughput of the simulated world alone (no controller): the H2R scenario with object A and
 // the R2R scenario with object C at 500 Hz ticks, 1 ms plant steps included. Reports simulated
 // seconds per wall second as the counter "realtime_factor". Target: ≥ 50× on one core.
+// HANDOVER_BENCH_SIM_ITERATIONS (default 3) sets the runs per benchmark (the ctest smoke run: 1).
 #include <benchmark/benchmark.h>
 
 #include <QDir>
+#include <cstdlib>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/object_database.hpp"
 #include "config/scenario_file.hpp"
 #include "drivers/sim/sim_world.hpp"
@@ -19,6 +22,12 @@ drivers::sim::ScenarioSpec scenario(const char* file) {
       app::ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
   return app::loadScenario(resources.filePath(QStringLiteral("scenarios/") + QLatin1String(file)),
                            objects);
+}
+
+std::int64_t iterations() {
+  const char* text = std::getenv("HANDOVER_BENCH_SIM_ITERATIONS");
+  const long value = text != nullptr ? std::atol(text) : 0;
+  return value > 0 ? value : 3;
 }
 
 // Ten simulated seconds: the robot, placed at its grasp (as after the servo phase), closes on the
@@ -45,12 +54,12 @@ void runTenSeconds(benchmark::State& state, const char* file) {
 void BM_H2RObjectA(benchmark::State& state) {
   runTenSeconds(state, "h2r_r2h_object_A.json");
 }
-BENCHMARK(BM_H2RObjectA)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_H2RObjectA)->Unit(benchmark::kMillisecond)->Iterations(iterations());
 
 void BM_R2RObjectC(benchmark::State& state) {
   runTenSeconds(state, "r2r_object_C.json");
 }
-BENCHMARK(BM_R2RObjectC)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_R2RObjectC)->Unit(benchmark::kMillisecond)->Iterations(iterations());
 
 }  // namespace
 

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "headless/headless_runner.hpp"
 
 namespace handover::app {
@@ -21,6 +22,25 @@ namespace {
 
 const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
 constexpr int kSeeds = 2;  // per scenario; seeds 101 and 102 (not the shipped seed 1)
+// The shipped files run 60 s; both handovers are over by ≈ 26 s (the R2H release ≈ 25.5 s,
+// jittered by a fraction of a second per seed) and nothing that is scored happens after the
+// receiver holds the object. 32 s keeps every phase's success and metrics and halves the
+// simulated time.
+constexpr double kDuration = 32.0;
+
+// A copy of a shipped scenario cut to kDuration seconds, in `dir`.
+QString cutScenario(const QTemporaryDir& dir, const char* name) {
+  QFile in(QDir(kResources).filePath(QStringLiteral("scenarios/") + QString::fromLatin1(name)));
+  EXPECT_TRUE(in.open(QIODevice::ReadOnly)) << name;
+  QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
+  EXPECT_GT(root[QStringLiteral("duration")].toDouble(), kDuration) << name;
+  root[QStringLiteral("duration")] = kDuration;
+  const QString path = dir.filePath(QString::fromLatin1(name));
+  QFile out(path);
+  EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+  out.write(QJsonDocument(root).toJson());
+  return path;
+}
 
 class SeedBatch : public ::testing::TestWithParam<const char*> {};
 
@@ -28,20 +48,23 @@ TEST_P(SeedBatch, NoDropsNoPrematureReleasesAndEveryHandoverSucceeds) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const QString report = dir.filePath(QStringLiteral("batch.json"));
+  const QString scenario = cutScenario(dir, GetParam());
   std::ostringstream out;
   std::ostringstream err;
-  const int status = runHeadless(
-      {QStringLiteral("--headless"), QStringLiteral("--scenario"), QString::fromLatin1(GetParam()),
-       QStringLiteral("--seeds"), QString::number(kSeeds), QStringLiteral("--seed"),
-       QStringLiteral("101"), QStringLiteral("--jobs"), QStringLiteral("2"),
-       QStringLiteral("--report"), report, QStringLiteral("--fail-on-failure")},
-      kResources, out, err);
+  const int status =
+      runHeadless({QStringLiteral("--headless"), QStringLiteral("--scenario"), scenario,
+                   QStringLiteral("--seeds"), QString::number(kSeeds), QStringLiteral("--seed"),
+                   QStringLiteral("101"), QStringLiteral("--jobs"), QStringLiteral("2"),
+                   QStringLiteral("--report"), report, QStringLiteral("--fail-on-failure")},
+                  kResources, out, err);
   EXPECT_EQ(status, 0) << out.str() << err.str();
   QFile file(report);
   ASSERT_TRUE(file.open(QIODevice::ReadOnly));
   const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
   const QJsonArray runs = json[QStringLiteral("runs")].toArray();
   ASSERT_EQ(runs.size(), kSeeds);
+  EXPECT_EQ(json[QStringLiteral("scenario")].toObject()[QStringLiteral("duration_s")].toDouble(),
+            kDuration);
   for (const QJsonValue& run : runs) {
     const QJsonObject r = run.toObject();
     const QJsonObject m = r[QStringLiteral("metrics")].toObject();

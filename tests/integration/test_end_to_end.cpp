@@ -130,6 +130,8 @@ void expectServoPhaseThroughTheCamera(const ScenarioRun& run, const char* name) 
   EXPECT_TRUE(atGrasp->robots[0].servoTrajectoryEnded);
   EXPECT_DOUBLE_EQ(atGrasp->robots[0].servoError, errorAtGrasp);
   ASSERT_GT(servo.size(), 100u);
+  // Lockstep: every frame's output arrives on time, so none is ever stale.
+  EXPECT_EQ(run.records.back().robots[0].visionStaleTicks, 0u);
   EXPECT_EQ(servo.front()->robots[0].servoError, 0.0);  // e(0) = 0
   // Vision frames keep coming at the camera rate (30 Hz) through Init.
   const double frames =
@@ -196,8 +198,12 @@ INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rThenR2h,
                                            "h2r_r2h_object_C.json"));
 
 TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
-  const HandoverFacts full = factsOf(runShipped("h2r_r2h_object_A.json", 16.0));
-  const HandoverFacts empty = factsOf(runShipped("h2r_r2h_object_B.json", 16.0));
+  // The holding figures are read from 2.5 s to 0.5 s before R2H starts (≈ 12.8 s for A and B):
+  // the runs end shortly after it (the shipped files' handovers go on to ≈ 26 s).
+  const HandoverFacts full = factsOf(runShipped("h2r_r2h_object_A.json", 13.5));
+  const HandoverFacts empty = factsOf(runShipped("h2r_r2h_object_B.json", 13.5));
+  ASSERT_FALSE(std::isnan(full.holdingGrip)) << "R2H must have started";
+  ASSERT_FALSE(std::isnan(empty.holdingGrip)) << "R2H must have started";
   // Paper §4.2 / SPEC §7: after H2R, A: f_t ≈ 3.1 N, f_n ≈ 5 N; B: f_t ≈ 1 N, f_n ≈ 2.4 N.
   EXPECT_NEAR(full.holdingShear, 2.85, 0.6);
   EXPECT_NEAR(empty.holdingShear, 1.0, 0.4);

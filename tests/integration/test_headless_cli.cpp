@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "command_outcome.hpp"
 #include "headless/headless_runner.hpp"
 #include "recording/recording_reader.hpp"
@@ -206,8 +207,9 @@ TEST(HeadlessCli, ShortBatchWritesAReportWithTheDocumentedKeys) {
 
 TEST(HeadlessCli, FailOnFailureExits1) {
   QTemporaryDir dir;
-  // 2.5 s end before the robot has even grasped: a timeout.
-  const QString scenario = shortH2rScenario(dir, 2.5);
+  // 1 s ends before the robot has even grasped (≈ 7.5 s): a timeout. Every simulated second
+  // here is 30 camera frames, twice.
+  const QString scenario = shortH2rScenario(dir, 1.0);
   const QString report = dir.filePath(QStringLiteral("report.json"));
   Outcome o = run({QStringLiteral("--scenario"), scenario, QStringLiteral("--report"), report});
   EXPECT_EQ(o.status, 0) << o.err;  // it ran
@@ -235,7 +237,7 @@ TEST(HeadlessCli, FailOnFailureExits1) {
 
 TEST(HeadlessCli, RecordWritesOneReadableRecordingPerRun) {
   QTemporaryDir dir;
-  const QString scenario = shortH2rScenario(dir, 3.0);
+  const QString scenario = shortH2rScenario(dir, 1.5);  // a recording's content, not a handover
   const QString report = dir.filePath(QStringLiteral("report.json"));
   const QString record = dir.filePath(QStringLiteral("run.csv"));
   const Outcome o =
@@ -255,7 +257,7 @@ TEST(HeadlessCli, RecordWritesOneReadableRecordingPerRun) {
     EXPECT_FALSE(recording.truncated);
     EXPECT_EQ(recording.metadata().task, "h2r");
     EXPECT_EQ(recording.metadata().scenarioName, "short_h2r_A");
-    EXPECT_GT(recording.records.size(), 1400u);  // 500 Hz × 3 s
+    EXPECT_GT(recording.records.size(), 700u);  // 500 Hz × 1.5 s
     EXPECT_EQ(static_cast<int>(recording.transitions().size()),
               r[QStringLiteral("transitions")].toArray().size());
   }
