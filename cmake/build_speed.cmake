@@ -1,7 +1,8 @@
 # Build speed without changing what is built: ccache as the compiler launcher when it is installed
-# (configured so that two clones of the project share its entries), and the fastest linker that
-# Debian ships and g++ accepts (mold, then lld, then the default). Included by the top-level
-# CMakeLists.txt before any target is declared. Every choice is printed and can be overridden.
+# (configured so that two clones of the project share its entries), the fastest linker that
+# Debian ships and g++ accepts (mold, then lld, then the default), and --as-needed. Included by
+# the top-level CMakeLists.txt before any target is declared. Every choice is printed and can be
+# overridden.
 
 # --- ccache ---------------------------------------------------------------------------------------
 # The cache itself lives outside the checkout (ccache's default, ~/.cache/ccache, or CCACHE_DIR):
@@ -53,4 +54,15 @@ if(_handover_linker)
   message(STATUS "Linker: ${_handover_linker}")
 else()
   message(STATUS "Linker: the compiler's default")
+endif()
+
+# --as-needed: an executable records only the shared libraries it uses. Without it every test
+# binary loaded the whole ViSP/OpenCV/Ceres/Qt closure (≈ 300 libraries, because handover_core
+# carries them as usage requirements): 0.6 s of dynamic loading per test process under ASan, paid
+# by each of the ≈ 250 ctest processes; with it a unit test of the state machines loads 8 and
+# starts in 0.1 s.
+option(HANDOVER_AS_NEEDED "Link with --as-needed" ON)
+if(HANDOVER_AS_NEEDED)
+  add_link_options(LINKER:--as-needed)
+  message(STATUS "Linking with --as-needed")
 endif()
