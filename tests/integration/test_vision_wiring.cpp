@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -81,6 +82,8 @@ TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
   EXPECT_GT(lastFrames, 0u);
   EXPECT_LE(lastFrames, task.vision()->timing().frames);
   EXPECT_EQ(lastStaleTicks, task.visionStaleTicks());
+  std::printf("%llu outputs published, %zu records, %d with a valid output, %u stale ticks\n",
+              static_cast<unsigned long long>(published), records.size(), valid, lastStaleTicks);
   EXPECT_GT(valid, 0);
   EXPECT_TRUE(moved) << "the arm followed the camera's servo";
   // The servo approached: the arm moved toward the object (start offset −0.15 m along x).
