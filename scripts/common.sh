@@ -38,10 +38,12 @@ install_missing_packages() {
   "${runner[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
-# build_preset NAME: configure (once) and build the CMake preset NAME into build/NAME.
+# build_preset NAME [--target T]: configure and build the CMake preset NAME into build/NAME
+# (every target, or only T).
 build_preset() {
   local preset="$1"
+  shift
   cd "$repo_root"
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" -- -j"$(nproc)"
+  cmake --build --preset "$preset" "$@" -- -j"$(nproc)"
 }
