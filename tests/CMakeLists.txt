@@ -86,7 +86,8 @@ endfunction()
 # GoogleTest executable registered with ctest, one ctest test per test case, labelled as above.
 # ONE_PROCESS: one ctest test for the whole binary instead, for suites whose fixture (e.g. a
 # recorded simulated run in SetUpTestSuite) is too costly to repeat per case.
-# The build's folders (resources, target images) come from "build_paths.hpp".
+# The build's folders (resources, target images): "build_paths.hpp" (HANDOVER_RESOURCE_DIR,
+# HANDOVER_TARGET_DIR as const char*).
 function(handover_add_gtest name)
   cmake_parse_arguments(ARG "ONE_PROCESS" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -122,14 +123,14 @@ function(handover_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties_script}")
 endfunction()
 
-# The build's folders for the tests, as a generated header rather than -D definitions on every
-# test: the definitions hold this checkout's absolute paths, which would make every test
-# translation unit of another clone miss the shared ccache.
-configure_file(support/build_paths.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.hpp"
+# The build's folders for the tests (tests/support/build_paths.hpp): one generated source in a
+# small library, so that only it holds this checkout's absolute paths (in -D definitions or a
+# generated header they made every test translation unit of another clone miss the ccache).
+configure_file(support/build_paths.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp"
   @ONLY)
-add_library(handover_build_paths INTERFACE)
-target_include_directories(handover_build_paths INTERFACE
-  "${CMAKE_CURRENT_BINARY_DIR}/generated")
+add_library(handover_build_paths STATIC "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp")
+target_include_directories(handover_build_paths PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_link_libraries(handover_build_paths PRIVATE handover_warnings)
 
 # Counting global operator new for the "allocates nothing" tests.
 add_library(handover_allocation_counter STATIC support/allocation_counter.cpp)

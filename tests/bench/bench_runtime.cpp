@@ -89,7 +89,7 @@ int drainRings(Worker& worker) {
 class SimulatedWorldTask : public TickTask {
  public:
   SimulatedWorldTask(double rate, double seconds) : seconds_(seconds) {
-    const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+    const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
     const auto objects = ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
     handover::drivers::sim::ScenarioSpec scenario = loadScenario(
         resources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")), objects);

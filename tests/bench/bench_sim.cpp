@@ -17,7 +17,7 @@ namespace {
 using namespace handover;
 
 drivers::sim::ScenarioSpec scenario(const char* file) {
-  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   const auto objects =
       app::ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
   return app::loadScenario(resources.filePath(QStringLiteral("scenarios/") + QLatin1String(file)),

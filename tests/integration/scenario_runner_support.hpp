@@ -23,14 +23,14 @@ struct ScenarioRun {
 };
 
 inline drivers::sim::ScenarioSpec shippedScenario(const std::string& name) {
-  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   const auto objects = ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
   return loadScenario(
       resources.filePath(QStringLiteral("scenarios/") + QString::fromStdString(name)), objects);
 }
 
 inline core::ControlParameters defaultParameters() {
-  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   return ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
 }
 

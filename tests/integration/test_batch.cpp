@@ -20,7 +20,7 @@
 namespace handover::app {
 namespace {
 
-const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+const QString kResources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
 constexpr int kSeeds = 2;  // per scenario; seeds 101 and 102 (not the shipped seed 1)
 // The shipped files run 60 s; both handovers are over by ≈ 26 s (the R2H release ≈ 25.5 s,
 // jittered by a fraction of a second per seed) and nothing that is scored happens after the

@@ -21,7 +21,7 @@
 namespace handover::app {
 namespace {
 
-const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+const QString kResources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
 
 using Outcome = testing::CommandOutcome;
 

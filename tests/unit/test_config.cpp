@@ -22,7 +22,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+const QString kResources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
 
 QJsonObject readResource(const QString& name) {
   return readJsonObjectFile(QDir(kResources).filePath(name));

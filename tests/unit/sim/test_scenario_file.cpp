@@ -20,7 +20,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const QDir kResources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+const QDir kResources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
 
 ObjectDatabase objects() {
   return ObjectDatabase::load(kResources.filePath(QStringLiteral("objects.json")));
