@@ -6,7 +6,7 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # Every build and test dependency, by Debian 12 package name.
 required_packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config ccache mold
   qt6-base-dev qt6-svg-dev libqcustomplot-dev
   libeigen3-dev libceres-dev libvisp-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -38,10 +38,12 @@ install_missing_packages() {
   "${runner[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
-# build_preset NAME: configure (once) and build the CMake preset NAME into build/NAME.
+# build_preset NAME [--target T]: configure and build the CMake preset NAME into build/NAME
+# (every target, or only T).
 build_preset() {
   local preset="$1"
+  shift
   cd "$repo_root"
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" -- -j"$(nproc)"
+  cmake --build --preset "$preset" "$@" -- -j"$(nproc)"
 }

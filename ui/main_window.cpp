@@ -785,6 +785,7 @@ void MainWindow::updateLoopHealth() {
   health.hasCamera = controller_->cameraFrameRate() > 0.0 || seenCameraSequence_ > 0;
   health.cameraFrameRate = controller_->cameraFrameRate();
   health.cameraLatency = controller_->cameraLatency();
+  health.staleVisionTicks = store_.latest().robots[0].visionStaleTicks;
   if (run != nullptr) {
     health.realtimeMessage = QString::fromStdString(run->realtimeReport().message);
     health.recorderDropped = run->recordedRowsDropped();

@@ -13,6 +13,7 @@
 #include <QDir>
 #include <memory>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"
@@ -88,7 +89,7 @@ int drainRings(Worker& worker) {
 class SimulatedWorldTask : public TickTask {
  public:
   SimulatedWorldTask(double rate, double seconds) : seconds_(seconds) {
-    const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+    const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
     const auto objects = ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
     handover::drivers::sim::ScenarioSpec scenario = loadScenario(
         resources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")), objects);

@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "build_paths.hpp"
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"
@@ -48,7 +49,7 @@ double envNumber(const char* name, double fallback) {
 
 ui::MainWindowOptions windowOptions(const QTemporaryDir& folder) {
   ui::MainWindowOptions o;
-  o.resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+  o.resources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
   o.settingsFile = QDir(folder.path()).filePath(QStringLiteral("settings.ini"));
   o.recordFolder = folder.path();
   return o;
@@ -127,7 +128,7 @@ void BM_GuiFrame(benchmark::State& state) {
 BENCHMARK(BM_GuiFrame)->Unit(benchmark::kMillisecond);
 
 drivers::sim::ScenarioSpec r2hScenario(double duration) {
-  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   const auto objects =
       app::ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
   auto spec = app::loadScenario(
@@ -153,7 +154,7 @@ void setLoopCounters(benchmark::State& state, const std::string& prefix,
 
 void BM_WorkerPeriodWindowVsHeadless(benchmark::State& state) {
   const double seconds = envNumber("HANDOVER_BENCH_RUNTIME_SECONDS", 20.0);
-  const QDir resources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   const auto parameters =
       app::ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
@@ -217,7 +218,7 @@ void BM_ResidentMemoryOverALongRun(benchmark::State& state) {
       // The object A experiment, lasting the whole measurement: after R2H End the world goes on
       // and every plot keeps receiving data.
       QJsonObject json =
-          app::readJsonObjectFile(QStringLiteral(HANDOVER_RESOURCE_DIR) +
+          app::readJsonObjectFile(QString::fromUtf8(HANDOVER_RESOURCE_DIR) +
                                   QStringLiteral("/scenarios/h2r_r2h_object_A.json"));
       json[QStringLiteral("duration")] = minutes * 60.0 + 5.0;
       QFile file(scenario);

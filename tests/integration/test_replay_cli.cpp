@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "command_outcome.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"
@@ -20,7 +21,7 @@
 namespace handover::app {
 namespace {
 
-const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+const QString kResources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
 
 using Outcome = testing::CommandOutcome;
 

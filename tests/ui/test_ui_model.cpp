@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <cmath>
 
+#include "build_paths.hpp"
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_catalog.hpp"
@@ -20,7 +21,7 @@ namespace handover::ui {
 namespace {
 
 QString resource(const char* name) {
-  return QDir(QStringLiteral(HANDOVER_RESOURCE_DIR)).filePath(QString::fromLatin1(name));
+  return QDir(QString::fromUtf8(HANDOVER_RESOURCE_DIR)).filePath(QString::fromLatin1(name));
 }
 
 app::TelemetryRecord recordAt(double t, std::uint8_t state, double grip) {

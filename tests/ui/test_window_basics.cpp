@@ -104,7 +104,7 @@ void WindowBasics::taskAndObjectComposeAScenarioOrSayWhyNot() {
   QCOMPARE(w.selection().object, std::string("E"));
 
   // Any scenario file; a broken one is refused with the loader's message.
-  QVERIFY(w.openScenarioFile(QStringLiteral(HANDOVER_RESOURCE_DIR) +
+  QVERIFY(w.openScenarioFile(QString::fromUtf8(HANDOVER_RESOURCE_DIR) +
                              QStringLiteral("/scenarios/h2r_r2h_object_B.json")));
   QCOMPARE(w.selection().object, std::string("B"));
   const QString broken = QDir(f.folder.path()).filePath(QStringLiteral("broken.json"));

@@ -167,9 +167,9 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
     QVERIFY(widget != nullptr);
     widget->raise();
     QApplication::processEvents();
-    QVERIFY(w.grab().save(QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS))
-                              .filePath(QStringLiteral("main_window_%1.png")
-                                            .arg(QString::fromLatin1(dock)))));
+    QVERIFY(w.grab().save(
+        QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS))
+            .filePath(QStringLiteral("main_window_%1.png").arg(QString::fromLatin1(dock)))));
   }
 }
 

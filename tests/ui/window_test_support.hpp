@@ -12,6 +12,7 @@
 #include <QToolButton>
 #include <memory>
 
+#include "build_paths.hpp"
 #include "main_window.hpp"
 #include "model/event_log.hpp"
 
@@ -27,8 +28,8 @@ struct WindowFixture {
 
   MainWindowOptions options() const {
     MainWindowOptions o;
-    o.resources = QStringLiteral(HANDOVER_RESOURCE_DIR);
-    o.targetDirectory = QStringLiteral(HANDOVER_TARGET_DIR);
+    o.resources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
+    o.targetDirectory = QString::fromUtf8(HANDOVER_TARGET_DIR);
     o.settingsFile = QDir(folder.path()).filePath(QStringLiteral("settings.ini"));
     o.recordFolder = QDir(folder.path()).filePath(QStringLiteral("recordings"));
     return o;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 
@@ -21,7 +22,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const QString kResources = QStringLiteral(HANDOVER_RESOURCE_DIR);
+const QString kResources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
 
 QJsonObject readResource(const QString& name) {
   return readJsonObjectFile(QDir(kResources).filePath(name));

@@ -76,9 +76,12 @@ void LoopHealthPanel::show(const LoopHealth& h) {
                                  ? QStringLiteral(" (%1 recording rows)").arg(h.recorderDropped)
                                  : QString()));
   camera_->setText(h.hasCamera
-                       ? QStringLiteral("%1 Hz, latency %2")
+                       ? QStringLiteral("%1 Hz, latency %2, %3 ticks without a fresh "
+                                        "output while servoing (the arm stops)")
                              .arg(QString::number(h.cameraFrameRate, 'f', 1), ms(h.cameraLatency))
+                             .arg(h.staleVisionTicks)
                        : QStringLiteral("no camera in this run"));
+  camera_->setStyleSheet(h.staleVisionTicks > 0 ? QStringLiteral("color: #b01c1c;") : QString());
   factor_->setText(QStringLiteral("×%1").arg(QString::number(h.realTimeFactor, 'f', 2)));
   realtime_->setText(h.realtimeMessage.isEmpty() ? QStringLiteral("—") : h.realtimeMessage);
 }

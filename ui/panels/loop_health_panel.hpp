@@ -19,6 +19,7 @@ struct LoopHealth {
   double cameraFrameRate = 0.0;  // Hz (task clock); 0: no camera
   double cameraLatency = 0.0;    // s
   bool hasCamera = false;
+  std::uint32_t staleVisionTicks = 0;  // ticks the servo needed the camera and had no fresh output
   std::uint64_t recorderDropped = 0;
   QString realtimeMessage;
 };

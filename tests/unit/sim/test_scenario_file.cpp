@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <functional>
 
+#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "config/scenario_file.hpp"
 
 namespace handover::app {
@@ -19,7 +20,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const QDir kResources(QStringLiteral(HANDOVER_RESOURCE_DIR));
+const QDir kResources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
 
 ObjectDatabase objects() {
   return ObjectDatabase::load(kResources.filePath(QStringLiteral("objects.json")));
