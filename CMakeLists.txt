@@ -64,7 +64,11 @@ add_library(handover_warnings INTERFACE)
 target_compile_options(handover_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
   # g++ 12 at -O3 reports false -Wrestrict overlaps inside std::string's own code (GCC bug
   # 105329); it is not a finding about our code.
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  # The same family at -O3 (release): std::string built from or assigned a literal is reported
+  # as -Warray-bounds / -Wstringop-overflow / -Wstringop-overread inside char_traits (GCC bugs 105651, 106199); which
+  # files trip it depends on inlining, not on their code. The sanitizer build (-O1) keeps both.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread>)
 if(HANDOVER_SANITIZE)
   target_compile_options(handover_warnings INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
