@@ -153,6 +153,9 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
   handover::ui::MainWindowOptions options;
   options.resources = resources;
   options.targetDirectory = targets;
+  // Real-time runs ask for SCHED_FIFO and locked memory, so that redrawing never delays a tick;
+  // where that is not permitted the worker runs as a normal thread and Loop health says so.
+  options.realtimePriority = true;
   try {
     handover::ui::MainWindow window(options);
     window.resize(1600, 1000);

@@ -56,7 +56,8 @@ LiveRun::LiveRun(const drivers::sim::ScenarioSpec& scenario,
   worker.mode = realTime ? LoopMode::RealTime : LoopMode::Lockstep;
   worker.lockstepSpeed = lockstepSpeedOf(options_.speed);
   worker.lockstepBackpressure = true;  // lockstep: the plots and the recording lose nothing
-  worker.realtimePriority = options_.realtimePriority;
+  // A lockstep worker runs flat out: at SCHED_FIFO it would starve the window on a small machine.
+  worker.realtimePriority = realTime && options_.realtimePriority;
   worker.consumers = options_.recordPath.isEmpty() ? 1 : 2;
   worker.telemetryCapacity = options_.telemetryCapacity;
   worker_ = std::make_unique<Worker>(*task_, worker);

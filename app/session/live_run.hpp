@@ -31,11 +31,11 @@ double lockstepSpeedOf(RunSpeed speed);    // 2, 5, 0 (unpaced); 1 for RealTime
 
 struct LiveRunOptions {
   RunSpeed speed = RunSpeed::RealTime;
-  QString recordPath;           // empty: not recorded; else CSV path (sidecar beside it)
-  QString scenarioFile;         // for the recording's sidecar
-  std::string targetDirectory;  // the objects' target images; empty: the build's
-  bool cameraSnapshots = true;  // publish frames for the camera view
-  bool realtimePriority = false;
+  QString recordPath;             // empty: not recorded; else CSV path (sidecar beside it)
+  QString scenarioFile;           // for the recording's sidecar
+  std::string targetDirectory;    // the objects' target images; empty: the build's
+  bool cameraSnapshots = true;    // publish frames for the camera view
+  bool realtimePriority = false;  // real-time runs: ask for SCHED_FIFO / mlockall (lockstep never)
   std::size_t telemetryCapacity = 4096;  // the owner's ring (≈ 8 s at 500 Hz)
   std::size_t recorderCapacity = 8192;   // the recorder's ring
 };

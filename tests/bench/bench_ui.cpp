@@ -3,9 +3,11 @@
 //   robots (an R2R layout) and a 10 s window of 500 Hz data: median and p99 frame time, fps.
 // - BM_WorkerPeriodWindowVsHeadless: the worker's period p99 and overruns at 500 Hz real time on
 //   the simulated world, once drained by a plain thread (headless) and once with the window open
-//   and redrawing, in the same run (HANDOVER_BENCH_RUNTIME_SECONDS each, default 20).
+//   and redrawing, alternating (HANDOVER_BENCH_ROUNDS rounds, default 3, of
+//   HANDOVER_BENCH_RUNTIME_SECONDS each, default 10).
 // - BM_ResidentMemoryOverALongRun: resident memory of the window running as fast as possible
-//   after 1 and after 10 minutes of the task's clock (HANDOVER_BENCH_LONG_RUN_MINUTES, default 10).
+//   after 1, 2 and 10 minutes of the task's clock (HANDOVER_BENCH_LONG_RUN_MINUTES, default 10);
+//   the signal store fills its 65 s retention in the first minute and stays flat after it.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -108,19 +110,39 @@ void BM_GuiFrame(benchmark::State& state) {
   std::uint64_t tick = 0;
   for (; tick < 5000; ++tick) store.append(syntheticRecord(tick));  // a full 10 s window
   QApplication::processEvents();
-  std::vector<double> frames;
+  // Each plot's replot is timed between its beforeReplot and afterReplot signals.
+  QElapsedTimer replotClock;
+  replotClock.start();
+  qint64 timePlotsNs = 0, limitSurfaceNs = 0, replotStart = 0;
+  for (QCustomPlot* plot : {static_cast<QCustomPlot*>(window.timePlots()),
+                            static_cast<QCustomPlot*>(window.limitSurfacePlot())}) {
+    qint64* total = plot == window.timePlots() ? &timePlotsNs : &limitSurfaceNs;
+    QObject::connect(plot, &QCustomPlot::beforeReplot, plot,
+                     [&replotStart, &replotClock] { replotStart = replotClock.nsecsElapsed(); });
+    QObject::connect(plot, &QCustomPlot::afterReplot, plot, [&replotStart, &replotClock, total] {
+      *total += replotClock.nsecsElapsed() - replotStart;
+    });
+  }
+  std::vector<double> frames, updates, timePlots, limitSurface;
   for (auto _ : state) {
+    timePlotsNs = limitSurfaceNs = 0;
     QElapsedTimer timer;
     timer.start();
     for (int i = 0; i < 8; ++i) store.append(syntheticRecord(tick++));  // 1/60 s at 500 Hz
-    window.frame();
-    window.timePlots()->replot(QCustomPlot::rpImmediateRefresh);
-    window.limitSurfacePlot()->replot(QCustomPlot::rpImmediateRefresh);
-    QApplication::processEvents();
+    window.frame();  // the 60 Hz timer's work: drain, update the views, queue their replots
+    const qint64 updated = timer.nsecsElapsed();
+    QApplication::processEvents();  // the queued replots and the widgets' paint events
     frames.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-9);
+    updates.push_back(static_cast<double>(updated) * 1e-9);
+    timePlots.push_back(static_cast<double>(timePlotsNs) * 1e-9);
+    limitSurface.push_back(static_cast<double>(limitSurfaceNs) * 1e-9);
   }
   state.counters["median_ms"] = quantile(frames, 0.5) * 1e3;
   state.counters["p99_ms"] = quantile(frames, 0.99) * 1e3;
+  // Where a frame goes (medians): the window's update, the time plots' and the LS view's replot.
+  state.counters["update_ms"] = quantile(updates, 0.5) * 1e3;
+  state.counters["time_plots_ms"] = quantile(timePlots, 0.5) * 1e3;
+  state.counters["limit_surface_ms"] = quantile(limitSurface, 0.5) * 1e3;
   state.counters["fps_at_median"] = 1.0 / std::max(1e-9, quantile(frames, 0.5));
   state.counters["points_per_graph"] =
       window.timePlots()->graph(ui::SignalId::GripForce, 0)->dataCount();
@@ -142,65 +164,85 @@ drivers::sim::ScenarioSpec r2hScenario(double duration) {
   return spec;
 }
 
-void setLoopCounters(benchmark::State& state, const std::string& prefix,
-                     const app::LoopStatistics& s) {
-  state.counters[prefix + "period_mean_us"] = s.period.mean * 1e6;
-  state.counters[prefix + "period_p99_us"] = s.period.p99 * 1e6;
-  state.counters[prefix + "period_max_us"] = s.period.max * 1e6;
-  state.counters[prefix + "exec_p99_us"] = s.execution.p99 * 1e6;
-  state.counters[prefix + "overruns"] = static_cast<double>(s.overruns);
-  state.counters[prefix + "ticks"] = static_cast<double>(s.ticks);
-}
-
+// Argument 1: the worker asks for SCHED_FIFO and mlockall as the application does (as root here
+// it gets them); 0: a normal thread, where the window's redraws compete with it.
 void BM_WorkerPeriodWindowVsHeadless(benchmark::State& state) {
-  const double seconds = envNumber("HANDOVER_BENCH_RUNTIME_SECONDS", 20.0);
+  const bool realtimePriority = state.range(0) != 0;
+  const double seconds = envNumber("HANDOVER_BENCH_RUNTIME_SECONDS", 10.0);
   const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   const auto parameters =
       app::ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  const int rounds = static_cast<int>(envNumber("HANDOVER_BENCH_ROUNDS", 3.0));
   for (auto _ : state) {
-    // Headless: the same run drained by a plain loop at 60 Hz.
-    app::LiveRunOptions options;
-    options.speed = app::RunSpeed::RealTime;
-    app::LoopStatistics headless;
-    {
-      app::LiveRun run(r2hScenario(seconds), parameters, curves, options);
-      run.start();
-      while (!run.workerFinished()) {
-        app::TelemetryRecord record;
-        while (run.telemetry().pop(record)) benchmark::DoNotOptimize(record.tick);
-        app::RuntimeEvent event;
-        while (run.events().pop(event)) benchmark::DoNotOptimize(event.time);
-        std::this_thread::sleep_for(std::chrono::milliseconds(16));
+    // Headless and window segments alternate, so that the machine's own jitter (a VM's timer
+    // wake-ups vary by minutes) falls on both alike; the figures are medians over the rounds.
+    std::vector<double> headlessP99, windowP99, headlessMax, windowMax;
+    double headlessOverruns = 0.0, windowOverruns = 0.0, headlessTicks = 0.0, windowTicks = 0.0;
+    for (int round = 0; round < rounds; ++round) {
+      {
+        // Headless: the run drained by a plain loop at 60 Hz.
+        app::LiveRunOptions options;
+        options.speed = app::RunSpeed::RealTime;
+        options.realtimePriority = realtimePriority;
+        app::LiveRun run(r2hScenario(seconds), parameters, curves, options);
+        run.start();
+        while (!run.workerFinished()) {
+          app::TelemetryRecord record;
+          while (run.telemetry().pop(record)) benchmark::DoNotOptimize(record.tick);
+          app::RuntimeEvent event;
+          while (run.events().pop(event)) benchmark::DoNotOptimize(event.time);
+          std::this_thread::sleep_for(std::chrono::milliseconds(16));
+        }
+        const app::LoopStatistics s = run.statistics();
+        headlessP99.push_back(s.period.p99);
+        headlessMax.push_back(s.period.max);
+        headlessOverruns += static_cast<double>(s.overruns);
+        headlessTicks += static_cast<double>(s.ticks);
+        state.counters["fifo_granted"] = run.realtimeReport().fifoGranted ? 1.0 : 0.0;
+        run.finish(true);
       }
-      headless = run.statistics();
-      run.finish(true);
-    }
-    // The window: the same scenario file's R2H, composed, started from the window.
-    app::LoopStatistics windowed;
-    {
-      QTemporaryDir folder;
-      ui::MainWindow window(windowOptions(folder));
-      window.resize(1600, 1000);
-      window.show();
-      window.selectTaskAndObject("r2h", "A");
-      window.setSpeed(app::RunSpeed::RealTime);
-      window.startRun();
-      QElapsedTimer timer;
-      timer.start();
-      while (timer.elapsed() < static_cast<qint64>(seconds * 1000.0)) {
-        QApplication::processEvents(QEventLoop::AllEvents, 5);
-        QThread::msleep(1);
+      {
+        // The window: R2H of A composed and started from the window, redrawing at 60 Hz.
+        QTemporaryDir folder;
+        ui::MainWindowOptions o = windowOptions(folder);
+        o.realtimePriority = realtimePriority;
+        ui::MainWindow window(o);
+        window.resize(1600, 1000);
+        window.show();
+        window.selectTaskAndObject("r2h", "A");
+        window.setSpeed(app::RunSpeed::RealTime);
+        window.startRun();
+        QElapsedTimer timer;
+        timer.start();
+        while (timer.elapsed() < static_cast<qint64>(seconds * 1000.0)) {
+          QApplication::processEvents(QEventLoop::AllEvents, 5);
+          QThread::msleep(1);
+        }
+        const app::LoopStatistics s = window.controller().statistics();
+        windowP99.push_back(s.period.p99);
+        windowMax.push_back(s.period.max);
+        windowOverruns += static_cast<double>(s.overruns);
+        windowTicks += static_cast<double>(s.ticks);
+        window.stopRun();
       }
-      windowed = window.controller().statistics();
-      window.stopRun();
     }
-    setLoopCounters(state, "headless_", headless);
-    setLoopCounters(state, "window_", windowed);
-    state.counters["p99_ratio"] = windowed.period.p99 / std::max(1e-12, headless.period.p99);
+    state.counters["headless_period_p99_us"] = quantile(headlessP99, 0.5) * 1e6;
+    state.counters["window_period_p99_us"] = quantile(windowP99, 0.5) * 1e6;
+    state.counters["headless_period_max_us"] = quantile(headlessMax, 1.0) * 1e6;
+    state.counters["window_period_max_us"] = quantile(windowMax, 1.0) * 1e6;
+    state.counters["headless_overruns_per_10k"] = 1e4 * headlessOverruns / headlessTicks;
+    state.counters["window_overruns_per_10k"] = 1e4 * windowOverruns / windowTicks;
+    state.counters["p99_ratio"] =
+        quantile(windowP99, 0.5) / std::max(1e-12, quantile(headlessP99, 0.5));
   }
 }
-BENCHMARK(BM_WorkerPeriodWindowVsHeadless)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_WorkerPeriodWindowVsHeadless)
+    ->ArgName("fifo")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 double residentMegabytes() {
   std::ifstream statm("/proc/self/statm");
@@ -233,6 +275,7 @@ void BM_ResidentMemoryOverALongRun(benchmark::State& state) {
     window.setSpeed(app::RunSpeed::AsFastAsPossible);
     window.startRun();
     double atOne = 0.0;
+    double atTwo = 0.0;  // the store has reached its retention (65 s) by then
     double atTen = 0.0;
     QElapsedTimer wall;
     wall.start();
@@ -240,15 +283,19 @@ void BM_ResidentMemoryOverALongRun(benchmark::State& state) {
       QApplication::processEvents(QEventLoop::AllEvents, 5);
       const double t = window.controller().simulatedTime();
       if (atOne == 0.0 && t >= 60.0) atOne = residentMegabytes();
+      if (atTwo == 0.0 && t >= 120.0) atTwo = residentMegabytes();
       if (t >= minutes * 60.0) {
         atTen = residentMegabytes();
         break;
       }
     }
     state.counters["rss_after_1_min_MB"] = atOne;
+    state.counters["rss_after_2_min_MB"] = atTwo;
     state.counters["rss_after_run_MB"] = atTen;
     state.counters["minutes_of_task_time"] = minutes;
     state.counters["change_percent"] = atOne > 0.0 ? 100.0 * (atTen - atOne) / atOne : 0.0;
+    state.counters["change_after_2_min_percent"] =
+        atTwo > 0.0 ? 100.0 * (atTen - atTwo) / atTwo : 0.0;
     state.counters["wall_s"] = static_cast<double>(wall.elapsed()) * 1e-3;
     window.stopRun();
   }

@@ -81,10 +81,11 @@ TEST(SignalStore, MemoryStaysBoundedByTheRetention) {
     if (i == 10 * 500) size10 = store.series(SignalId::GripForce, 0)->size();
   }
   const int size60 = store.series(SignalId::GripForce, 0)->size();
-  EXPECT_LE(size60, static_cast<int>(5.6 * 500));
+  const double held = 5.0 + SignalStore::kTrimStep;  // at most, between two trims
+  EXPECT_LE(size60, static_cast<int>((held + 0.01) * 500));
   EXPECT_GE(size60, 5 * 500);
-  EXPECT_NEAR(size60, size10, 300);  // the same after 60 s as after 10 s
-  EXPECT_GE(store.firstTime(), 60.0 - 5.6);
+  EXPECT_NEAR(size60, size10, SignalStore::kTrimStep * 500);  // the same after 60 s as after 10 s
+  EXPECT_GE(store.firstTime(), 60.0 - held - 0.01);
   EXPECT_LE(store.states(0).size(), 8u);  // a span a second, only the last ≈ 5 s kept
 }
 

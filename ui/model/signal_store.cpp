@@ -9,14 +9,17 @@ namespace handover::ui {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Trim in steps (a removeBefore on every sample would squeeze the containers too often).
-constexpr double kTrimStep = 0.5;  // s
 
 }  // namespace
 
 SignalStore::SignalStore(int robotCount) {
   for (auto& robot : series_) {
-    for (auto& series : robot) series = Series::create();
+    for (auto& series : robot) {
+      series = Series::create();
+      // QCustomPlot's own squeeze lets the dropped front grow to 1.5× the data and then
+      // reallocates: memory would swing with the run's length. trim() compacts in place instead.
+      series->setAutoSqueeze(false);
+    }
   }
   reset(robotCount);
 }
@@ -65,7 +68,10 @@ void SignalStore::append(const app::TelemetryRecord& record) {
 void SignalStore::trim() {
   const double cut = latest_.time - retention_;
   for (auto& robot : series_) {
-    for (auto& series : robot) series->removeBefore(cut);
+    for (auto& series : robot) {
+      series->removeBefore(cut);
+      series->squeeze(true, false);  // the retained samples to the front; capacity kept
+    }
   }
   for (auto& spans : states_) {
     while (spans.size() > 1 && spans.front().end < cut) spans.pop_front();

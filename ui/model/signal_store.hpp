@@ -36,7 +36,9 @@ class SignalStore {
   void reset(int robotCount);
   int robotCount() const { return robotCount_; }
 
-  // Data older than latestTime() − retention is dropped on append (≤ 0: keep everything).
+  // Data older than latestTime() − retention is dropped on append (≤ 0: keep everything), in
+  // steps of kTrimStep: a series holds at most retention + kTrimStep of data.
+  static constexpr double kTrimStep = 2.0;  // s
   void setRetention(double seconds) { retention_ = seconds; }
   double retention() const { return retention_; }
 

@@ -30,6 +30,8 @@ SignalId fingerSignal(SignalId finger0, int finger) {
 
 LimitSurfacePlot::LimitSurfacePlot(const SignalStore& store, QWidget* parent)
     : QCustomPlot(parent), store_(store) {
+  setPlottingHint(QCP::phCacheLabels, true);
+  setNotAntialiasedElements(QCP::aeScatters);
   setAutoAddPlottableToLegend(false);
   setMinimumSize(260, 200);
   configure(1, std::make_shared<const core::LimitSurfaceCurves>(4.0));
@@ -88,7 +90,8 @@ void LimitSurfacePlot::buildFinger(Finger& finger, int row, int column, const QS
   finger.boundary->setBrush(QColor(0, 158, 115, 18));
 
   finger.trail = new QCPCurve(x, y);
-  finger.trail->setPen(QPen(QColor(150, 150, 150), 1.0));
+  finger.trail->setPen(QPen(QColor(150, 150, 150, 70), 1.0));  // faint: the dots carry it
+  finger.trail->setAntialiased(false);                         // 2 s of points redrawn every frame
   finger.inside = new QCPCurve(x, y);
   finger.inside->setLineStyle(QCPCurve::lsNone);
   finger.inside->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, kInside, 3.5));

@@ -123,6 +123,10 @@ TimePlots::TimePlots(const SignalStore& store, const EventLog& log, QWidget* par
     : QCustomPlot(parent), store_(store), log_(log) {
   setNoAntialiasingOnDrag(true);
   setPlottingHint(QCP::phCacheLabels, true);
+  // While the view follows the run, the graphs are drawn without antialiasing (it is most of a
+  // frame's cost: ≈ 36 ms → 4 ms for two robots' 10 s of 500 Hz, see bench_ui); paused views and
+  // exports are antialiased.
+  setNotAntialiasedElements(QCP::aePlottables);
   setMouseTracking(true);
   setAutoAddPlottableToLegend(false);
   setMinimumSize(480, 360);
@@ -218,7 +222,7 @@ void TimePlots::buildColumn(int index, const QString& title) {
       QCPAxis* valueAxis = rect->axis(info.rightAxis ? QCPAxis::atRight : QCPAxis::atLeft);
       QCPGraph* graph = addGraph(rect->axis(QCPAxis::atBottom), valueAxis);
       graph->setData(store_.series(info.id, index));
-      graph->setPen(QPen(info.color, 1.4, info.style));
+      graph->setPen(QPen(info.color, 1.0, info.style));
       graph->setName(QStringLiteral("%1%2").arg(
           QString::fromUtf8(info.symbol), info.rightAxis ? QStringLiteral(" (right)") : QString()));
       graph->setAdaptiveSampling(true);
@@ -364,6 +368,7 @@ void TimePlots::setFollowing(bool following) {
   if (following_ == following) return;
   following_ = following;
   setInteractions(following_ ? QCP::Interactions() : QCP::iRangeDrag | QCP::iRangeZoom);
+  setNotAntialiasedElements(following_ ? QCP::aePlottables : QCP::aeNone);
   if (following_) cursor_.reset();
   dirty_ = true;
   emit followingChanged(following_);
@@ -628,6 +633,16 @@ void TimePlots::redrawNow() {
 
 bool TimePlots::exportTo(const QString& path, QString* error) {
   const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix != QLatin1String("png") && suffix != QLatin1String("pdf") &&
+      suffix != QLatin1String("svg")) {
+    if (error != nullptr) {
+      *error = QStringLiteral("%1: unknown image format \"%2\"; allowed .png, .pdf, .svg")
+                   .arg(path, suffix);
+    }
+    return false;
+  }
+  const QCP::AntialiasedElements liveNotAntialiased = notAntialiasedElements();
+  setNotAntialiasedElements(QCP::aeNone);  // exports are drawn at full quality
   redrawNow();
   bool ok = false;
   if (suffix == QLatin1String("png")) {
@@ -635,7 +650,7 @@ bool TimePlots::exportTo(const QString& path, QString* error) {
   } else if (suffix == QLatin1String("pdf")) {
     ok = savePdf(path, width(), height(), QCP::epNoCosmetic, QStringLiteral("Handover Studio"),
                  QStringLiteral("Handover Studio plots"));
-  } else if (suffix == QLatin1String("svg")) {
+  } else {  // svg
     QSvgGenerator generator;
     generator.setFileName(path);
     generator.setSize(size());
@@ -648,13 +663,8 @@ bool TimePlots::exportTo(const QString& path, QString* error) {
       ok = painter.end();
     }
     ok = ok && QFileInfo::exists(path);
-  } else {
-    if (error != nullptr) {
-      *error = QStringLiteral("%1: unknown image format \"%2\"; allowed .png, .pdf, .svg")
-                   .arg(path, suffix);
-    }
-    return false;
   }
+  setNotAntialiasedElements(liveNotAntialiased);
   if (!ok && error != nullptr) *error = QStringLiteral("%1: could not be written").arg(path);
   return ok;
 }
