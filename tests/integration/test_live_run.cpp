@@ -143,6 +143,26 @@ TEST(LiveRun, SpeedChangesAmongLockstepSpeedsOnlyAndParametersAreEchoed) {
   EXPECT_FALSE(timed.setSpeed(RunSpeed::Quintuple));
 }
 
+TEST(LiveRun, OnlyARealTimeRunAsksForRealtimePriority) {
+  // A lockstep worker runs flat out; at SCHED_FIFO it would starve the window's thread.
+  LiveRunOptions lockstep;
+  lockstep.speed = RunSpeed::AsFastAsPossible;
+  lockstep.realtimePriority = true;
+  LiveRun unpaced(r2hScenario(0.5), testing::defaultParameters(), curves(), lockstep);
+  unpaced.start();
+  EXPECT_FALSE(unpaced.realtimeReport().requested);
+  unpaced.finish(false);
+
+  LiveRunOptions realTime;
+  realTime.speed = RunSpeed::RealTime;
+  realTime.realtimePriority = true;
+  LiveRun timed(r2hScenario(0.5), testing::defaultParameters(), curves(), realTime);
+  timed.start();
+  EXPECT_TRUE(timed.realtimeReport().requested);  // granted or not depends on the privileges
+  EXPECT_FALSE(timed.realtimeReport().message.empty());
+  timed.finish(false);
+}
+
 TEST(LiveRun, ABadRecordPathIsRefusedWithItsName) {
   LiveRunOptions options;
   options.recordPath = QStringLiteral("/nonexistent-folder/run.csv");
