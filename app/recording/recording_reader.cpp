@@ -1,5 +1,5 @@
 // Reading a recording: the sidecar first (it gives the robot count and so the expected header),
-// then the CSV line by line with a check of every cell.
+// then the CSV line by line (line ends "\n" or "\r\n") with a check of every cell.
 #include "recording/recording_reader.hpp"
 
 #include <QFile>
@@ -80,6 +80,9 @@ Recording readRecording(const QString& csvPath) {
     terminated = newline != nullptr;
     lineEnd = terminated ? static_cast<const char*>(newline) : end;
     data = terminated ? lineEnd + 1 : end;
+    // "\r\n" (a file passed through a Windows tool) reads as "\n". Only a line with its "\n" is
+    // complete: one cut off after its "\r" is still a truncated line.
+    if (terminated && lineEnd > lineBegin && lineEnd[-1] == '\r') --lineEnd;
     ++lineNumber;
   };
 

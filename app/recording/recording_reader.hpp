@@ -1,7 +1,7 @@
 // Loading a recording back (CSV + sidecar, format in recording_format.hpp): one TelemetryRecord
 // per row, the events, the parameters and the run's metadata. Damaged files give a RecordingError
 // naming the file, the line and what is wrong; a last row cut mid-line (a crash) is dropped and
-// reported instead.
+// reported instead. Lines may end in "\n" or "\r\n" (a CSV that went through a Windows tool).
 #pragma once
 
 #include <QString>

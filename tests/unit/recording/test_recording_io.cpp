@@ -212,6 +212,67 @@ TEST(RecordingReader, LastRowCutMidLineLoadsUpToTheLastCompleteRowWithAWarning) 
   EXPECT_NE(recording.warnings.front().find("cut off"), std::string::npos);
 }
 
+// The same recording with "\r\n" line ends (beside it, with its own copy of the sidecar).
+QString crlfCopy(const QTemporaryDir& dir, const QString& csv, const QByteArray& bytes) {
+  const QString copy = dir.filePath(QStringLiteral("crlf.csv"));
+  QByteArray crlf = bytes;
+  crlf.replace("\n", "\r\n");
+  writeFile(copy, crlf);
+  writeFile(sidecarPathFor(copy), readFile(sidecarPathFor(csv)));
+  return copy;
+}
+
+TEST(RecordingReader, CrLfLineEndsReadExactlyAsLf) {
+  QTemporaryDir dir;
+  const QString csv = writeSample(dir, 2, 30);
+  const QByteArray bytes = readFile(csv);
+  ASSERT_FALSE(bytes.contains('\r'));
+  const QString copy = crlfCopy(dir, csv, bytes);
+  ASSERT_EQ(readFile(copy).count('\r'), bytes.count('\n'));
+
+  const Recording lf = readRecording(csv);
+  const Recording crlf = readRecording(copy);
+  EXPECT_FALSE(crlf.truncated);
+  EXPECT_EQ(crlf.warnings, lf.warnings);
+  ASSERT_EQ(lf.records.size(), 30u);
+  ASSERT_EQ(crlf.records.size(), lf.records.size());
+  for (std::size_t i = 0; i < lf.records.size(); ++i) {
+    expectSameColumns(crlf.records[i], lf.records[i], 2, "row " + std::to_string(i));
+  }
+  ASSERT_EQ(crlf.events().size(), lf.events().size());
+  for (std::size_t i = 0; i < lf.events().size(); ++i) {
+    EXPECT_EQ(crlf.events()[i].kind, lf.events()[i].kind);
+    EXPECT_EQ(crlf.events()[i].time, lf.events()[i].time);
+    EXPECT_EQ(crlf.events()[i].robot, lf.events()[i].robot);
+    EXPECT_EQ(crlf.events()[i].guard, lf.events()[i].guard);
+  }
+  EXPECT_EQ(crlf.metadata().robotCount, 2);
+}
+
+TEST(RecordingReader, CrLfFileCutMidRowOrAfterItsCarriageReturnIsTruncated) {
+  QTemporaryDir dir;
+  const QString csv = writeSample(dir, 1, 20);
+  QByteArray bytes = readFile(csv);
+  bytes.chop(1);                                          // the last line end
+  bytes.chop(bytes.size() - bytes.lastIndexOf(',') - 3);  // and part of the last row
+  const QString copy = crlfCopy(dir, csv, bytes);
+  Recording recording = readRecording(copy);
+  EXPECT_TRUE(recording.truncated);
+  EXPECT_EQ(recording.truncatedLine, 21);  // header + 20 rows: row 20 is line 21
+  ASSERT_EQ(recording.records.size(), 19u);
+  expectSameColumns(recording.records.back(), patternRecord(18, 1), 1, "last row");
+
+  // A complete last row whose "\n" is missing after its "\r" is still cut off.
+  QByteArray cutAfterReturn = readFile(crlfCopy(dir, csv, readFile(csv)));
+  ASSERT_TRUE(cutAfterReturn.endsWith("\r\n"));
+  cutAfterReturn.chop(1);
+  writeFile(copy, cutAfterReturn);
+  recording = readRecording(copy);
+  EXPECT_TRUE(recording.truncated);
+  EXPECT_EQ(recording.truncatedLine, 21);
+  EXPECT_EQ(recording.records.size(), 19u);
+}
+
 TEST(RecordingReader, CorruptMiddleRowFailsNamingFileLineAndColumn) {
   QTemporaryDir dir;
   const QString csv = writeSample(dir, 1, 20);
