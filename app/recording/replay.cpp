@@ -242,7 +242,9 @@ core::fsm::FsmOutput RobotController::step(RobotTelemetry& robot, double time, d
 }
 
 ReplayOptions recordedReplayOptions(const Recording& recording) {
-  return {recording.parameters()};
+  ReplayOptions options;
+  options.parameters = recording.parameters();
+  return options;
 }
 
 ReplayResult replayRecording(const Recording& recording, const ReplayOptions& options) {
@@ -286,6 +288,12 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
 
   result.records.reserve(recording.records.size());
   for (std::size_t row = 0; row < recording.records.size(); ++row) {
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+      result.cancelled = true;
+      result.notes.push_back("cancelled after " + std::to_string(row) + " of " +
+                             std::to_string(recording.records.size()) + " rows: nothing compared");
+      return result;
+    }
     TelemetryRecord record = recording.records[row];
     for (int i = 0; i < metadata.robotCount; ++i) {
       RobotTelemetry& robot = record.robots[i];

@@ -8,6 +8,7 @@
 
 #include "runtime/machine_kind.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -63,6 +64,8 @@ class RobotController {
 
 struct ReplayOptions {
   core::ControlParameters parameters;  // the parameters to try (motion.* keys included)
+  // Set (by another thread) to stop the replay at the next row; null: never cancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
 // The recording's own parameters (edit a copy to try others).
 ReplayOptions recordedReplayOptions(const Recording& recording);
@@ -91,9 +94,13 @@ struct ReplayResult {
   int moved = 0;
   int appeared = 0;
   int disappeared = 0;
+  // Stopped by ReplayOptions::cancel: records and replayedTransitions hold the rows replayed so
+  // far, and nothing was compared (comparison empty, the counts 0).
+  bool cancelled = false;
 };
 
 // Throws RecordingError when the recording cannot be replayed (no rows, unknown machine).
+// Checks options.cancel before every row.
 ReplayResult replayRecording(const Recording& recording, const ReplayOptions& options);
 
 // A plain-text report: notes, the parameter changes, and one line per compared transition.

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <QTemporaryDir>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "recording/recording_reader.hpp"
@@ -194,6 +195,49 @@ TEST_F(R2hReplay, HigherPullThresholdRemovesTheReleaseInThisOpenLoopRecording) {
   EXPECT_EQ(find(result, "End")->status, TransitionComparison::Status::Disappeared);
   EXPECT_EQ(result.disappeared, 2);
   EXPECT_EQ(result.replayedTransitions.size(), 2u);
+}
+
+TEST_F(R2hReplay, CancelFlagSetBeforehandStopsBeforeTheFirstRowAndComparesNothing) {
+  const std::atomic<bool> cancel{true};
+  ReplayOptions options = recordedReplayOptions(*recording_);
+  options.cancel = &cancel;
+  const ReplayResult result = replayRecording(*recording_, options);
+  EXPECT_TRUE(result.cancelled);
+  EXPECT_LT(result.records.size(), recording_->records.size());
+  EXPECT_TRUE(result.replayedTransitions.empty());
+  EXPECT_TRUE(result.comparison.empty());
+  EXPECT_EQ(result.moved + result.appeared + result.disappeared, 0);
+  bool noted = false;
+  for (const std::string& note : result.notes) noted |= note.find("cancelled") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST_F(R2hReplay, CancelFlagNeverSetReplaysAsWithoutOne) {
+  const std::atomic<bool> cancel{false};
+  ReplayOptions options = recordedReplayOptions(*recording_);
+  options.parameters.pullThreshold = 0.5;  // something moves, so the comparison has content
+  const ReplayResult without = replayRecording(*recording_, options);
+  options.cancel = &cancel;
+  const ReplayResult with = replayRecording(*recording_, options);
+  EXPECT_FALSE(with.cancelled);
+  EXPECT_FALSE(without.cancelled);
+  EXPECT_EQ(with.notes, without.notes);
+  EXPECT_EQ(with.moved, without.moved);
+  EXPECT_GE(with.moved, 1);
+  ASSERT_EQ(with.records.size(), recording_->records.size());
+  ASSERT_EQ(with.records.size(), without.records.size());
+  for (std::size_t i = 0; i < with.records.size(); i += 53) {
+    testing::expectSameColumns(with.records[i], without.records[i], 1, "row " + std::to_string(i));
+  }
+  ASSERT_EQ(with.comparison.size(), without.comparison.size());
+  for (std::size_t i = 0; i < with.comparison.size(); ++i) {
+    EXPECT_EQ(with.comparison[i].status, without.comparison[i].status);
+    EXPECT_EQ(with.comparison[i].to, without.comparison[i].to);
+    const double a = with.comparison[i].replayedTime;
+    const double b = without.comparison[i].replayedTime;
+    EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << a << " vs " << b;
+  }
+  EXPECT_EQ(formatReplayReport(with), formatReplayReport(without));
 }
 
 TEST_F(R2hReplay, ReplayOfATruncatedRecordingStillRunsAndSaysSo) {
