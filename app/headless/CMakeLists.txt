@@ -1,12 +1,13 @@
-# handover_headless: the SPEC §8 score of a run (RunMetrics), the headless runner behind
-# `handover-studio --headless` and its recording observer (--record, via handover_recording), and
-# the `--replay` command.
+# handover_headless: the SPEC §8 score of a run (RunMetrics), seed batches (seed_batch: the
+# headless command's and the window's), the headless runner behind `handover-studio --headless`
+# and its recording observer (--record, via handover_recording), and the `--replay` command.
 add_library(handover_headless STATIC
   command_line.cpp
   headless_runner.cpp
   recording_observer.cpp
   replay_command.cpp
   run_metrics.cpp
+  seed_batch.cpp
 )
 target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(handover_headless PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")

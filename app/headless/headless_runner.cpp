@@ -1,22 +1,19 @@
 // The headless runner: options, the lockstep run loop, batch statistics, the summary on stdout
-// and the JSON report (written to a temporary file and renamed, so it is never half-written).
+// and the JSON report (the batch and its report from seed_batch.hpp; the report is written to a
+// temporary file and renamed, so it is never half-written).
 #include "headless/headless_runner.hpp"
 
 #include <QDir>
 #include <QFileInfo>
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <ostream>
-#include <thread>
 
 #include "config/json_fields.hpp"
 #include "config/object_database.hpp"
@@ -24,17 +21,13 @@
 #include "config/scenario_file.hpp"
 #include "headless/command_line.hpp"
 #include "headless/recording_observer.hpp"
+#include "headless/seed_batch.hpp"
 #include "task/sim_handover_task.hpp"
-
-#ifndef HANDOVER_VERSION
-#define HANDOVER_VERSION "unknown"
-#endif
 
 namespace handover::app {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kBatchTimingJitter = 0.2;  // s, receiver events, when the scenario has none
 constexpr int kMaxSeeds = 100000;
 constexpr int kMaxJobs = 2;
 
@@ -55,15 +48,6 @@ double studentT975(int df) {
   if (df <= 60) return 2.000;
   if (df <= 120) return 1.980;
   return 1.960;
-}
-
-QJsonValue jsonNumber(double value) {
-  return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
-}
-
-QJsonValue jsonFailure(FailureKind kind) {
-  const char* name = failureKindName(kind);
-  return name != nullptr ? QJsonValue(QString::fromLatin1(name)) : QJsonValue(QJsonValue::Null);
 }
 
 std::string formatValue(double value) {
@@ -90,50 +74,6 @@ QString resolveScenario(const QString& path, const QString& resources) {
   if (QFileInfo::exists(path)) return path;
   const QString shipped = QDir(resources).filePath(QStringLiteral("scenarios/") + path);
   return QFileInfo::exists(shipped) ? shipped : path;
-}
-
-QJsonObject runJson(const RunResult& run) {
-  QJsonObject object;
-  object[QStringLiteral("scenario")] = QString::fromStdString(run.scenario);
-  object[QStringLiteral("seed")] = static_cast<qint64>(run.seed);
-  object[QStringLiteral("recording")] = run.recording.empty()
-                                            ? QJsonValue(QJsonValue::Null)
-                                            : QJsonValue(QString::fromStdString(run.recording));
-  object[QStringLiteral("success")] = run.success;
-  object[QStringLiteral("failure")] = jsonFailure(run.failure);
-  object[QStringLiteral("simulated_time_s")] = jsonNumber(run.simulatedTime);
-  object[QStringLiteral("wall_time_s")] = jsonNumber(run.wallTime);
-  QJsonArray phases;
-  for (const PhaseScore& phase : run.phases) {
-    QJsonObject p;
-    p[QStringLiteral("phase")] = QString::fromLatin1(handoverPhaseName(phase.phase));
-    p[QStringLiteral("started")] = phase.started;
-    p[QStringLiteral("success")] = phase.success;
-    p[QStringLiteral("failure")] = jsonFailure(phase.failure);
-    p[QStringLiteral("start_time_s")] = jsonNumber(phase.started ? phase.startTime : kNaN);
-    p[QStringLiteral("end_time_s")] = jsonNumber(phase.started ? phase.endTime : kNaN);
-    phases.append(p);
-  }
-  object[QStringLiteral("phases")] = phases;
-  QJsonObject metrics;
-  for (const MetricValue& metric : run.metrics) {
-    metrics[QString::fromStdString(metric.key)] = jsonNumber(metric.value);
-  }
-  object[QStringLiteral("metrics")] = metrics;
-  QJsonArray transitions;
-  for (const TransitionEntry& t : run.transitions) {
-    QJsonObject entry;
-    entry[QStringLiteral("time")] = t.time;
-    entry[QStringLiteral("robot")] = t.robot;
-    entry[QStringLiteral("machine")] = QString::fromUtf8(t.machine);
-    entry[QStringLiteral("from")] = QString::fromUtf8(t.from);
-    entry[QStringLiteral("to")] = QString::fromUtf8(t.to);
-    entry[QStringLiteral("guard")] = QString::fromUtf8(t.guard);
-    transitions.append(entry);
-  }
-  object[QStringLiteral("transitions")] = transitions;
-  object[QStringLiteral("transitions_dropped")] = run.droppedTransitions;
-  return object;
 }
 
 }  // namespace
@@ -341,87 +281,60 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
            "not recorded\n";
   }
 
-  // The runs: seeds S, S+1, …; a batch randomises the partners' timing.
-  std::vector<drivers::sim::ScenarioSpec> specs;
-  const std::uint64_t firstSeed = options.seed.value_or(base.seed);
-  for (int i = 0; i < options.seeds; ++i) {
-    drivers::sim::ScenarioSpec spec = base;
-    spec.seed = firstSeed + static_cast<std::uint64_t>(i);
-    if (options.seeds > 1 && spec.receiver.enabled && spec.receiver.timingJitter == 0.0) {
-      spec.receiver.timingJitter = kBatchTimingJitter;
-    }
-    specs.push_back(std::move(spec));
+  // The runs: seeds S, S+1, …; a batch randomises the partners' timing (seed_batch.hpp).
+  SeedBatchOptions batch;
+  batch.scenario = base;
+  batch.parameters = parameters;
+  batch.scenarioFile = scenarioFile;
+  batch.firstSeed = options.seed.value_or(base.seed);
+  batch.seeds = options.seeds;
+  batch.jobs = options.jobs;
+  SeedRunObserverFactory observers;
+  if (!options.recordPath.isEmpty() && runObserverAvailable()) {
+    observers = [&](int index, const drivers::sim::ScenarioSpec& spec) {
+      const RunObserverRequest request{options.recordPath, scenarioFile, index, options.seeds,
+                                       spec.seed};
+      SeedRunObserver observed;
+      observed.observer = observerFactory()(request);
+      observed.recordingPath = recordingPathFor(request);
+      return observed;
+    };
   }
-  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
-  std::vector<RunResult> runs(specs.size());
-  std::atomic<int> next{0};
-  std::mutex progress;
-  bool runError = false;
-  std::string runErrorText;
-  auto worker = [&]() {
-    for (int i = next++; i < static_cast<int>(specs.size()); i = next++) {
-      try {
-        std::unique_ptr<RunObserver> observer;
-        RunObserverRequest request{options.recordPath, scenarioFile, i,
-                                   static_cast<int>(specs.size()), specs[i].seed};
-        if (!options.recordPath.isEmpty() && runObserverAvailable()) {
-          observer = observerFactory()(request);
-        }
-        runs[i] = runScenarioOnce(specs[i], parameters, curves, observer.get());
-        if (observer) runs[i].recording = recordingPathFor(request).toStdString();
-        const std::lock_guard<std::mutex> lock(progress);
-        char wall[32];
-        std::snprintf(wall, sizeof wall, "%.1f", runs[i].wallTime);
-        err << "run " << (i + 1) << "/" << specs.size() << " seed " << specs[i].seed << ": "
-            << outcome(runs[i]) << " (" << wall << " s wall)\n";
-        err.flush();
-      } catch (const std::exception& error) {
-        const std::lock_guard<std::mutex> lock(progress);
-        if (!runError) runErrorText = error.what();
-        runError = true;
-      }
-    }
+  const auto printProgress = [&](const SeedBatchProgress& progress) {
+    const RunResult& run = *progress.last;
+    char wall[32];
+    std::snprintf(wall, sizeof wall, "%.1f", run.wallTime);
+    err << "run " << (run.seed - batch.firstSeed + 1) << "/" << progress.total << " seed "
+        << run.seed << ": " << outcome(run) << " (" << wall << " s wall)\n";
+    err.flush();
   };
-  const int jobs = std::min<int>(options.jobs, static_cast<int>(specs.size()));
-  if (jobs <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    for (std::thread& thread : threads) thread.join();
-  }
-  if (runError) {
-    err << "handover-studio: " << runErrorText << "\n";
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  SeedBatchResult result;
+  try {
+    result = runSeedBatchWithObservers(batch, curves, observers, printProgress);
+  } catch (const std::exception& error) {
+    err << "handover-studio: " << error.what() << "\n";
     return 2;
   }
 
   // Summary.
-  int successes = 0;
-  std::map<std::string, int> failures;
-  for (const RunResult& run : runs) {
-    if (run.success) {
-      ++successes;
-    } else {
-      ++failures[failureKindName(run.failure)];
-    }
-  }
-  const std::vector<MetricSummary> summaries = summarizeMetrics(runs);
-  const double rate = runs.empty() ? 0.0 : static_cast<double>(successes) / runs.size();
+  const std::vector<RunResult>& runs = result.runs;
+  const int successes = result.successes;
   out << base.name << " (" << drivers::sim::taskKindName(base.task) << ", object " << base.object.id
       << "): " << runs.size() << (runs.size() == 1 ? " run, " : " runs, ") << successes
-      << (successes == 1 ? " success" : " successes") << " (" << formatValue(100.0 * rate)
-      << " %)\n";
+      << (successes == 1 ? " success" : " successes") << " ("
+      << formatValue(100.0 * result.successRate) << " %)\n";
   out << "failures:";
-  if (failures.empty()) out << " none";
-  for (const auto& [kind, count] : failures) out << " " << kind << " " << count;
+  if (result.failures.empty()) out << " none";
+  for (const auto& [kind, count] : result.failures) out << " " << kind << " " << count;
   out << "\n";
   std::size_t width = 6;
-  for (const MetricSummary& s : summaries) width = std::max(width, s.key.size());
+  for (const MetricSummary& s : result.metrics) width = std::max(width, s.key.size());
   char line[256];
   std::snprintf(line, sizeof line, "%-*s %10s   %-9s %10s %10s %5s\n", static_cast<int>(width),
                 "metric", "mean", "± std", "min", "max", "n");
   out << line;
-  for (const MetricSummary& s : summaries) {
+  for (const MetricSummary& s : result.metrics) {
     std::snprintf(line, sizeof line, "%-*s %10s ± %-9s %10s %10s %5d\n", static_cast<int>(width),
                   s.key.c_str(), formatValue(s.mean).c_str(), formatValue(s.std).c_str(),
                   formatValue(s.min).c_str(), formatValue(s.max).c_str(), s.n);
@@ -431,40 +344,8 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
 
   // The report.
   if (report) {
-    QJsonObject root;
-    root[QStringLiteral("software")] =
-        QJsonObject{{QStringLiteral("name"), QStringLiteral("handover-studio")},
-                    {QStringLiteral("version"), QStringLiteral(HANDOVER_VERSION)}};
-    root[QStringLiteral("scenario")] = QJsonObject{
-        {QStringLiteral("name"), QString::fromStdString(base.name)},
-        {QStringLiteral("file"), scenarioFile},
-        {QStringLiteral("task"), QString::fromLatin1(drivers::sim::taskKindName(base.task))},
-        {QStringLiteral("object"), QString::fromStdString(base.object.id)},
-        {QStringLiteral("duration_s"), base.duration},
-        {QStringLiteral("first_seed"), static_cast<qint64>(firstSeed)},
-        {QStringLiteral("seeds"), options.seeds},
-        {QStringLiteral("receiver_timing_jitter_s"),
-         specs.empty() ? 0.0 : specs.front().receiver.timingJitter}};
-    root[QStringLiteral("parameters")] = parameterJson;
-    QJsonArray runArray;
-    for (const RunResult& run : runs) runArray.append(runJson(run));
-    root[QStringLiteral("runs")] = runArray;
-    QJsonObject failureCounts;
-    for (const auto& [kind, count] : failures) failureCounts[QString::fromStdString(kind)] = count;
-    QJsonObject metricSummaries;
-    for (const MetricSummary& s : summaries) {
-      metricSummaries[QString::fromStdString(s.key)] = QJsonObject{
-          {QStringLiteral("mean"), jsonNumber(s.mean)}, {QStringLiteral("std"), jsonNumber(s.std)},
-          {QStringLiteral("ci95"), jsonNumber(s.ci95)}, {QStringLiteral("min"), jsonNumber(s.min)},
-          {QStringLiteral("max"), jsonNumber(s.max)},   {QStringLiteral("n"), s.n}};
-    }
-    root[QStringLiteral("summary")] =
-        QJsonObject{{QStringLiteral("runs"), static_cast<int>(runs.size())},
-                    {QStringLiteral("successes"), successes},
-                    {QStringLiteral("success_rate"), rate},
-                    {QStringLiteral("failures"), failureCounts},
-                    {QStringLiteral("metrics"), metricSummaries}};
-    const QByteArray text = QJsonDocument(root).toJson(QJsonDocument::Indented);
+    const QByteArray text = QJsonDocument(seedBatchReport(batch, result, parameterJson))
+                                .toJson(QJsonDocument::Indented);
     if (report->write(text) != text.size() || !report->commit()) {
       err << "handover-studio: --report: cannot write \"" << options.reportPath.toStdString()
           << "\": " << report->errorString().toStdString() << "\n";

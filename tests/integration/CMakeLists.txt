@@ -29,12 +29,16 @@ handover_add_gtest(test_replay_cli ONE_PROCESS SOURCES test_replay_cli.cpp LIBS 
 handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless LABELS slow
   TIMEOUT 900)
 
+# Seed batches as a library (headless/seed_batch): threads, cancel, recordings, the report (short
+# R2H runs, 5 to 15 s a case under ASan).
+handover_add_gtest(test_seed_batch SOURCES test_seed_batch.cpp LIBS handover_headless LABELS slow)
+
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
 handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)
 
 # The task's H2R servo loads the objects' target images (rendered at build time).
 foreach(test_target test_end_to_end test_headless_cli test_record_replay_sim test_task_allocation
-        explore_e2e test_replay_cli test_batch test_task_watchdog)
+        explore_e2e test_replay_cli test_batch test_task_watchdog test_seed_batch)
   add_dependencies(${test_target} handover_object_targets)
 endforeach()
 

@@ -1,0 +1,97 @@
+// Seed batches as a library: one scenario run over seeds S, S+1, … on one or two threads, scored
+// (SPEC §8), summarised (success rate with its Wilson interval, per-metric statistics) and turned
+// into the headless --report JSON. The headless command and the window's batch both run on it.
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/limit_surface.hpp"
+#include "drivers/sim/scenario_spec.hpp"
+#include "headless/headless_runner.hpp"
+#include "params/control_parameters.hpp"
+
+namespace handover::app {
+
+struct SeedBatchOptions {
+  drivers::sim::ScenarioSpec scenario;  // the base scenario
+  core::ControlParameters parameters;
+  QString scenarioFile;  // for the report and the recordings' sidecars
+  std::uint64_t firstSeed = 1;
+  int seeds = 1;
+  int jobs = 1;  // threads (at most one per run)
+  // Non-empty: every run recorded there as run_<seed>.csv (+ sidecar) by a RecordingObserver;
+  // the folder is created when missing.
+  QString recordFolder;
+};
+
+struct SeedBatchProgress {
+  int finished = 0;                 // runs finished so far, this one included
+  int total = 0;                    // runs in the batch
+  const RunResult* last = nullptr;  // the run just finished (valid during the call only)
+};
+
+struct SeedBatchResult {
+  std::vector<RunResult> runs;  // the finished runs only, in seed order
+  // The cancel flag kept at least one run from starting.
+  bool cancelled = false;
+  int successes = 0;
+  std::map<std::string, int> failures;                 // failureKindName → count
+  std::vector<MetricSummary> metrics;                  // summarizeMetrics(runs)
+  double successRate = 0.0;                            // successes / runs (0 without runs)
+  double successRateLow = 0.0, successRateHigh = 0.0;  // Wilson score 95 % interval
+  double receiverTimingJitter = 0.0;  // s, the receiver's timing_jitter the runs had
+};
+
+// The seed specs exactly as the headless command makes them: seeds S, S+1, … and, when seeds > 1,
+// the partner timing randomised (receiver timing_jitter 0.2 s when the scenario has none).
+std::vector<drivers::sim::ScenarioSpec> seedBatchScenarios(const SeedBatchOptions& options);
+
+// The observer of one run of a batch (null: not observed) and the CSV path it records to, which
+// becomes RunResult::recording.
+struct SeedRunObserver {
+  std::unique_ptr<RunObserver> observer;
+  QString recordingPath;
+};
+// Called with the run's index in the batch (0-based) and its spec, from the thread that runs it
+// (two threads with jobs 2).
+using SeedRunObserverFactory =
+    std::function<SeedRunObserver(int index, const drivers::sim::ScenarioSpec& spec)>;
+
+// Runs the batch on `jobs` threads (the calling thread alone for jobs 1).
+// progress (may be empty) is called after each finished run from the thread that ran it; the
+// calls never overlap (runSeedBatch serialises them under a lock, so keep them short).
+// cancel (may be null): once it is set no new run starts; runs in progress finish and the
+// finished runs are kept. The first error a run throws (what runScenarioOnce throws, e.g. a
+// RecordingError) or progress throws also stops new runs, and is rethrown after the threads are
+// joined.
+SeedBatchResult runSeedBatch(const SeedBatchOptions& options,
+                             const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
+                             const std::function<void(const SeedBatchProgress&)>& progress = {},
+                             const std::atomic<bool>* cancel = nullptr);
+// The same with each run's observer from `observers` (may be empty: no run observed) instead of
+// options.recordFolder's (the headless --record FILE naming goes through here).
+SeedBatchResult runSeedBatchWithObservers(
+    const SeedBatchOptions& options, const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
+    const SeedRunObserverFactory& observers,
+    const std::function<void(const SeedBatchProgress&)>& progress = {},
+    const std::atomic<bool>* cancel = nullptr);
+
+// The headless --report JSON: software, scenario, parameters (`parameterJson`: key → value),
+// runs, summary (runs, successes, success_rate, success_rate_ci95 = [low, high], cancelled,
+// failures, metrics).
+QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResult& result,
+                            const QJsonObject& parameterJson);
+
+// Wilson score interval of a success rate, 95 % (z = 1.96); [0, 1] without runs (n = 0).
+double wilsonLow(int successes, int n);
+double wilsonHigh(int successes, int n);
+
+}  // namespace handover::app
