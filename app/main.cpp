@@ -39,6 +39,7 @@ constexpr const char* kNoDisplay =
 void printUsage() {
   std::cout << "usage: handover-studio [--scenario FILE] [--speed S] [--start]\n"
                "                                       (the operator window, simulated world)\n"
+               "       handover-studio RECORDING.csv   (the window on a recorded run)\n"
                "       handover-studio --headless --scenario FILE [options]"
                " (see --headless --help)\n"
                "       handover-studio --replay RECORDING.csv [--set key=value ...]"
@@ -96,6 +97,7 @@ void startupMessageHandler(QtMsgType type, const QMessageLogContext& context,
 
 struct WindowArguments {
   QString scenario;
+  QString recording;  // a .csv to open
   std::optional<handover::app::RunSpeed> speed;
   bool start = false;
 };
@@ -108,6 +110,9 @@ std::optional<WindowArguments> parseWindowArguments(const std::vector<std::strin
     const bool hasValue = i + 1 < arguments.size();
     if (a == "--start") {
       parsed.start = true;
+    } else if (a.size() > 4 && a.compare(a.size() - 4, 4, ".csv") == 0 && a[0] != '-' &&
+               parsed.recording.isEmpty()) {
+      parsed.recording = QString::fromStdString(a);
     } else if (a == "--scenario" && hasValue) {
       parsed.scenario = QString::fromStdString(arguments[++i]);
     } else if (a == "--speed" && hasValue) {
@@ -172,6 +177,8 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
     }
     if (arguments.speed) window.setSpeed(*arguments.speed);
     window.show();
+    // A recording the reader refuses leaves the window on the simulated world, with the message.
+    if (!arguments.recording.isEmpty()) window.openRecording(arguments.recording);
     if (arguments.start) QTimer::singleShot(0, &window, [&window] { window.startRun(); });
     return application.exec();
   } catch (const std::exception& error) {

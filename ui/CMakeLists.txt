@@ -1,12 +1,16 @@
-# handover_ui: the window. model/ (signal store, event log, parameter set, run controller: no
-# widgets), plots/ (QCustomPlot views), panels/ (parameters, event log, loop health, camera,
-# cursor) and the main window that composes them.
+# handover_ui: the window. model/ (signal store, event log, parameter set, run controller, the
+# opened recording and its what-if re-runs, run snapshots, seed batches: no widgets), plots/
+# (QCustomPlot views), panels/ (parameters, event log, loop health, camera, cursor, timeline,
+# what-if, compare, batch) and the main window that composes them.
 add_library(handover_ui STATIC
   model/signal_catalog.cpp
   model/signal_store.cpp
   model/event_log.cpp
   model/parameter_set.cpp
   model/run_controller.cpp
+  model/recording_session.cpp
+  model/run_snapshot.cpp
+  model/batch_controller.cpp
   plots/time_plots.cpp
   plots/limit_surface_plot.cpp
   panels/parameter_editor.cpp
@@ -15,7 +19,12 @@ add_library(handover_ui STATIC
   panels/camera_view.cpp
   panels/event_log_view.cpp
   panels/cursor_readout.cpp
+  panels/timeline_bar.cpp
+  panels/what_if_panel.cpp
+  panels/compare_panel.cpp
+  panels/batch_panel.cpp
   main_window.cpp
+  main_window_studies.cpp
   ui_resources.qrc
 )
 set_target_properties(handover_ui PROPERTIES AUTOMOC ON AUTORCC ON)

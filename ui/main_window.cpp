@@ -29,6 +29,7 @@
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"
 #include "panels/camera_view.hpp"
+#include "panels/compare_panel.hpp"
 #include "panels/cursor_readout.hpp"
 #include "panels/event_log_view.hpp"
 #include "panels/loop_health_panel.hpp"
@@ -114,6 +115,9 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   parameters_ = new ParameterSet(
       app::ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))), this);
   controller_ = new RunController(store_, *log_, *parameters_, this);
+  session_ = new RecordingSession(store_, *log_, this);
+  batch_ = new BatchController(this);
+  setAcceptDrops(true);
 
   initialiseUiResources();
   setWindowIcon(QIcon(QStringLiteral(":/icons/handover-studio.svg")));
@@ -265,13 +269,21 @@ void MainWindow::buildToolBar() {
   source_->addItems({QStringLiteral("Simulated"), QStringLiteral("Recording"),
                      QStringLiteral("Hardware profile")});
   setItemEnabled(source_, 0, true, QStringLiteral("The simulated world (drivers/sim)"));
-  setItemEnabled(source_, 1, false,
-                 QStringLiteral("Not yet: opening recordings in the window comes with the "
-                                "replay issue (use handover-studio --replay for now)"));
+  setItemEnabled(source_, 1, true,
+                 QStringLiteral("A recorded run (CSV + JSON sidecar): replay it, tune any "
+                                "parameter on it (what-if), compare runs"));
   setItemEnabled(source_, 2, false,
                  QStringLiteral("Not yet: the real WSG grippers, SUNTouch fingertips and camera "
                                 "come with the device-ports issue"));
   source_->setToolTip(QStringLiteral("Where the run's data come from"));
+  connect(source_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    if (index == 1 && !session_->isOpen()) {
+      openRecordingAction_->trigger();
+    } else if (index == 0 && session_->isOpen()) {
+      closeRecording();
+    }
+    source_->setCurrentIndex(session_->isOpen() ? 1 : 0);
+  });
   bar->addWidget(new QLabel(QStringLiteral(" Source "), bar));
   bar->addWidget(source_);
 
@@ -405,6 +417,7 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(events, params);
   tabifyDockWidget(params, health);
   tabifyDockWidget(health, readout);
+  buildStudies(events);
   events->raise();
   resizeDocks({events}, {230}, Qt::Vertical);
   resizeDocks({ls, cam}, {300, 260}, Qt::Vertical);
@@ -415,6 +428,7 @@ void MainWindow::buildDocks() {
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
   file->addAction(openAction_);
+  file->addAction(openRecordingAction_);
   file->addSeparator();
   QAction* saveParameters = file->addAction(QStringLiteral("Save parameters…"));
   saveParameters->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
@@ -549,6 +563,7 @@ bool MainWindow::openScenarioFile(const QString& path) {
 }
 
 void MainWindow::applySelection(ScenarioSelection selection) {
+  if (session_->isOpen()) session_->close();  // back to the simulated world
   selection_ = std::move(selection);
   showSelectionInChoosers();
   setWindowTitle(QStringLiteral("Handover Studio — %1").arg(selection_.label));
@@ -571,6 +586,8 @@ void MainWindow::applySelection(ScenarioSelection selection) {
     log_->clear();
     plots_->configure(machines, titles);
     plots_->setParameters(parameters_->values());
+    overlay_.reset();
+    compare_->setStatus(QStringLiteral("No overlay."));
     limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
                                          parameters_->values().pressureExponent));
     cursor_->configure(robots);
@@ -796,6 +813,9 @@ void MainWindow::updateLoopHealth() {
 void MainWindow::frame() {
   ++frameCount_;
   if (controller_->running()) controller_->drain();
+  if (session_->playing()) {
+    session_->advance(static_cast<double>(playClock_.restart()) * 1e-3);
+  }
   plots_->refresh();
   if (limitSurface_->isVisible()) limitSurface_->refresh();
   if (const app::CameraSnapshot* snapshot = controller_->cameraSnapshot()) {
@@ -818,9 +838,9 @@ void MainWindow::showShortcuts() {
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   dialog->setWindowTitle(QStringLiteral("Keyboard shortcuts"));
   auto* layout = new QVBoxLayout(dialog);
-  const QList<QAction*> listed{startAction_,  stopAction_,   holdAction_,
-                               estopAction_,  recordAction_, pauseAction_,
-                               exportAction_, openAction_,   quitAction_};
+  const QList<QAction*> listed{startAction_,  stopAction_,         holdAction_,   estopAction_,
+                               recordAction_, pauseAction_,        exportAction_, openAction_,
+                               quitAction_,   openRecordingAction_};
   auto* table = new QTableWidget(static_cast<int>(listed.size()), 2, dialog);
   table->setHorizontalHeaderLabels({QStringLiteral("key"), QStringLiteral("action")});
   for (int i = 0; i < listed.size(); ++i) {

@@ -5,6 +5,7 @@
 // ui/panels; this class only wires them.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QJsonObject>
 #include <QMainWindow>
 #include <QString>
@@ -14,9 +15,12 @@
 
 #include "config/object_database.hpp"
 #include "config/scenario_catalog.hpp"
+#include "model/batch_controller.hpp"
 #include "model/event_log.hpp"
 #include "model/parameter_set.hpp"
+#include "model/recording_session.hpp"
 #include "model/run_controller.hpp"
+#include "model/run_snapshot.hpp"
 #include "model/signal_store.hpp"
 
 class QAction;
@@ -26,6 +30,9 @@ class QLabel;
 class QDockWidget;
 class QToolButton;
 class QSettings;
+class QToolBar;
+class QDragEnterEvent;
+class QDropEvent;
 
 namespace handover::ui {
 
@@ -37,6 +44,10 @@ class ParameterPanel;
 class ThresholdStrip;
 class LoopHealthPanel;
 class CursorReadout;
+class TimelineBar;
+class WhatIfPanel;
+class ComparePanel;
+class BatchPanel;
 
 struct MainWindowOptions {
   QString resources;              // parameters.json, objects.json, scenarios/
@@ -80,6 +91,19 @@ class MainWindow : public QMainWindow {
   void setViewPaused(bool paused);
   bool exportPlots(const QString& path);
 
+  // --- recordings, compare and batches (main_window_studies.cpp) -----------------------
+  // Opens a recording (CSV + sidecar): plots, band and log from it, its parameters in the
+  // panel, the timeline shown. A file the reader refuses: its message, nothing else changes.
+  bool openRecording(const QString& csvPath);
+  void closeRecording();
+  bool recordingOpen() const { return session_->isOpen(); }
+  // Overlays a second recording, or the last live run, aligned at a transition both have.
+  bool overlayRecording(const QString& csvPath);
+  bool overlayLastRun();
+  bool alignOverlayAt(const QString& transitionKey);
+  void clearOverlay();
+  // N seeds of the selected scenario in the background (as --seeds N --jobs J).
+  bool runBatch(int seeds, int jobs);
   // --- parts, for tests and the benchmarks ---------------------------------------------
   RunController& controller() { return *controller_; }
   SignalStore& store() { return store_; }
@@ -93,6 +117,14 @@ class MainWindow : public QMainWindow {
   LoopHealthPanel* loopHealthPanel() const { return loopHealth_; }
   CursorReadout* cursorReadout() const { return cursor_; }
   EventLogView* eventLogView() const { return eventView_; }
+  RecordingSession& recordingSession() { return *session_; }
+  BatchController& batch() { return *batch_; }
+  TimelineBar* timeline() const { return timeline_; }
+  WhatIfPanel* whatIfPanel() const { return whatIf_; }
+  ComparePanel* comparePanel() const { return compare_; }
+  BatchPanel* batchPanel() const { return batchPanel_; }
+  const RunSnapshot* overlay() const { return overlay_ ? &*overlay_ : nullptr; }
+  double overlayOffset() const { return overlayOffset_; }
   const ScenarioSelection& selection() const { return selection_; }
   QString bannerText() const;
   QString statusText() const;
@@ -102,6 +134,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void buildActions();
@@ -121,7 +155,17 @@ class MainWindow : public QMainWindow {
   QString recordPathFor(const QString& label) const;
   QDockWidget* addDock(QWidget* widget, const QString& title, const QString& name,
                        Qt::DockWidgetArea area, bool closable = true);
-
+  // main_window_studies.cpp
+  void buildStudies(QDockWidget* tabbedWith);
+  void onParametersChangedForWhatIf();
+  void onWhatIfFinished();
+  void onPlayhead(double time);
+  void onBatchFinished();
+  void takeLiveRunSnapshot();
+  void applyOverlay(const QString& preferredKey);
+  std::vector<LogEntry> currentTransitions() const;
+  core::ControlParameters currentRunParameters() const;
+  QJsonObject parameterJson(const core::ControlParameters& parameters) const;
   MainWindowOptions options_;
   app::ObjectDatabase objects_;
   std::unique_ptr<app::ScenarioCatalog> catalog_;
@@ -147,6 +191,20 @@ class MainWindow : public QMainWindow {
   CursorReadout* cursor_ = nullptr;
   EventLogView* eventView_ = nullptr;
   QLabel* banner_ = nullptr;
+  RecordingSession* session_ = nullptr;
+  BatchController* batch_ = nullptr;
+  TimelineBar* timeline_ = nullptr;
+  QToolBar* timelineBar_ = nullptr;
+  WhatIfPanel* whatIf_ = nullptr;
+  ComparePanel* compare_ = nullptr;
+  BatchPanel* batchPanel_ = nullptr;
+  QDockWidget* whatIfDock_ = nullptr;
+  bool loadingRecording_ = false;
+  QElapsedTimer playClock_;
+  std::optional<RunSnapshot> lastLiveRun_;
+  std::optional<RunSnapshot> overlay_;
+  double overlayOffset_ = 0.0;
+  QAction* openRecordingAction_ = nullptr;
 
   QComboBox* source_ = nullptr;
   QComboBox* scenario_ = nullptr;

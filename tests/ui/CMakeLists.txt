@@ -27,6 +27,8 @@ endfunction()
 handover_add_qtest(test_window_basics SOURCES test_window_basics.cpp)
 handover_add_qtest(test_window_parameters SOURCES test_window_parameters.cpp)
 handover_add_qtest(test_window_control SOURCES test_window_control.cpp)
+# Recordings (open, timeline, what-if, compare) and seed batches in the window.
+handover_add_qtest(test_window_recordings SOURCES test_window_recordings.cpp LABELS slow)
 # A whole camera-driven H2R → R2H run through the window.
 handover_add_qtest(test_window_run SOURCES test_window_run.cpp LABELS slow)
 

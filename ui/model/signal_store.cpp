@@ -48,16 +48,7 @@ void SignalStore::append(const app::TelemetryRecord& record) {
       series[static_cast<std::size_t>(info.id)]->add(
           QCPGraphData(t, std::isfinite(value) ? value : kNaN));
     }
-    auto& spans = states_[static_cast<std::size_t>(robot)];
-    const auto machine = static_cast<app::MachineKind>(r.machine);
-    const bool hold = r.holdReason != 0;
-    if (spans.empty() || spans.back().machine != machine || spans.back().state != r.fsmState ||
-        spans.back().hold != hold) {
-      if (!spans.empty()) spans.back().end = t;
-      spans.push_back({t, t, machine, r.fsmState, hold});
-    } else {
-      spans.back().end = t;
-    }
+    extendStateSpans(states_[static_cast<std::size_t>(robot)], t, r);
   }
   latest_ = record;
   ++samples_;

@@ -26,6 +26,20 @@ struct StateSpan {
   bool hold = false;  // a safe hold was active (hold reason ≠ None)
 };
 
+// Extends a robot's list of state spans (oldest first) by one sample at `time`.
+template <typename Spans>
+void extendStateSpans(Spans& spans, double time, const app::RobotTelemetry& robot) {
+  const auto machine = static_cast<app::MachineKind>(robot.machine);
+  const bool hold = robot.holdReason != 0;
+  if (spans.empty() || spans.back().machine != machine || spans.back().state != robot.fsmState ||
+      spans.back().hold != hold) {
+    if (!spans.empty()) spans.back().end = time;
+    spans.push_back({time, time, machine, robot.fsmState, hold});
+  } else {
+    spans.back().end = time;
+  }
+}
+
 class SignalStore {
  public:
   using Series = QSharedPointer<QCPGraphDataContainer>;

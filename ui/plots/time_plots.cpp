@@ -21,6 +21,7 @@ constexpr double kMarkerHoverPixels = 5.0;
 const QColor kTransitionColour(90, 90, 90);
 const QColor kParameterColour(0, 90, 160);
 const QColor kHoldColour(200, 30, 30);
+const QColor kGhostColour(230, 120, 0);  // the what-if replay's transitions
 
 QString rowAxisLabel(PlotRow row) {
   switch (row) {
@@ -163,6 +164,7 @@ void TimePlots::configure(const std::vector<std::vector<app::MachineKind>>& mach
   plotLayout()->setRowStretchFactor(kBandRow, 0.75);
   plotLayout()->setRowSpacing(2);
   cursor_.reset();
+  ghost_ = false;
   seenStoreRevision_ = ~0ull;
   seenLogRevision_ = ~0ull;
   dirty_ = true;
@@ -271,6 +273,13 @@ void TimePlots::buildColumn(int index, const QString& title) {
   column.cursorLines[kPlotRowCount] = ItemPool<QCPItemStraightLine>(this, column.band, markers);
   column.stateRects = ItemPool<QCPItemRect>(this, column.band);
   column.stateLabels = ItemPool<QCPItemText>(this, column.band, markers);
+  for (int r = 0; r < kPlotRowCount; ++r) {
+    column.ghostLines[static_cast<std::size_t>(r)] =
+        ItemPool<QCPItemStraightLine>(this, column.rects[static_cast<std::size_t>(r)], markers);
+  }
+  column.ghostLines[kPlotRowCount] = ItemPool<QCPItemStraightLine>(this, column.band, markers);
+  column.ghostRects = ItemPool<QCPItemRect>(this, column.band);
+  column.ghostLabels = ItemPool<QCPItemText>(this, column.band, markers);
 
   // Thresholds of the machines this robot runs.
   const auto& m = column.machines;
@@ -394,6 +403,90 @@ void TimePlots::centreOn(double time) {
   dirty_ = true;
 }
 
+void TimePlots::showRange(double lower, double upper) {
+  setFollowing(false);
+  if (!(upper > lower)) upper = lower + window_;
+  applyTimeRange(QCPRange(lower, upper));
+  rescaleValues();
+  dirty_ = true;
+}
+
+void TimePlots::setGhost(const std::array<std::vector<StateSpan>, app::kMaxRobots>& states,
+                         std::vector<GhostTransition> transitions) {
+  ghost_ = true;
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    Column& column = columns_[c];
+    column.ghostStates = c < states.size() ? states[c] : std::vector<StateSpan>{};
+    column.ghostMarkers.clear();
+  }
+  for (GhostTransition& t : transitions) {
+    if (t.robot < 0 || t.robot >= static_cast<int>(columns_.size())) continue;
+    columns_[static_cast<std::size_t>(t.robot)].ghostMarkers.push_back(
+        {t.time, std::move(t.text), kGhostColour});
+  }
+  dirty_ = true;
+}
+
+void TimePlots::clearGhost() {
+  ghost_ = false;
+  for (Column& column : columns_) {
+    column.ghostStates.clear();
+    column.ghostMarkers.clear();
+  }
+  dirty_ = true;
+}
+
+int TimePlots::ghostMarkerCount(int robot) const {
+  if (robot < 0 || robot >= static_cast<int>(columns_.size())) return 0;
+  return static_cast<int>(columns_[static_cast<std::size_t>(robot)].ghostLines[0].used());
+}
+
+void TimePlots::setOverlay(const RunSnapshot& run, double offset) {
+  clearOverlay();
+  for (std::size_t c = 0; c < columns_.size() && static_cast<int>(c) < run.robotCount; ++c) {
+    Column& column = columns_[c];
+    for (int s = 0; s < kSignalCount; ++s) {
+      QCPGraph* mine = column.graphs[static_cast<std::size_t>(s)];
+      if (mine == nullptr) continue;
+      QVector<QCPGraphData> data = run.series[c][static_cast<std::size_t>(s)];
+      for (QCPGraphData& d : data) d.key += offset;
+      QCPGraph* graph = addGraph(mine->keyAxis(), mine->valueAxis());
+      graph->data()->set(data, true);
+      QColor colour = mine->pen().color();
+      colour.setAlpha(110);
+      graph->setPen(QPen(colour, 1.0, Qt::DashLine));
+      graph->setName(mine->name() + QStringLiteral(" (") + run.label + QStringLiteral(")"));
+      graph->setAdaptiveSampling(true);
+      graph->setSelectable(QCP::stNone);
+      column.overlayGraphs[static_cast<std::size_t>(s)] = graph;
+    }
+  }
+  dirty_ = true;
+}
+
+void TimePlots::clearOverlay() {
+  for (Column& column : columns_) {
+    for (QCPGraph*& graph : column.overlayGraphs) {
+      if (graph != nullptr) removeGraph(graph);
+      graph = nullptr;
+    }
+  }
+  dirty_ = true;
+}
+
+int TimePlots::overlayGraphCount() const {
+  int count = 0;
+  for (const Column& column : columns_) {
+    for (const QCPGraph* graph : column.overlayGraphs) count += graph != nullptr ? 1 : 0;
+  }
+  return count;
+}
+
+QCPGraph* TimePlots::overlayGraph(SignalId id, int robot) const {
+  if (robot < 0 || robot >= static_cast<int>(columns_.size())) return nullptr;
+  return columns_[static_cast<std::size_t>(robot)].overlayGraphs[static_cast<std::size_t>(id)];
+}
+
 QCPRange TimePlots::timeRange() const {
   return columns_.front().band->axis(QCPAxis::atBottom)->range();
 }
@@ -512,36 +605,74 @@ void TimePlots::updateMarkers() {
       }
     }
     for (auto& pool : column.markerLines) pool.end();
+    for (auto& pool : column.ghostLines) pool.begin();
+    for (const Marker& marker : column.ghostMarkers) {
+      if (!ghost_ || marker.time < range.lower || marker.time > range.upper) continue;
+      for (auto& pool : column.ghostLines) {
+        QCPItemStraightLine* line = pool.next();
+        line->setPen(QPen(kGhostColour, 1.3, Qt::DotLine));
+        line->point1->setCoords(marker.time, 0.0);
+        line->point2->setCoords(marker.time, 1.0);
+      }
+    }
+    for (auto& pool : column.ghostLines) pool.end();
   }
 }
 
 void TimePlots::updateStateBand(Column& column, int robot) {
-  const QCPRange range = timeRange();
-  const double pixelsPerSecond = column.band->width() / std::max(1e-9, range.size());
   column.stateRects.begin();
   column.stateLabels.begin();
-  for (const StateSpan& span : store_.states(robot)) {
-    if (span.end < range.lower || span.start > range.upper) continue;
-    QCPItemRect* rect = column.stateRects.next();
-    rect->topLeft->setCoords(span.start, 1.0);
-    rect->bottomRight->setCoords(span.end, 0.0);
-    const QColor colour = stateColour(span.machine, span.state);
-    rect->setBrush(span.hold ? QBrush(kHoldColour.lighter(160), Qt::BDiagPattern) : QBrush(colour));
-    rect->setPen(QPen(colour.darker(140), 0.8));
-    const double visibleStart = std::max(span.start, range.lower);
-    const double visibleEnd = std::min(span.end, range.upper);
-    const QString name =
-        QStringLiteral("%1 %2").arg(QString::fromUtf8(app::machineKindName(span.machine)),
-                                    QString::fromUtf8(machineStateName(span.machine, span.state)));
-    if ((visibleEnd - visibleStart) * pixelsPerSecond > 9.0 * name.size() * 0.6) {
-      QCPItemText* label = column.stateLabels.next();
-      label->position->setCoords(0.5 * (visibleStart + visibleEnd), 0.5);
-      label->setText(span.hold ? name + QStringLiteral(" (hold)") : name);
-      label->setFont(smallFont(7.5));
-    }
+  column.ghostRects.begin();
+  column.ghostLabels.begin();
+  if (ghost_) {
+    drawSpanRange(column, store_.states(robot), 1.0, 0.52, column.stateRects, column.stateLabels,
+                  false);
+    drawSpanRange(column, column.ghostStates, 0.48, 0.0, column.ghostRects, column.ghostLabels,
+                  true);
+  } else {
+    drawSpanRange(column, store_.states(robot), 1.0, 0.0, column.stateRects, column.stateLabels,
+                  false);
   }
   column.stateRects.end();
   column.stateLabels.end();
+  column.ghostRects.end();
+  column.ghostLabels.end();
+}
+
+template <typename Spans>
+void TimePlots::drawSpanRange(Column& column, const Spans& spans, double top, double bottom,
+                              ItemPool<QCPItemRect>& rects, ItemPool<QCPItemText>& labels,
+                              bool ghost) {
+  const QCPRange range = timeRange();
+  const double pixelsPerSecond = column.band->width() / std::max(1e-9, range.size());
+  for (const StateSpan& span : spans) {
+    if (span.end < range.lower || span.start > range.upper) continue;
+    QCPItemRect* rect = rects.next();
+    rect->topLeft->setCoords(span.start, top);
+    rect->bottomRight->setCoords(span.end, bottom);
+    const QColor colour = stateColour(span.machine, span.state);
+    if (span.hold) {
+      rect->setBrush(QBrush(kHoldColour.lighter(160), Qt::BDiagPattern));
+    } else if (ghost) {
+      rect->setBrush(QBrush(colour, Qt::Dense3Pattern));  // the replay: hatched, same colour
+    } else {
+      rect->setBrush(QBrush(colour));
+    }
+    rect->setPen(QPen(colour.darker(ghost ? 170 : 140), 0.8, ghost ? Qt::DashLine : Qt::SolidLine));
+    const double visibleStart = std::max(span.start, range.lower);
+    const double visibleEnd = std::min(span.end, range.upper);
+    QString name =
+        QStringLiteral("%1 %2").arg(QString::fromUtf8(app::machineKindName(span.machine)),
+                                    QString::fromUtf8(machineStateName(span.machine, span.state)));
+    if (span.hold) name += QStringLiteral(" (hold)");
+    if (ghost) name = QStringLiteral("what-if: ") + name;
+    if ((visibleEnd - visibleStart) * pixelsPerSecond > 9.0 * name.size() * 0.6) {
+      QCPItemText* label = labels.next();
+      label->position->setCoords(0.5 * (visibleStart + visibleEnd), 0.5 * (top + bottom));
+      label->setText(name);
+      label->setFont(smallFont(7.5));
+    }
+  }
 }
 
 void TimePlots::updateCursor() {
@@ -570,15 +701,17 @@ void TimePlots::rescaleValues() {
         if (!axis->visible()) continue;
         bool found = false;
         QCPRange values;
-        for (QCPGraph* graph : column.graphs) {
-          if (graph == nullptr || graph->valueAxis() != axis) continue;
-          bool foundHere = false;
-          const QCPRange r2 = graph->getValueRange(foundHere, QCP::sdBoth, range);
-          if (!foundHere) continue;
-          values =
-              found ? QCPRange(std::min(values.lower, r2.lower), std::max(values.upper, r2.upper))
-                    : r2;
-          found = true;
+        for (const auto* graphs : {&column.graphs, &column.overlayGraphs}) {
+          for (QCPGraph* graph : *graphs) {
+            if (graph == nullptr || graph->valueAxis() != axis) continue;
+            bool foundHere = false;
+            const QCPRange r2 = graph->getValueRange(foundHere, QCP::sdBoth, range);
+            if (!foundHere) continue;
+            values =
+                found ? QCPRange(std::min(values.lower, r2.lower), std::max(values.upper, r2.upper))
+                      : r2;
+            found = true;
+          }
         }
         for (const Threshold& t : column.thresholds) {
           if (!std::isfinite(t.value) || (t.rightAxis != (side == QCPAxis::atRight)) ||
@@ -729,6 +862,15 @@ QString TimePlots::toolTipAt(const QPoint& position) const {
     if (distance <= best) {
       best = distance;
       nearest = &marker;
+    }
+  }
+  if (ghost_) {
+    for (const Marker& marker : column.ghostMarkers) {
+      const double distance = std::abs(time->coordToPixel(marker.time) - position.x());
+      if (distance <= best) {
+        best = distance;
+        nearest = &marker;
+      }
     }
   }
   if (nearest != nullptr) return nearest->text;

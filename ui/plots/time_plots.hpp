@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "model/event_log.hpp"
+#include "model/run_snapshot.hpp"
 #include "model/signal_store.hpp"
 #include "params/control_parameters.hpp"
 #include "plots/item_pool.hpp"
@@ -63,6 +64,29 @@ class TimePlots : public QCustomPlot {
   std::optional<double> cursorTime() const { return cursor_; }
   // Centres the (paused) view on t.
   void centreOn(double time);
+  // Pauses the view and shows [lower, upper] (a whole recording).
+  void showRange(double lower, double upper);
+
+  // The what-if ghost: a replay's states, drawn in the lower half of each robot's band (the
+  // recorded ones in the upper half), and its transitions as dotted markers. Replaces any.
+  struct GhostTransition {
+    double time = 0.0;
+    int robot = 0;
+    QString text;  // the hover text
+  };
+  void setGhost(const std::array<std::vector<StateSpan>, app::kMaxRobots>& states,
+                std::vector<GhostTransition> transitions);
+  void clearGhost();
+  bool hasGhost() const { return ghost_; }
+  int ghostMarkerCount(int robot) const;  // ghost markers drawn in the column
+
+  // Another run's signals as fainter lines on the same axes, shifted by `offset` seconds (its
+  // t + offset is drawn at t + offset). Replaces any overlay.
+  void setOverlay(const RunSnapshot& run, double offset);
+  void clearOverlay();
+  int overlayGraphCount() const;
+  // The overlay's graph of a signal (nullptr: none), for tests.
+  QCPGraph* overlayGraph(SignalId id, int robot) const;
 
   // Called by the window's frame timer: scrolls, rescales, re-draws what changed.
   void refresh();
@@ -122,6 +146,13 @@ class TimePlots : public QCustomPlot {
     ItemPool<QCPItemRect> stateRects;
     ItemPool<QCPItemText> stateLabels;
     std::vector<Marker> markers;
+    // The what-if ghost and the compare overlay.
+    std::vector<StateSpan> ghostStates;
+    std::vector<Marker> ghostMarkers;
+    std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1> ghostLines;
+    ItemPool<QCPItemRect> ghostRects;
+    ItemPool<QCPItemText> ghostLabels;
+    std::array<QCPGraph*, kSignalCount> overlayGraphs{};
   };
 
   void buildColumn(int index, const QString& title);
@@ -130,6 +161,9 @@ class TimePlots : public QCustomPlot {
   void updateThresholds();
   void updateMarkers();
   void updateStateBand(Column& column, int robot);
+  template <typename Spans>
+  void drawSpanRange(Column& column, const Spans& spans, double top, double bottom,
+                     ItemPool<QCPItemRect>& rects, ItemPool<QCPItemText>& labels, bool ghost);
   void updateCursor();
   void rescaleValues();
   void applyTimeRange(const QCPRange& range);
@@ -148,6 +182,7 @@ class TimePlots : public QCustomPlot {
   std::uint64_t seenLogRevision_ = ~0ull;
   bool dirty_ = true;
   bool settingRange_ = false;
+  bool ghost_ = false;
   std::uint64_t redraws_ = 0;
 };
 
