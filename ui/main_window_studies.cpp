@@ -254,6 +254,7 @@ void MainWindow::onParametersChangedForWhatIf() {
   }
   session_->requestWhatIf(parameters_->values(), parts.join(QStringLiteral(", ")));
   whatIf_->showRunning(parts.join(QStringLiteral(", ")));
+  whatIfDock_->raise();  // the list of what moved
 }
 
 void MainWindow::onWhatIfFinished() {

@@ -43,6 +43,7 @@ class WindowRecordings : public QObject {
   void liftThresholdSliderGhostEqualsTheHeadlessReplay();
   void aNewChangeCancelsTheReRunInProgress();
   void secondRecordingOverlaysAlignedAtATransition();
+  void lastLiveRunOverlaysARecording();
   void crlfTruncatedAndCorruptRecordings();
   void batchOfFourSeedsAndCancel();
 
@@ -388,6 +389,38 @@ void WindowRecordings::secondRecordingOverlaysAlignedAtATransition() {
   QCOMPARE(w.comparePanel()->alignment(), keys.front());
   w.clearOverlay();
   QCOMPARE(w.timePlots()->overlayGraphCount(), 0);
+}
+
+void WindowRecordings::lastLiveRunOverlaysARecording() {
+  WindowFixture f;
+  MainWindow& w = f.open();
+  QVERIFY(!w.overlayLastRun());  // none yet: refused with a message
+  QVERIFY(w.bannerText().contains(QStringLiteral("No live run")));
+  // A live R2H of A as fast as possible, stopped once the robot has released the bottle.
+  QVERIFY(w.selectTaskAndObject("r2h", "A"));
+  w.setSpeed(app::RunSpeed::AsFastAsPossible);
+  QVERIFY(w.startRun());
+  QTRY_VERIFY_WITH_TIMEOUT(
+      ui::testing::logHas(w.log(), QStringLiteral("R2H"), QStringLiteral("Sharing"),
+                          QStringLiteral("Release")),
+      ui::testing::kRunTimeoutMs);
+  w.stopRun();
+  QVERIFY(!w.controller().running());
+  // The recording (H2R then R2H) with the live run over it, aligned at the R2H release.
+  QVERIFY(w.openRecording(csv_));
+  QVERIFY(w.overlayLastRun());
+  QVERIFY(w.overlay()->label.contains(QStringLiteral("last live run")));
+  QCOMPARE(w.comparePanel()->alignment(), QStringLiteral("R2H Sharing → Release"));
+  QVERIFY(w.timePlots()->overlayGraphCount() > 0);
+  const std::optional<double> mine =
+      transitionTime(w.overlay()->transitions, QStringLiteral("R2H Sharing → Release"));
+  QVERIFY(mine.has_value());
+  double recorded = NAN;
+  for (const app::RecordedEvent& e : w.recordingSession().recording().transitions()) {
+    if (std::isnan(recorded) && e.machine == "R2H" && e.to == "Release") recorded = e.time;
+  }
+  QVERIFY(std::abs(w.overlayOffset() - (recorded - *mine)) < 1e-9);
+  QVERIFY(w.comparePanel()->statusText().contains(QStringLiteral("aligned")));
 }
 
 void WindowRecordings::crlfTruncatedAndCorruptRecordings() {
