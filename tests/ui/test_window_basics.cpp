@@ -21,7 +21,7 @@ class WindowBasics : public QObject {
 
  private slots:
   void opensOnObjectAReadyToStart();
-  void sourceChooserListsRecordingAndHardwareDisabledWithTheReason();
+  void sourceChooserOffersRecordingsAndListsHardwareDisabledWithTheReason();
   void taskAndObjectComposeAScenarioOrSayWhyNot();
   void everyRunControlHasAShortcutListedUnderHelp();
   void plotsExportAsPngPdfAndSvg();
@@ -56,7 +56,7 @@ void WindowBasics::opensOnObjectAReadyToStart() {
   }
 }
 
-void WindowBasics::sourceChooserListsRecordingAndHardwareDisabledWithTheReason() {
+void WindowBasics::sourceChooserOffersRecordingsAndListsHardwareDisabledWithTheReason() {
   WindowFixture f;
   MainWindow& w = f.open();
   auto* source = w.findChild<QComboBox*>(QStringLiteral("source"));
@@ -65,9 +65,9 @@ void WindowBasics::sourceChooserListsRecordingAndHardwareDisabledWithTheReason()
   auto* model = qobject_cast<QStandardItemModel*>(source->model());
   QVERIFY(model != nullptr);
   QVERIFY(model->item(0)->isEnabled());
-  QVERIFY(!model->item(1)->isEnabled());
+  QVERIFY(model->item(1)->isEnabled());  // recordings open in the window
   QVERIFY(!model->item(2)->isEnabled());
-  QVERIFY(model->item(1)->toolTip().contains(QStringLiteral("replay")));
+  QVERIFY(model->item(1)->toolTip().contains(QStringLiteral("what-if")));
   QVERIFY(model->item(2)->toolTip().contains(QStringLiteral("WSG")));
 }
 
