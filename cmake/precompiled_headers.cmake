@@ -6,10 +6,6 @@
 #   app       core + Qt Core (strings, files, JSON)              (app/ and its executables)
 #   test_core core + GoogleTest/GoogleMock                       (tests of core-level libraries)
 #   test_app  app + GoogleTest/GoogleMock                        (every other test)
-#   ui        app + Qt Widgets and QCustomPlot                   (ui/, the window's tests)
-#   test_ui   ui + GoogleTest/GoogleMock                         (the window's model tests)
-# QCustomPlot's one header (≈ 7000 lines) and Qt Widgets made every ui/ translation unit cost
-# 15–28 s under ASan before the ui set: the largest share of a cold build.
 # Measured on the ASan build (README, "Build and test times"): a test translation unit compiles
 # about 15-25 % faster. Ceres, ViSP and OpenCV are not in the sets: each is parsed by a handful of
 # files only, and with them the .gch grew to 230 MB and cost more to load in every translation
@@ -27,9 +23,6 @@ set(_handover_pch_core <algorithm> <array> <atomic> <chrono> <cmath> <cstdint> <
 set(_handover_pch_qt <QDir> <QFile> <QJsonArray> <QJsonDocument> <QJsonObject> <QJsonValue>
   <QString> <QStringList>)
 set(_handover_pch_gtest <gtest/gtest.h> <gmock/gmock.h>)
-set(_handover_pch_ui <qcustomplot.h> <QAction> <QApplication> <QComboBox> <QDockWidget>
-  <QHBoxLayout> <QHeaderView> <QLabel> <QMainWindow> <QPushButton> <QSlider> <QTableWidget>
-  <QTimer> <QToolButton> <QVBoxLayout> <QWidget>)
 
 if(HANDOVER_PCH)
   set(_handover_pch_host_source "${CMAKE_CURRENT_LIST_DIR}/pch_host.cpp")
@@ -49,22 +42,15 @@ if(HANDOVER_PCH)
   _handover_pch_host(handover_pch_test_app
     HEADERS ${_handover_pch_core} ${_handover_pch_qt} ${_handover_pch_gtest}
     LIBS Eigen3::Eigen Qt6::Core GTest::gtest GTest::gmock)
-  set(_handover_ui_libraries Eigen3::Eigen Qt6::Widgets Qt6::PrintSupport Qt6::Svg
-    QCustomPlotQt6::QCustomPlotQt6)
-  _handover_pch_host(handover_pch_ui HEADERS ${_handover_pch_core} ${_handover_pch_qt}
-    ${_handover_pch_ui} LIBS ${_handover_ui_libraries})
-  _handover_pch_host(handover_pch_test_ui HEADERS ${_handover_pch_core} ${_handover_pch_qt}
-    ${_handover_pch_ui} ${_handover_pch_gtest}
-    LIBS ${_handover_ui_libraries} GTest::gtest GTest::gmock)
 endif()
 
 # The libraries below which a target needs no Qt (core, drivers, test support without Qt).
 set(HANDOVER_CORE_LEVEL_LIBRARIES handover_core handover_fsm handover_vision handover_drivers
   handover_sim handover_sim_camera handover_allocation_counter benchmark::benchmark)
 
-# handover_use_precompiled_headers(TARGET [LEVEL core|app|ui]): TARGET reuses its level's set (tests:
-# the test_ variant). Without LEVEL it is ui when TARGET links handover_ui or Qt Widgets, app when
-# any library it links is above the core level or Qt (and so brings Qt), else core.
+# handover_use_precompiled_headers(TARGET [LEVEL core|app]): TARGET reuses its level's set (tests:
+# the test_ variant). Without LEVEL it is app when any library TARGET links is above the core
+# level or Qt (and so brings Qt), else core.
 function(handover_use_precompiled_headers target)
   if(NOT HANDOVER_PCH)
     return()
@@ -80,13 +66,7 @@ function(handover_use_precompiled_headers target)
          AND NOT library MATCHES "^handover_(warnings|visp|build_paths)$"))
         set(level app)
       endif()
-      if(library STREQUAL "handover_ui" OR library STREQUAL "Qt6::Widgets")
-        set(uses_ui TRUE)
-      endif()
     endforeach()
-    if(uses_ui)
-      set(level ui)
-    endif()
   endif()
   get_target_property(gtest_libraries ${target} LINK_LIBRARIES)
   if("GTest::gtest" IN_LIST gtest_libraries)

@@ -4,6 +4,5 @@ add_executable(bench_ui ${CMAKE_CURRENT_SOURCE_DIR}/bench_ui.cpp)
 target_link_libraries(bench_ui PRIVATE handover_ui benchmark::benchmark handover_build_paths
   handover_warnings)
 add_dependencies(bench_ui handover_object_targets)
-handover_use_precompiled_headers(bench_ui)
 handover_add_test(NAME bench_ui_smoke COMMAND bench_ui --benchmark_min_time=0.001
   --benchmark_repetitions=1 --benchmark_filter=BM_GuiFrame)

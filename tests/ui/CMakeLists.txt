@@ -20,7 +20,6 @@ function(handover_add_qtest name)
   target_compile_definitions(${name} PRIVATE HANDOVER_UI_ARTIFACTS="${HANDOVER_UI_ARTIFACTS}"
     HANDOVER_STUDIO_BINARY="$<TARGET_FILE:handover-studio>")
   add_dependencies(${name} handover_object_targets handover-studio)
-  handover_use_precompiled_headers(${name})
   set(HANDOVER_TEST_TARGET ${name})
   handover_add_test(NAME ${name} COMMAND ${name} LABELS ${ARG_LABELS} TIMEOUT 900)
 endfunction()
