@@ -93,6 +93,18 @@ QString copyRecording(const QString& csv, const QString& folder, const QString& 
   return target;
 }
 
+// The time of a recording's first transition named "machine from → to" (NaN: none).
+double firstTransitionTime(const app::Recording& recording, const QString& key) {
+  for (const app::RecordedEvent& e : recording.transitions()) {
+    if (QStringLiteral("%1 %2 → %3")
+            .arg(QString::fromStdString(e.machine), QString::fromStdString(e.from),
+                 QString::fromStdString(e.to)) == key) {
+      return e.time;
+    }
+  }
+  return NAN;
+}
+
 int transitionsIn(const EventLog& log) {
   int n = 0;
   for (const LogEntry& e : log.entries()) n += e.kind == LogEntry::Kind::Transition ? 1 : 0;
@@ -345,24 +357,8 @@ void WindowRecordings::secondRecordingOverlaysAlignedAtATransition() {
   // Aligned: the overlay's transition is drawn at this run's time of it.
   const app::Recording mine = app::readRecording(csv_);
   const app::Recording other = app::readRecording(second);
-  double tMine = NAN;
-  double tOther = NAN;
-  for (const app::RecordedEvent& e : mine.transitions()) {
-    if (std::isnan(tMine) &&
-        QStringLiteral("%1 %2 → %3")
-                .arg(QString::fromStdString(e.machine), QString::fromStdString(e.from),
-                     QString::fromStdString(e.to)) == key) {
-      tMine = e.time;
-    }
-  }
-  for (const app::RecordedEvent& e : other.transitions()) {
-    if (std::isnan(tOther) &&
-        QStringLiteral("%1 %2 → %3")
-                .arg(QString::fromStdString(e.machine), QString::fromStdString(e.from),
-                     QString::fromStdString(e.to)) == key) {
-      tOther = e.time;
-    }
-  }
+  const double tMine = firstTransitionTime(mine, key);
+  const double tOther = firstTransitionTime(other, key);
   QVERIFY(std::isfinite(tMine) && std::isfinite(tOther));
   QVERIFY(std::abs(w.overlayOffset() - (tMine - tOther)) < 1e-9);
   QCPGraph* overlay = w.timePlots()->overlayGraph(SignalId::GripForce, 0);
@@ -415,10 +411,8 @@ void WindowRecordings::lastLiveRunOverlaysARecording() {
   const std::optional<double> mine =
       transitionTime(w.overlay()->transitions, QStringLiteral("R2H Sharing → Release"));
   QVERIFY(mine.has_value());
-  double recorded = NAN;
-  for (const app::RecordedEvent& e : w.recordingSession().recording().transitions()) {
-    if (std::isnan(recorded) && e.machine == "R2H" && e.to == "Release") recorded = e.time;
-  }
+  const double recorded = firstTransitionTime(w.recordingSession().recording(),
+                                              QStringLiteral("R2H Sharing → Release"));
   QVERIFY(std::abs(w.overlayOffset() - (recorded - *mine)) < 1e-9);
   QVERIFY(w.comparePanel()->statusText().contains(QStringLiteral("aligned")));
 }

@@ -361,6 +361,10 @@ void TimePlots::addThreshold(Column& column, ThresholdKind kind) {
   t.label->setFont(smallFont(7.5));
   t.label->setText(QString::fromUtf8(thresholdSymbol(kind)));
   t.value = kNaN;
+  // Labels of one row step leftwards, so that close thresholds do not print over each other.
+  int sameRow = 0;
+  for (const Threshold& other : column.thresholds) sameRow += other.row == t.row ? 1 : 0;
+  t.labelX = 0.995 - 0.07 * sameRow;
   column.thresholds.push_back(t);
 }
 
@@ -551,7 +555,7 @@ void TimePlots::updateThresholds() {
         }
       }
       t.label->setVisible(visible);
-      if (visible) t.label->position->setCoords(0.995, t.value);
+      if (visible) t.label->position->setCoords(t.labelX, t.value);
     }
   }
 }

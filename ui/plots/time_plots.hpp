@@ -128,7 +128,8 @@ class TimePlots : public QCustomPlot {
     QColor color;
     QCPItemStraightLine* lines[2] = {nullptr, nullptr};
     QCPItemText* label = nullptr;
-    double value = 0.0;  // display units; NaN: hidden
+    double value = 0.0;     // display units; NaN: hidden
+    double labelX = 0.995;  // the label's place along the row (axis-rect ratio)
   };
   struct Marker {
     double time = 0.0;
