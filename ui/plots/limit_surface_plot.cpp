@@ -162,12 +162,13 @@ void LimitSurfacePlot::refresh() {
         finger.lsPoint->setData(
             QVector<double>{0.0}, QVector<double>{std::abs(curves_->normalisedForce(c))},
             QVector<double>{(y < 0.0 ? -1.0 : 1.0) * curves_->normalisedTorque(c)});
-        finger.title->setText(QStringLiteral("%1finger %2: f_nLS %3 · f_n %4 N\n%5")
-                                  .arg(robotPrefix(robot, static_cast<int>(robots_.size())))
-                                  .arg(f)
-                                  .arg(QString::number(fnLs, 'f', 2), QString::number(fn, 'f', 2),
-                                       in ? QStringLiteral("load inside the LS")
-                                          : QStringLiteral("load outside the LS")));
+        // Two short lines: the view is narrow, most of all with two robots.
+        finger.title->setText(
+            QStringLiteral("%1finger %2 · %5\nf_nLS %3 · f_n %4 N")
+                .arg(robotPrefix(robot, static_cast<int>(robots_.size())))
+                .arg(f)
+                .arg(QString::number(fnLs, 'f', 2), QString::number(fn, 'f', 2),
+                     in ? QStringLiteral("load inside") : QStringLiteral("load outside")));
         finger.title->setTextColor(in ? QColor(0, 110, 80) : kOutside);
       } else {
         finger.head->data()->clear();
