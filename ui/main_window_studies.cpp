@@ -29,8 +29,6 @@
 namespace handover::ui {
 namespace {
 
-constexpr double kLiveRetention = 65.0;  // s, the store's retention in live runs
-
 bool isRecordingFile(const QString& path) {
   return path.endsWith(QStringLiteral(".csv"), Qt::CaseInsensitive);
 }
@@ -76,7 +74,7 @@ void MainWindow::buildStudies(QDockWidget* tabbedWith) {
   connect(session_, &RecordingSession::playingChanged, timeline_, &TimelineBar::setPlaying);
   connect(session_, &RecordingSession::closed, this, [this] {
     timelineBar_->setVisible(false);
-    store_.setRetention(kLiveRetention);
+    store_.setRetention(SignalStore::kLiveRetention);
     plots_->clearGhost();
     whatIf_->showIdle(QStringLiteral("No recording open."));
     source_->setCurrentIndex(0);

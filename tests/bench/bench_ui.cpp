@@ -7,7 +7,7 @@
 //   HANDOVER_BENCH_RUNTIME_SECONDS each, default 10).
 // - BM_ResidentMemoryOverALongRun: resident memory of the window running as fast as possible
 //   after 1, 2 and 10 minutes of the task's clock (HANDOVER_BENCH_LONG_RUN_MINUTES, default 10);
-//   the signal store fills its 65 s retention in the first minute and stays flat after it.
+//   the signal store fills its 61 s retention in the first minute and stays flat after it.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -275,7 +275,7 @@ void BM_ResidentMemoryOverALongRun(benchmark::State& state) {
     window.setSpeed(app::RunSpeed::AsFastAsPossible);
     window.startRun();
     double atOne = 0.0;
-    double atTwo = 0.0;  // the store has reached its retention (65 s) by then
+    double atTwo = 0.0;  // the store has reached its retention (61 s) by then
     double atTen = 0.0;
     QElapsedTimer wall;
     wall.start();

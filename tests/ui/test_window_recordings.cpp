@@ -203,7 +203,7 @@ void WindowRecordings::openedRecordingShowsTheRunAsRecorded() {
   QVERIFY(!w.recordingOpen());
   QVERIFY(!w.timeline()->isVisibleTo(&w));
   QVERIFY(w.store().empty());
-  QCOMPARE(w.store().retention(), 65.0);
+  QCOMPARE(w.store().retention(), SignalStore::kLiveRetention);
 }
 
 void WindowRecordings::timelineSeeksAndPlays() {

@@ -53,6 +53,8 @@ class SignalStore {
   // Data older than latestTime() − retention is dropped on append (≤ 0: keep everything), in
   // steps of kTrimStep: a series holds at most retention + kTrimStep of data.
   static constexpr double kTrimStep = 2.0;  // s
+  // Live runs keep the longest plot window (60 s) and a second: a full window, no more.
+  static constexpr double kLiveRetention = 61.0;  // s
   void setRetention(double seconds) { retention_ = seconds; }
   double retention() const { return retention_; }
 
@@ -80,7 +82,7 @@ class SignalStore {
   void trim();
 
   int robotCount_ = 1;
-  double retention_ = 65.0;
+  double retention_ = kLiveRetention;
   std::array<std::array<Series, kSignalCount>, app::kMaxRobots> series_;
   std::array<std::deque<StateSpan>, app::kMaxRobots> states_;
   app::TelemetryRecord latest_;
