@@ -165,7 +165,6 @@ class MainWindow : public QMainWindow {
   void applyOverlay(const QString& preferredKey);
   std::vector<LogEntry> currentTransitions() const;
   core::ControlParameters currentRunParameters() const;
-  QJsonObject parameterJson(const core::ControlParameters& parameters) const;
   MainWindowOptions options_;
   app::ObjectDatabase objects_;
   std::unique_ptr<app::ScenarioCatalog> catalog_;

@@ -373,14 +373,6 @@ void MainWindow::applyOverlay(const QString& preferredKey) {
 
 // --- batches -----------------------------------------------------------------------------
 
-QJsonObject MainWindow::parameterJson(const core::ControlParameters& parameters) const {
-  QJsonObject json;
-  for (const app::ParameterSpec& spec : parameters_->schema().parameters()) {
-    json[QString::fromStdString(spec.key)] = parameterValue(parameters, spec.key);
-  }
-  return json;
-}
-
 bool MainWindow::runBatch(int seeds, int jobs) {
   app::SeedBatchOptions options;
   try {
@@ -395,7 +387,7 @@ bool MainWindow::runBatch(int seeds, int jobs) {
   options.seeds = seeds;
   options.jobs = jobs;
   if (const std::optional<QString> refusal =
-          batch_->start(options, parameterJson(options.parameters))) {
+          batch_->start(options, parameters_->schema().toJson(options.parameters))) {
     showBanner(*refusal, true);
     return false;
   }

@@ -82,6 +82,15 @@ core::ControlParameters ParameterSchema::defaults() const {
   return parameters;
 }
 
+QJsonObject ParameterSchema::toJson(const core::ControlParameters& parameters) const {
+  QJsonObject json;
+  for (const ParameterSpec& spec : parameters_) {
+    json[QString::fromStdString(spec.key)] =
+        parameters.*(core::findParameterBinding(spec.key)->member);
+  }
+  return json;
+}
+
 void ParameterSchema::set(core::ControlParameters& parameters, std::string_view key, double value,
                           const QString& origin) const {
   const QString name = QString::fromUtf8(key.data(), static_cast<qsizetype>(key.size()));

@@ -3,6 +3,7 @@
 // "key=value" overrides, the GUI's sliders and config files.
 #pragma once
 
+#include <QJsonObject>
 #include <QString>
 #include <string>
 #include <string_view>
@@ -39,6 +40,8 @@ class ParameterSchema {
   const ParameterSpec* find(std::string_view key) const;
 
   core::ControlParameters defaults() const;
+  // Every key of the schema with its value in `parameters` ({"fsm.pull_threshold": 0.6, …}).
+  QJsonObject toJson(const core::ControlParameters& parameters) const;
 
   // Sets one parameter after checking the key and the range; throws ConfigError naming the key,
   // the value and the allowed range. `origin` prefixes the message (e.g. "--set").

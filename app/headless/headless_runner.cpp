@@ -255,10 +255,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     base = loadScenario(scenarioFile, objects);
     parameters = schema.defaults();
     schema.applyAssignments(parameters, options.assignments, QStringLiteral("--set"));
-    for (const ParameterSpec& spec : schema.parameters()) {
-      parameterJson[QString::fromStdString(spec.key)] =
-          parameters.*(core::findParameterBinding(spec.key)->member);
-    }
+    parameterJson = schema.toJson(parameters);
     if (!options.recordPath.isEmpty() &&
         !QFileInfo(QFileInfo(options.recordPath).absolutePath()).isDir()) {
       usageError(QStringLiteral("--record: the folder of \"") + options.recordPath +

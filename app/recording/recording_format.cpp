@@ -171,7 +171,10 @@ RecordedEvent recordedEvent(const RuntimeEvent& event) {
   e.kind = event.kind;
   e.time = event.time;
   e.robot = event.robot;
-  if (event.kind == RuntimeEvent::Kind::HoldEntered) e.holdReason = holdReasonName(event.reason);
+  if (event.kind == RuntimeEvent::Kind::HoldEntered ||
+      event.kind == RuntimeEvent::Kind::HoldCleared) {
+    e.holdReason = holdReasonName(event.reason);  // the sidecar keeps it for HoldEntered only
+  }
   if (event.kind == RuntimeEvent::Kind::ParametersAdopted) {
     e.parameterVersion = event.parameterVersion;
   }

@@ -84,7 +84,7 @@ struct RecordedEvent {
   int toState = 0;
   std::string guard;
   std::vector<std::pair<std::string, double>> values;
-  // Kind::HoldEntered
+  // Kind::HoldEntered (and HoldCleared from recordedEvent(); the sidecar keeps the former only)
   std::string holdReason;
   // Kind::ParametersAdopted
   std::uint32_t parameterVersion = 0;

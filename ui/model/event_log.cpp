@@ -54,39 +54,53 @@ void EventLog::add(LogEntry entry) {
   ++revision_;
 }
 
-void EventLog::addRuntimeEvent(const app::RuntimeEvent& event) {
+std::optional<LogEntry> logEntryOf(const app::RecordedEvent& event) {
   LogEntry entry;
   entry.time = event.time;
   entry.robot = event.robot;
   switch (event.kind) {
-    case app::RuntimeEvent::Kind::Transition: {
-      const core::fsm::TransitionEvent& t = event.transition;
+    case app::RuntimeEvent::Kind::Transition:
       entry.kind = LogEntry::Kind::Transition;
-      entry.machine = QString::fromUtf8(t.machine);
-      entry.from = QString::fromUtf8(t.from);
-      entry.to = QString::fromUtf8(t.to);
-      entry.guard = QString::fromUtf8(t.guard);
-      for (int i = 0; i < t.valueCount && i < core::fsm::TransitionEvent::kMaxValues; ++i) {
-        const core::fsm::GuardValue& v = t.values[static_cast<std::size_t>(i)];
-        entry.values.emplace_back(QString::fromUtf8(v.name != nullptr ? v.name : "?"), v.value);
+      entry.machine = QString::fromStdString(event.machine);
+      entry.from = QString::fromStdString(event.from);
+      entry.to = QString::fromStdString(event.to);
+      entry.guard = QString::fromStdString(event.guard);
+      for (const auto& [name, value] : event.values) {
+        entry.values.emplace_back(QString::fromStdString(name), value);
       }
-      break;
-    }
+      return entry;
     case app::RuntimeEvent::Kind::HoldEntered:
       entry.kind = LogEntry::Kind::HoldEntered;
       entry.text = QStringLiteral("safe hold: %1 (grip kept, arm stopped)")
-                       .arg(QString::fromUtf8(app::holdReasonName(event.reason)));
-      break;
+                       .arg(QString::fromStdString(event.holdReason));
+      return entry;
     case app::RuntimeEvent::Kind::HoldCleared:
       entry.kind = LogEntry::Kind::HoldCleared;
-      entry.text = QStringLiteral("hold cleared: %1")
-                       .arg(QString::fromUtf8(app::holdReasonName(event.reason)));
-      break;
+      entry.text =
+          event.holdReason.empty()
+              ? QStringLiteral("hold cleared")  // recordings
+              : QStringLiteral("hold cleared: %1").arg(QString::fromStdString(event.holdReason));
+      return entry;
     case app::RuntimeEvent::Kind::ParametersAdopted:
+      if (event.parameterVersion == 0) return std::nullopt;  // the start set
+      entry.kind = LogEntry::Kind::ParameterChange;
+      entry.robot = -1;
+      entry.parameterVersion = event.parameterVersion;
+      entry.text = QStringLiteral("parameters v%1 adopted").arg(event.parameterVersion);
+      return entry;
     case app::RuntimeEvent::Kind::Finished:
-      return;
+      break;
   }
-  add(std::move(entry));
+  return std::nullopt;
+}
+
+void EventLog::addRuntimeEvent(const app::RuntimeEvent& event) {
+  // ParametersAdopted and Finished are the run controller's to describe.
+  if (event.kind == app::RuntimeEvent::Kind::ParametersAdopted ||
+      event.kind == app::RuntimeEvent::Kind::Finished) {
+    return;
+  }
+  if (std::optional<LogEntry> entry = logEntryOf(app::recordedEvent(event))) add(std::move(*entry));
 }
 
 int EventLog::rowCount(const QModelIndex& parent) const {

@@ -8,9 +8,11 @@
 #include <QString>
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "recording/recording_format.hpp"
 #include "runtime/tick_task.hpp"
 
 namespace handover::ui {
@@ -39,6 +41,10 @@ struct LogEntry {
   QString summary() const;     // one line: "R2H Sharing → Release (Eq. 16)"
   QString valuesText() const;  // "f_pull = 0.71, ψ_p = 0.6"
 };
+
+// The entry for a recorded event (transitions, holds, parameter versions adopted; nullopt for the
+// start set's version and Finished). Live events go through it too (app::recordedEvent).
+std::optional<LogEntry> logEntryOf(const app::RecordedEvent& event);
 
 class EventLog : public QAbstractTableModel {
   Q_OBJECT

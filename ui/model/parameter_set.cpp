@@ -103,10 +103,7 @@ std::optional<QString> ParameterSet::resetAllToDefaults() {
 }
 
 void ParameterSet::save(const QString& path) const {
-  QJsonObject parameters;
-  for (const app::ParameterSpec& spec : schema_.parameters()) {
-    parameters[QString::fromStdString(spec.key)] = value(spec.key);
-  }
+  const QJsonObject parameters = schema_.toJson(values_);
   QJsonObject root;
   root[QStringLiteral("schema")] = QString::fromLatin1(kSetSchema);
   root[QStringLiteral("version")] = kSetVersion;

@@ -21,43 +21,6 @@ std::vector<StateSpan> stateSpansOf(const std::vector<app::TelemetryRecord>& rec
   return spans;
 }
 
-std::optional<LogEntry> logEntryOf(const app::RecordedEvent& event) {
-  LogEntry entry;
-  entry.time = event.time;
-  entry.robot = event.robot;
-  switch (event.kind) {
-    case app::RuntimeEvent::Kind::Transition:
-      entry.kind = LogEntry::Kind::Transition;
-      entry.machine = QString::fromStdString(event.machine);
-      entry.from = QString::fromStdString(event.from);
-      entry.to = QString::fromStdString(event.to);
-      entry.guard = QString::fromStdString(event.guard);
-      for (const auto& [name, value] : event.values) {
-        entry.values.emplace_back(QString::fromStdString(name), value);
-      }
-      return entry;
-    case app::RuntimeEvent::Kind::HoldEntered:
-      entry.kind = LogEntry::Kind::HoldEntered;
-      entry.text = QStringLiteral("safe hold: %1 (grip kept, arm stopped)")
-                       .arg(QString::fromStdString(event.holdReason));
-      return entry;
-    case app::RuntimeEvent::Kind::HoldCleared:
-      entry.kind = LogEntry::Kind::HoldCleared;
-      entry.text = QStringLiteral("hold cleared: %1").arg(QString::fromStdString(event.holdReason));
-      return entry;
-    case app::RuntimeEvent::Kind::ParametersAdopted:
-      if (event.parameterVersion == 0) return std::nullopt;  // the start set
-      entry.kind = LogEntry::Kind::ParameterChange;
-      entry.robot = -1;
-      entry.parameterVersion = event.parameterVersion;
-      entry.text = QStringLiteral("parameters v%1 adopted").arg(event.parameterVersion);
-      return entry;
-    case app::RuntimeEvent::Kind::Finished:
-      break;
-  }
-  return std::nullopt;
-}
-
 RecordingSession::RecordingSession(SignalStore& store, EventLog& log, QObject* parent)
     : QObject(parent), store_(store), log_(log) {
   thread_ = std::thread([this] { rerunLoop(); });

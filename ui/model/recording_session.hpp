@@ -122,7 +122,4 @@ class RecordingSession : public QObject {
 // The state spans of one robot in a list of records (as the store builds them).
 std::vector<StateSpan> stateSpansOf(const std::vector<app::TelemetryRecord>& records, int robot);
 
-// A log entry for a recorded event (transitions, holds, parameter versions adopted).
-std::optional<LogEntry> logEntryOf(const app::RecordedEvent& event);
-
 }  // namespace handover::ui

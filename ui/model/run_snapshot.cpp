@@ -1,8 +1,6 @@
 // RunSnapshot: copying a run out of the store and log, or out of a recording; transition keys.
 #include "model/run_snapshot.hpp"
 
-#include "model/recording_session.hpp"
-
 namespace handover::ui {
 
 RunSnapshot snapshotOf(const SignalStore& store, const EventLog& log,

@@ -598,29 +598,26 @@ void TimePlots::updateMarkers() {
   }
   const QCPRange range = timeRange();
   for (Column& column : columns_) {
-    for (auto& pool : column.markerLines) pool.begin();
-    for (const Marker& marker : column.markers) {
-      if (marker.time < range.lower || marker.time > range.upper) continue;
-      for (auto& pool : column.markerLines) {
-        QCPItemStraightLine* line = pool.next();
-        line->setPen(QPen(marker.color, 1.0, Qt::DashDotLine));
-        line->point1->setCoords(marker.time, 0.0);
-        line->point2->setCoords(marker.time, 1.0);
-      }
-    }
-    for (auto& pool : column.markerLines) pool.end();
-    for (auto& pool : column.ghostLines) pool.begin();
-    for (const Marker& marker : column.ghostMarkers) {
-      if (!ghost_ || marker.time < range.lower || marker.time > range.upper) continue;
-      for (auto& pool : column.ghostLines) {
-        QCPItemStraightLine* line = pool.next();
-        line->setPen(QPen(kGhostColour, 1.3, Qt::DotLine));
-        line->point1->setCoords(marker.time, 0.0);
-        line->point2->setCoords(marker.time, 1.0);
-      }
-    }
-    for (auto& pool : column.ghostLines) pool.end();
+    drawMarkerLines(column.markerLines, column.markers, range, 1.0, Qt::DashDotLine);
+    drawMarkerLines(column.ghostLines, ghost_ ? column.ghostMarkers : std::vector<Marker>{}, range,
+                    1.3, Qt::DotLine);
   }
+}
+
+void TimePlots::drawMarkerLines(std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1>& pools,
+                                const std::vector<Marker>& markers, const QCPRange& range,
+                                double width, Qt::PenStyle style) {
+  for (auto& pool : pools) pool.begin();
+  for (const Marker& marker : markers) {
+    if (marker.time < range.lower || marker.time > range.upper) continue;
+    for (auto& pool : pools) {
+      QCPItemStraightLine* line = pool.next();
+      line->setPen(QPen(marker.color, width, style));
+      line->point1->setCoords(marker.time, 0.0);
+      line->point2->setCoords(marker.time, 1.0);
+    }
+  }
+  for (auto& pool : pools) pool.end();
 }
 
 void TimePlots::updateStateBand(Column& column, int robot) {

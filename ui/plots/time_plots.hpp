@@ -161,6 +161,10 @@ class TimePlots : public QCustomPlot {
   std::vector<QCPAxisRect*> rectsOf(const Column& column) const;
   void updateThresholds();
   void updateMarkers();
+  // One line per row for each marker inside `range`; the pool's other lines hidden.
+  void drawMarkerLines(std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1>& pools,
+                       const std::vector<Marker>& markers, const QCPRange& range, double width,
+                       Qt::PenStyle style);
   void updateStateBand(Column& column, int robot);
   template <typename Spans>
   void drawSpanRange(Column& column, const Spans& spans, double top, double bottom,
