@@ -36,6 +36,7 @@
 #include "main_window.hpp"
 #include "plots/limit_surface_plot.hpp"
 #include "plots/time_plots.hpp"
+#include "scenario_runner_support.hpp"
 #include "session/live_run.hpp"
 
 namespace {
@@ -149,29 +150,12 @@ void BM_GuiFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_GuiFrame)->Unit(benchmark::kMillisecond);
 
-drivers::sim::ScenarioSpec r2hScenario(double duration) {
-  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
-  const auto objects =
-      app::ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
-  auto spec = app::loadScenario(
-      resources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")), objects);
-  spec.task = drivers::sim::TaskKind::R2H;
-  spec.giver.enabled = false;
-  spec.robots[0].startsHolding = true;
-  spec.robots[0].initialGrip = 6.0;
-  spec.robots[0].startOffset.setZero();
-  spec.duration = duration;
-  return spec;
-}
-
 // Argument 1: the worker asks for SCHED_FIFO and mlockall as the application does (as root here
 // it gets them); 0: a normal thread, where the window's redraws compete with it.
 void BM_WorkerPeriodWindowVsHeadless(benchmark::State& state) {
   const bool realtimePriority = state.range(0) != 0;
   const double seconds = envNumber("HANDOVER_BENCH_RUNTIME_SECONDS", 10.0);
-  const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
-  const auto parameters =
-      app::ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();
+  const auto parameters = app::testing::defaultParameters();
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   const int rounds = static_cast<int>(envNumber("HANDOVER_BENCH_ROUNDS", 3.0));
   for (auto _ : state) {
@@ -185,7 +169,8 @@ void BM_WorkerPeriodWindowVsHeadless(benchmark::State& state) {
         app::LiveRunOptions options;
         options.speed = app::RunSpeed::RealTime;
         options.realtimePriority = realtimePriority;
-        app::LiveRun run(r2hScenario(seconds), parameters, curves, options);
+        app::LiveRun run(app::testing::r2hFromHoldingScenario(seconds), parameters, curves,
+                         options);
         run.start();
         while (!run.workerFinished()) {
           app::TelemetryRecord record;

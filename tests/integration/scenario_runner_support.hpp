@@ -29,6 +29,19 @@ inline drivers::sim::ScenarioSpec shippedScenario(const std::string& name) {
       resources.filePath(QStringLiteral("scenarios/") + QString::fromStdString(name)), objects);
 }
 
+// R2H of the shipped object A scenario from the robot already holding the bottle (no camera
+// phase), `duration` seconds: the short live run of the window's tests and benchmarks.
+inline drivers::sim::ScenarioSpec r2hFromHoldingScenario(double duration) {
+  drivers::sim::ScenarioSpec spec = shippedScenario("h2r_r2h_object_A.json");
+  spec.task = drivers::sim::TaskKind::R2H;
+  spec.giver.enabled = false;
+  spec.robots[0].startsHolding = true;
+  spec.robots[0].initialGrip = 6.0;
+  spec.robots[0].startOffset.setZero();
+  spec.duration = duration;
+  return spec;
+}
+
 inline core::ControlParameters defaultParameters() {
   const QDir resources(QString::fromUtf8(HANDOVER_RESOURCE_DIR));
   return ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))).defaults();

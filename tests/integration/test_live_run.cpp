@@ -19,18 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// R2H of object A from the robot holding the bottle (no camera phase), `duration` seconds.
-drivers::sim::ScenarioSpec r2hScenario(double duration) {
-  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
-  spec.task = drivers::sim::TaskKind::R2H;
-  spec.giver.enabled = false;
-  spec.robots[0].startsHolding = true;
-  spec.robots[0].initialGrip = 6.0;
-  spec.robots[0].startOffset.setZero();
-  spec.duration = duration;
-  return spec;
-}
-
 std::shared_ptr<const core::LimitSurfaceCurves> curves() {
   static const auto shared = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   return shared;
@@ -59,7 +47,8 @@ TEST(LiveRun, UnpacedRunToItsEndRecordsEveryTickTheOwnerSaw) {
   options.recordPath = QDir(folder.path()).filePath(QStringLiteral("run.csv"));
   options.scenarioFile = QStringLiteral("r2h (test)");
   options.telemetryCapacity = 64;  // small: the lockstep worker waits for the owner
-  LiveRun run(r2hScenario(3.0), testing::defaultParameters(), curves(), options);
+  LiveRun run(testing::r2hFromHoldingScenario(3.0), testing::defaultParameters(), curves(),
+              options);
   run.start();
   std::vector<TelemetryRecord> records;
   drainUntil(run, records,
@@ -85,7 +74,8 @@ TEST(LiveRun, FinishMidRunHoldsTheObjectFirstAndCompletesTheRecording) {
   LiveRunOptions options;
   options.speed = RunSpeed::Quintuple;
   options.recordPath = QDir(folder.path()).filePath(QStringLiteral("cut.csv"));
-  LiveRun run(r2hScenario(60.0), testing::defaultParameters(), curves(), options);
+  LiveRun run(testing::r2hFromHoldingScenario(60.0), testing::defaultParameters(), curves(),
+              options);
   run.start();
   std::vector<TelemetryRecord> records;
   // The robot presents the bottle and waits for the receiver (R2H Wait, state 1).
@@ -121,7 +111,8 @@ TEST(LiveRun, FinishMidRunHoldsTheObjectFirstAndCompletesTheRecording) {
 TEST(LiveRun, SpeedChangesAmongLockstepSpeedsOnlyAndParametersAreEchoed) {
   LiveRunOptions options;
   options.speed = RunSpeed::Double;
-  LiveRun run(r2hScenario(60.0), testing::defaultParameters(), curves(), options);
+  LiveRun run(testing::r2hFromHoldingScenario(60.0), testing::defaultParameters(), curves(),
+              options);
   EXPECT_FALSE(run.setSpeed(RunSpeed::RealTime));
   EXPECT_TRUE(run.setSpeed(RunSpeed::AsFastAsPossible));
   EXPECT_EQ(run.speed(), RunSpeed::AsFastAsPossible);
@@ -139,7 +130,8 @@ TEST(LiveRun, SpeedChangesAmongLockstepSpeedsOnlyAndParametersAreEchoed) {
 
   LiveRunOptions realTime;
   realTime.speed = RunSpeed::RealTime;
-  LiveRun timed(r2hScenario(1.0), testing::defaultParameters(), curves(), realTime);
+  LiveRun timed(testing::r2hFromHoldingScenario(1.0), testing::defaultParameters(), curves(),
+                realTime);
   EXPECT_FALSE(timed.setSpeed(RunSpeed::Quintuple));
 }
 
@@ -148,7 +140,8 @@ TEST(LiveRun, OnlyARealTimeRunAsksForRealtimePriority) {
   LiveRunOptions lockstep;
   lockstep.speed = RunSpeed::AsFastAsPossible;
   lockstep.realtimePriority = true;
-  LiveRun unpaced(r2hScenario(0.5), testing::defaultParameters(), curves(), lockstep);
+  LiveRun unpaced(testing::r2hFromHoldingScenario(0.5), testing::defaultParameters(), curves(),
+                  lockstep);
   unpaced.start();
   EXPECT_FALSE(unpaced.realtimeReport().requested);
   unpaced.finish(false);
@@ -156,7 +149,8 @@ TEST(LiveRun, OnlyARealTimeRunAsksForRealtimePriority) {
   LiveRunOptions realTime;
   realTime.speed = RunSpeed::RealTime;
   realTime.realtimePriority = true;
-  LiveRun timed(r2hScenario(0.5), testing::defaultParameters(), curves(), realTime);
+  LiveRun timed(testing::r2hFromHoldingScenario(0.5), testing::defaultParameters(), curves(),
+                realTime);
   timed.start();
   EXPECT_TRUE(timed.realtimeReport().requested);  // granted or not depends on the privileges
   EXPECT_FALSE(timed.realtimeReport().message.empty());
@@ -167,7 +161,8 @@ TEST(LiveRun, ABadRecordPathIsRefusedWithItsName) {
   LiveRunOptions options;
   options.recordPath = QStringLiteral("/nonexistent-folder/run.csv");
   try {
-    LiveRun run(r2hScenario(1.0), testing::defaultParameters(), curves(), options);
+    LiveRun run(testing::r2hFromHoldingScenario(1.0), testing::defaultParameters(), curves(),
+                options);
     FAIL() << "expected a RecordingError";
   } catch (const RecordingError& error) {
     EXPECT_NE(std::string(error.what()).find("/nonexistent-folder/run.csv"), std::string::npos)
