@@ -84,7 +84,10 @@ void CameraView::paintEvent(QPaintEvent*) {
     painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, placeholder_);
     return;
   }
-  const int statusHeight = fontMetrics().height() + 6;
+  // The status wraps onto a second line when the dock is too narrow for it.
+  const QString status = stale_ ? QStringLiteral("servo off — last frame: ") + status_ : status_;
+  const int statusLines = fontMetrics().horizontalAdvance(status) > width() - 12 ? 2 : 1;
+  const int statusHeight = statusLines * fontMetrics().height() + 6;
   const int lineHeight = fontMetrics().height() + 6;
   const QRectF area(0, lineHeight, width(), height() - statusHeight - lineHeight);
   const double scale = std::min(area.width() / image_.width(), area.height() / image_.height());
@@ -120,8 +123,7 @@ void CameraView::paintEvent(QPaintEvent*) {
   painter.fillRect(QRectF(0, height() - statusHeight, width(), statusHeight), QColor(20, 20, 24));
   painter.setPen(QColor(230, 230, 230));
   const QRectF statusRect(6, height() - statusHeight, width() - 12, statusHeight);
-  painter.drawText(statusRect, Qt::AlignVCenter | Qt::AlignLeft,
-                   stale_ ? QStringLiteral("servo off — last frame: ") + status_ : status_);
+  painter.drawText(statusRect, Qt::AlignVCenter | Qt::AlignLeft | Qt::TextWordWrap, status);
   const int y = 3 + fontMetrics().ascent();
   int x = 8;
   const auto legend = [&](const QColor& colour, const QString& text) {
