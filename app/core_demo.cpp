@@ -48,7 +48,8 @@ void printCoreDemo(std::ostream& out, const ObjectDatabase& objects,
         for (const double lever : {0.0, 0.01, 0.025}) {
           core::GraspEstimator estimator(
               curves, core::graspEstimatorParameters(parameters, friction.mu, friction.delta,
-                                                     friction.viscousPerArea, kFingerOffset));
+                                                     friction.viscousPerArea, friction.sigma1,
+                                                     kFingerOffset));
           core::Wrench finger0;
           core::Wrench finger1;
           const double weight = share * object.mass * kGravity;

@@ -74,6 +74,7 @@ ObjectDatabase ObjectDatabase::load(const QString& path) {
       values.mu = pair.number(QStringLiteral("mu"), 0.01, 3.0);
       values.viscousPerArea = pair.number(QStringLiteral("viscous_per_area"), 0.0, 1e12);
       values.delta = pair.number(QStringLiteral("delta"), 1e-5, 0.1);
+      values.sigma1 = pair.optionalNumber(QStringLiteral("sigma1"), 1e-6, 10.0, 0.0);
       object.friction.push_back(std::move(values));
     }
     database.objects_.push_back(std::move(object));

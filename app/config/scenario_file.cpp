@@ -47,6 +47,36 @@ void readSensor(const JsonFields& f, sim::FingertipSensorParameters& s) {
       f.optionalNumber(QStringLiteral("dropout_probability"), 0.0, 0.9, s.dropoutProbability);
 }
 
+// The plant's own friction (SPEC §9.2): by default the object database's μ, δ and β_a; where the
+// entry has a constant σ1, the plant's β_a is the one for which Eq. 11 gives that σ1 at the grip
+// the scenario holds with (pure rotation: σ1 = β_a·π·ρ⁴/2, ρ = δ·(f_n/2)^γ per fingertip). A
+// scenario's pad may override each (the world differs from what the controller believes).
+double viscousPerAreaForSigma1(const sim::PadProperties& pad, double sigma1, double grip) {
+  const double rho = pad.radiusScale * std::pow(0.5 * grip, pad.radiusExponent);
+  return sigma1 / (0.5 * M_PI * std::pow(rho, 4.0));
+}
+
+void readPlantFriction(const JsonFields& f, sim::RobotSpec& robot) {
+  sim::PadProperties& pad = robot.pad;
+  pad.friction = robot.belief.mu;
+  pad.radiusScale = robot.belief.delta;
+  pad.viscousPerArea = robot.belief.viscousPerArea;
+  if (!f.has(QStringLiteral("pad"))) {
+    if (robot.belief.sigma1 > 0.0) pad.viscousPerArea = viscousPerAreaForSigma1(pad, robot.belief.sigma1, robot.initialGrip);
+    return;
+  }
+  const JsonFields p = f.child(QStringLiteral("pad"));
+  pad.friction = p.optionalNumber(QStringLiteral("friction"), 0.01, 3.0, pad.friction);
+  pad.radiusScale = p.optionalNumber(QStringLiteral("delta"), 1e-5, 0.1, pad.radiusScale);
+  if (p.has(QStringLiteral("viscous_per_area"))) {
+    pad.viscousPerArea = p.number(QStringLiteral("viscous_per_area"), 0.0, 1e12);
+  } else if (robot.belief.sigma1 > 0.0) {
+    pad.viscousPerArea = viscousPerAreaForSigma1(pad, robot.belief.sigma1, robot.initialGrip);
+  }
+  pad.viscousSaturation =
+      p.optionalNumber(QStringLiteral("viscous_saturation"), 0.0, 100.0, pad.viscousSaturation);
+}
+
 sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
   f.rejectUnknownKeys({"robot", "grasp_point", "grasp_angle", "start_offset", "starts_holding",
                        "initial_grip", "pad", "gripper", "arm", "sensor"});
@@ -64,9 +94,10 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
                                         QString::fromStdString(object.id) +
                                         QStringLiteral("; allowed: ") + known);
   }
-  robot.pad.friction = friction->mu;
-  robot.pad.radiusScale = friction->delta;
-  robot.pad.viscousPerArea = friction->viscousPerArea;
+  robot.belief.mu = friction->mu;
+  robot.belief.delta = friction->delta;
+  robot.belief.viscousPerArea = friction->viscousPerArea;
+  robot.belief.sigma1 = friction->sigma1;
   const Vector2 half(0.5 * object.size[0], 0.5 * object.size[1]);
   const Vector2 defaultGrasp(-object.graspToCog[0], -object.graspToCog[1]);
   robot.graspPoint = optionalVector2(f, QStringLiteral("grasp_point"), -1.0, 1.0, defaultGrasp);
@@ -84,7 +115,8 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
   if (f.has(QStringLiteral("pad"))) {
     const JsonFields pad = f.child(QStringLiteral("pad"));
     pad.rejectUnknownKeys({"stiffness", "pressure_exponent", "radius_exponent",
-                           "bristle_stiffness_per_area", "rings", "sectors"});
+                           "bristle_stiffness_per_area", "rings", "sectors", "friction", "delta",
+                           "viscous_per_area", "viscous_saturation"});
     robot.padStiffness =
         pad.optionalNumber(QStringLiteral("stiffness"), 100.0, 1e6, robot.padStiffness);
     robot.pad.pressureExponent = pad.optionalNumber(QStringLiteral("pressure_exponent"), 1.0,
@@ -98,6 +130,7 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
     robot.pad.sectors =
         static_cast<int>(pad.optionalNumber(QStringLiteral("sectors"), 4, 256, robot.pad.sectors));
   }
+  readPlantFriction(f, robot);
   if (f.has(QStringLiteral("gripper"))) {
     const JsonFields g = f.child(QStringLiteral("gripper"));
     g.rejectUnknownKeys({"max_force", "max_width", "max_speed", "command_rate", "force_loop_gain"});

@@ -38,9 +38,14 @@ RunMetadata recordingMetadata(const drivers::sim::ScenarioSpec& scenario,
         break;
     }
     robot.robot = spec.robot;
-    robot.mu = spec.pad.friction;
-    robot.delta = spec.pad.radiusScale;
-    robot.viscousPerArea = spec.pad.viscousPerArea;
+    robot.mu = spec.belief.mu;  // what the controller believed
+    robot.delta = spec.belief.delta;
+    robot.viscousPerArea = spec.belief.viscousPerArea;
+    robot.sigma1 = spec.belief.sigma1;
+    robot.plantMu = spec.pad.friction;  // what the world was
+    robot.plantDelta = spec.pad.radiusScale;
+    robot.plantViscousPerArea = spec.pad.viscousPerArea;
+    robot.plantViscousSaturation = spec.pad.viscousSaturation;
     robot.fingerOffset = scenario.object.width;
     robot.initialGripReference = spec.startsHolding ? spec.initialGrip : 0.0;
     m.robots.push_back(robot);

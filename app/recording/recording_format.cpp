@@ -229,14 +229,24 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
   for (const RobotRunInfo& robot : metadata.robots) {
     QJsonArray machines;
     for (const std::string& machine : robot.machines) machines.append(text(machine));
-    robots.append(
-        QJsonObject{{QStringLiteral("machines"), machines},
-                    {QStringLiteral("robot"), text(robot.robot)},
-                    {QStringLiteral("mu"), robot.mu},
-                    {QStringLiteral("delta"), robot.delta},
-                    {QStringLiteral("viscous_per_area"), robot.viscousPerArea},
-                    {QStringLiteral("finger_offset"), robot.fingerOffset},
-                    {QStringLiteral("initial_grip_reference"), robot.initialGripReference}});
+    QJsonObject entry{{QStringLiteral("machines"), machines},
+                      {QStringLiteral("robot"), text(robot.robot)},
+                      {QStringLiteral("mu"), robot.mu},
+                      {QStringLiteral("delta"), robot.delta},
+                      {QStringLiteral("viscous_per_area"), robot.viscousPerArea},
+                      {QStringLiteral("sigma1"), robot.sigma1},
+                      {QStringLiteral("finger_offset"), robot.fingerOffset},
+                      {QStringLiteral("initial_grip_reference"), robot.initialGripReference}};
+    if (std::isfinite(robot.plantMu)) {
+      // What the world's pad really was (the controller's belief is above).
+      entry.insert(QStringLiteral("plant"),
+                   QJsonObject{{QStringLiteral("mu"), robot.plantMu},
+                               {QStringLiteral("delta"), robot.plantDelta},
+                               {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
+                               {QStringLiteral("viscous_saturation"),
+                                robot.plantViscousSaturation}});
+    }
+    robots.append(entry);
   }
   QJsonArray eventArray;
   for (const RecordedEvent& event : events) eventArray.append(eventJson(event));
@@ -312,6 +322,15 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
       info.mu = r.number(QStringLiteral("mu"), 1e-6, kAnyNumber);
       info.delta = r.number(QStringLiteral("delta"), 1e-9, kAnyNumber);
       info.viscousPerArea = r.number(QStringLiteral("viscous_per_area"), 0.0, kAnyNumber);
+      info.sigma1 = r.optionalNumber(QStringLiteral("sigma1"), 0.0, kAnyNumber, 0.0);
+      if (r.has(QStringLiteral("plant"))) {
+        const JsonFields plant = r.child(QStringLiteral("plant"));
+        info.plantMu = plant.number(QStringLiteral("mu"), 0.0, kAnyNumber);
+        info.plantDelta = plant.number(QStringLiteral("delta"), 0.0, kAnyNumber);
+        info.plantViscousPerArea = plant.number(QStringLiteral("viscous_per_area"), 0.0, kAnyNumber);
+        info.plantViscousSaturation =
+            plant.number(QStringLiteral("viscous_saturation"), 0.0, kAnyNumber);
+      }
       info.fingerOffset = r.number(QStringLiteral("finger_offset"), 0.0, kAnyNumber);
       info.initialGripReference =
           r.number(QStringLiteral("initial_grip_reference"), 0.0, kAnyNumber);

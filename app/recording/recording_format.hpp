@@ -19,6 +19,7 @@
 #include <QJsonObject>
 #include <QString>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,7 +56,14 @@ struct RobotRunInfo {
   double mu = 0.85;                   // μ
   double delta = 1.83e-3;             // δ (m·N^−γ)
   double viscousPerArea = 3.47e8;     // β_a
+  double sigma1 = 0.0;                // σ1 constant (N·m·s/rad); 0: Eq. 11 with β_a
   double fingerOffset = 0.05;         // m, distance between the contact centres
+  // The simulated world's own pad (SPEC §9.2), for the record only: a replay never reads it.
+  // NaN when the run had no simulated world or the sidecar predates it.
+  double plantMu = std::numeric_limits<double>::quiet_NaN();
+  double plantDelta = std::numeric_limits<double>::quiet_NaN();
+  double plantViscousPerArea = std::numeric_limits<double>::quiet_NaN();
+  double plantViscousSaturation = std::numeric_limits<double>::quiet_NaN();
   double initialGripReference = 0.0;  // N, GripController::reset() value at the start
 };
 

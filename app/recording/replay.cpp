@@ -139,7 +139,8 @@ RobotController::RobotController(const core::LimitSurfaceCurves& curves,
                                  const RobotRunInfo& robot)
     : parameters_(parameters),
       estimator_(curves, core::graspEstimatorParameters(parameters, robot.mu, robot.delta,
-                                                        robot.viscousPerArea, robot.fingerOffset)),
+                                                        robot.viscousPerArea, robot.sigma1,
+                                                        robot.fingerOffset)),
       grip_(core::gripControllerParameters(parameters)) {
   grip_.reset(robot.initialGripReference);
 }

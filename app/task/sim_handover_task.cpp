@@ -96,8 +96,9 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
     Robot& robot = robots_[i];
     robot.estimator = std::make_unique<core::GraspEstimator>(
         *curves_,
-        core::graspEstimatorParameters(parameters, spec.pad.friction, spec.pad.radiusScale,
-                                       spec.pad.viscousPerArea, scenario.object.width));
+        core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
+                                       spec.belief.viscousPerArea, spec.belief.sigma1,
+                                       scenario.object.width));
     graspPoints_[i] = spec.graspPoint;
   }
   switch (scenario.task) {
@@ -163,8 +164,9 @@ void SimHandoverTask::adopt(const core::ControlParameters& parameters,
     Robot& robot = robots_[i];
     const sim::RobotSpec& spec = scenario_.robots[i];
     robot.estimator->setParameters(
-        core::graspEstimatorParameters(parameters, spec.pad.friction, spec.pad.radiusScale,
-                                       spec.pad.viscousPerArea, scenario_.object.width));
+        core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
+                                       spec.belief.viscousPerArea, spec.belief.sigma1,
+                                       scenario_.object.width));
     core::GripControllerParameters grip = core::gripControllerParameters(parameters);
     grip.maxForce = std::min(grip.maxForce, spec.gripper.maxForce);  // the device's own limit
     robot.grip.setParameters(grip);

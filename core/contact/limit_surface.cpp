@@ -184,7 +184,9 @@ ContactLimitSurface evaluateContact(const LimitSurfaceCurves& curves,
   contact.generalizedTorque = tau - contact.corDistance * ft;
   const double rho2 = contact.contactRadius * contact.contactRadius;
   contact.viscousCoefficient =
-      std::numbers::pi * rho2 * rho2 * friction.viscousPerArea * (cor * cor + 0.5);
+      friction.viscousCoefficient > 0.0
+          ? friction.viscousCoefficient  // σ1 constant (SPEC §9.1)
+          : std::numbers::pi * rho2 * rho2 * friction.viscousPerArea * (cor * cor + 0.5);
 
   const double forceRatio = ft / contact.maxTangentialForce;  // f̃
   const double torqueRatio = tau / contact.maxTorsion;        // τ̃

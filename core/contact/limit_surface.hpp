@@ -59,6 +59,9 @@ struct ContactFriction {
   double delta = 1.83e-3;          // δ, contact radius scale ρ = δ·f_n^γ (m·N^−γ)
   double gamma = 0.254;            // γ, contact radius exponent
   double viscousPerArea = 3.47e8;  // β_a, viscous friction per unit area (Eq. 11)
+  // σ1 as one constant per fingertip (N·m·s/rad), as the authors' released observer runs it
+  // (SPEC §9.1); 0: σ1 from Eq. 11 with β_a.
+  double viscousCoefficient = 0.0;
   double contactThreshold = 0.03;  // below this normal force (N) the finger is not in contact
 };
 

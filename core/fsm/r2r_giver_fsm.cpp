@@ -1,5 +1,5 @@
 // R2R giver: Init → Wait ("presented") → Release (Eq. 17) → End ("grip released") or → Wait
-// (Eq. 18, abort: cue, then f_n,i) → Release (Eq. 17) …
+// (Eq. 18, abort: f_n,i and the cue, then SA) → Release (Eq. 17) …
 #include "fsm/r2r_giver_fsm.hpp"
 
 #include <cmath>
@@ -45,7 +45,10 @@ void R2rGiverFsm::enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out,
   state_ = next;
   motionTracker_.clear();
   settle_.reset();
-  if (next == R2rGiverState::Release) virtualAngle_.reset();  // ϑ_g from 0 (SPEC §2)
+  if (next == R2rGiverState::Release) {
+    virtualAngle_.reset();             // ϑ_g from 0 (SPEC §2)
+    initialGripForce_ = in.gripForce;  // f_n,i: the grip the ramp starts from (SPEC §9.3)
+  }
 }
 
 FsmOutput R2rGiverFsm::step(const FsmInputs& in) noexcept {
@@ -68,22 +71,21 @@ void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       if (initPhase_ == R2rGiverInitPhase::Settling) {
         const bool quiet = in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
         if (settle_.update(quiet, in.period, parameters_.settleTime)) {
-          initialGripForce_ = in.gripForce;  // f_n,i: what SA needs in this configuration
           initPhase_ = R2rGiverInitPhase::Presenting;
           motionTracker_.clear();
         }
       } else if (motionTracker_.done()) {
-        enter(R2rGiverState::Wait, in, out, "presented", {{"f_n,i", initialGripForce_}});
+        enter(R2rGiverState::Wait, in, out, "presented", {{"f_n", in.gripForce}});
         waitPhase_ = R2rGiverWaitPhase::Ready;
       }
       break;
     case R2rGiverState::Wait:
       if (waitPhase_ == R2rGiverWaitPhase::AbortCue) {
         // The own cue pushes and pulls the object: Eq. 17 is not armed until it is over.
-        if (motionTracker_.done()) waitPhase_ = R2rGiverWaitPhase::Recovered;
+        if (motionTracker_.done()) waitPhase_ = R2rGiverWaitPhase::Ready;
       } else if (giverPullCueDetected(pull, p.pullThreshold)) {
         enter(R2rGiverState::Release, in, out, "Eq. 17",
-              {{"f_pull,g", pull}, {"psi_p", p.pullThreshold}});
+              {{"f_pull,g", pull}, {"psi_p", p.pullThreshold}, {"f_n,i", in.gripForce}});
       }
       break;
     case R2rGiverState::Release:
@@ -123,14 +125,12 @@ void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
           out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
           break;
         case R2rGiverWaitPhase::AbortCue:
-          // SA again, and a forward-and-back cue towards the receiver (against the retreat).
-          out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+          // Back to f_n,i ("keeps the grip force to the initial one"), and a forward-and-back
+          // cue towards the receiver (against the retreat).
+          out.grip = detail::gripMode(GripMode::FixedForce, initialGripForce_);
           out.arm = motionTracker_.driveAlong(ArmMotionKind::Cue, -in.retreatDirection,
                                               parameters_.cueDistance, parameters_.cueDuration,
                                               true, in.completedMotionId);
-          break;
-        case R2rGiverWaitPhase::Recovered:
-          out.grip = detail::gripMode(GripMode::FixedForce, initialGripForce_);  // back to f_n,i
           break;
       }
       break;

@@ -1,6 +1,8 @@
-// The R2R giver state machine (paper §3.3, SPEC §5, Figure 4 bottom): hold in SA, record f_n,i,
-// present; on the receiver's pull cue (Eq. 17) ramp the grip down, watching the virtual sliding
-// angle ϑ_g (Eq. 18): grip at 0 first → End, ϑ_g over ψ_ϑ first → abort, cue, back to f_n,i.
+// The R2R giver state machine (paper §3.3, SPEC §5 and §9.3, Figure 4 bottom): hold in SA,
+// present, wait in SA (the grip follows the load once the receiver shares it); on the receiver's
+// pull cue (Eq. 17) record f_n,i and ramp the grip down, watching the virtual sliding angle ϑ_g
+// (Eq. 18): grip at 0 first → End; ϑ_g over ψ_ϑ first → abort: back to f_n,i while the abort cue
+// runs, then SA again in Wait while the receiver regrasps.
 #pragma once
 
 #include <cstdint>
@@ -13,21 +15,21 @@
 namespace handover::core::fsm {
 
 enum class R2rGiverState : std::uint8_t {
-  Init,     // SA dynamic; record f_n,i once the grasp is stable; present the object
-  Wait,     // wait for the receiver's cue (Eq. 17)
-  Release,  // release ramp at 0.3 N/s; ϑ_g = ∫ω_g dt from 0
+  Init,     // SA dynamic; present the object once the grasp is stable
+  Wait,     // SA dynamic; wait for the receiver's cue (Eq. 17)
+  Release,  // f_n,i = the grip on entry; release ramp at 0.3 N/s; ϑ_g = ∫ω_g dt from 0
   End,      // fully released (gripper open)
 };
 
 enum class R2rGiverInitPhase : std::uint8_t {
-  Settling,    // SA until the load is stable for settleTime; then f_n,i = f_n
+  Settling,    // SA until the load is stable for settleTime
   Presenting,  // relative motion by FsmInputs::presentDisplacement (zero: none)
 };
 
 enum class R2rGiverWaitPhase : std::uint8_t {
-  Ready,      // SA dynamic, Eq. 17 armed (first entry from Init)
-  AbortCue,   // after Eq. 18: SA dynamic, forward-and-back cue to the receiver; Eq. 17 not armed
-  Recovered,  // grip held at f_n,i (FixedForce), Eq. 17 armed
+  Ready,     // SA dynamic, Eq. 17 armed (from Init, and after an abort cue)
+  AbortCue,  // after Eq. 18: grip back to f_n,i (FixedForce) and the forward-and-back cue to the
+             // receiver; Eq. 17 not armed; then Ready (SPEC §9.3)
 };
 
 const char* stateName(R2rGiverState state);
@@ -50,7 +52,8 @@ class R2rGiverFsm {
   R2rGiverInitPhase initPhase() const { return initPhase_; }
   R2rGiverWaitPhase waitPhase() const { return waitPhase_; }
   bool finished() const { return state_ == R2rGiverState::End; }
-  double initialGripForce() const { return initialGripForce_; }  // f_n,i (N); NaN before
+  // f_n,i (N): the grip when Release was last entered; NaN before the first Release.
+  double initialGripForce() const { return initialGripForce_; }
   double virtualAngle() const { return virtualAngle_.angle(); }  // ϑ_g (rad)
   int aborts() const { return aborts_; }                         // Eq. 18 aborts so far
   std::uint32_t activeMotionId() const { return motionTracker_.activeId(); }

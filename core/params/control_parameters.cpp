@@ -79,12 +79,13 @@ SlipObserverParameters slipObserverParameters(const ControlParameters& p) {
 
 GraspEstimatorParameters graspEstimatorParameters(const ControlParameters& p, double mu,
                                                   double delta, double viscousPerArea,
-                                                  double fingerOffset) {
+                                                  double sigma1, double fingerOffset) {
   GraspEstimatorParameters e;
   e.friction.mu = mu;
   e.friction.delta = delta;
   e.friction.gamma = p.radiusExponent;
   e.friction.viscousPerArea = viscousPerArea;
+  e.friction.viscousCoefficient = sigma1;
   e.friction.contactThreshold = p.contactThreshold;
   e.staticMargin = p.staticMargin;
   e.virtualFrictionScale = p.virtualFrictionScale;

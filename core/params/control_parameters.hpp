@@ -70,10 +70,11 @@ const ParameterBinding* findParameterBinding(std::string_view key);
 
 GripControllerParameters gripControllerParameters(const ControlParameters& p);
 SlipObserverParameters slipObserverParameters(const ControlParameters& p);
-// The estimator's parameters for one fingertip–object pair (μ, δ, β_a from the object database).
+// The estimator's parameters for one fingertip–object pair (μ, δ, β_a and, where the database
+// has one, the constant σ1 — 0 for Eq. 11 — from the object database).
 GraspEstimatorParameters graspEstimatorParameters(const ControlParameters& p, double mu,
                                                   double delta, double viscousPerArea,
-                                                  double fingerOffset);
+                                                  double sigma1, double fingerOffset);
 
 // (ν_w − ν_s)·|f_z,i^w|: the hysteresis of Eqs. 14–15 for an object of this weight (N); it must
 // exceed the force noise (SPEC §6).

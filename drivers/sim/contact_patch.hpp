@@ -1,7 +1,8 @@
 // One soft fingertip contact of the simulated world: the contact disc (radius ρ = δ·f_n^γ,
 // pressure p(r) ∝ (1 − (r/ρ)^k)^(1/k)) split into elements, each with its own LuGre bristle
-// state, local Coulomb limit and viscous friction β_a per unit area. The contact's force and
-// torque are the sum over the elements, so the limit surface is an outcome, not an input.
+// state, local Coulomb limit and a viscous stress that is β_a·v at slow slip and saturates at a
+// multiple of the local Coulomb stress (SPEC §9.2). The contact's force and torque are the sum
+// over the elements, so the limit surface is an outcome, not an input.
 // Written independently of the controller's model (core/contact): no code is shared.
 #pragma once
 
@@ -17,7 +18,11 @@ struct PadProperties {
   double radiusScale = 1.83e-3;          // δ: ρ = δ·f_n^γ (m·N^−γ)
   double radiusExponent = 0.254;         // γ
   double pressureExponent = 4.0;         // k of the pressure distribution
-  double viscousPerArea = 3.47e8;        // β_a (N·s/m³): viscous stress β_a·v
+  double viscousPerArea = 3.47e8;        // β_a (N·s/m³): viscous stress β_a·v at slow slip
+  // c: the viscous stress of an element saturates at c·μ·p (p its pressure), as
+  // c·μ·p·tanh(β_a·v / (c·μ·p)) — rubber-like, so that a contact slides at a few times its
+  // Coulomb force however fast (SPEC §9.2). 0: no saturation, the linear β_a·v.
+  double viscousSaturation = 1.2;
   double bristleStiffnessPerArea = 5e9;  // k_b (N/m³): element stiffness k_b·A
   int rings = 8;                         // radial divisions of the disc
   int sectors = 16;                      // angular divisions

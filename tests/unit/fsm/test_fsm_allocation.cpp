@@ -77,7 +77,7 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
   giver.run(0.01);  // Release
   giver.in.pullForce = 0.0;
   giver.in.virtualSlipVelocity = 1.0;
-  giver.run(0.2);  // Eq. 18 → Wait, cue done → Recovered
+  giver.run(0.2);  // Eq. 18 → Wait, cue done → Ready (SA)
   giver.in.virtualSlipVelocity = 0.0;
   giver.in.pullForce = 1.0;
   giver.run(0.01);

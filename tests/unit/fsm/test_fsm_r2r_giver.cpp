@@ -1,7 +1,10 @@
-// R2R giver state machine (paper §3.3): record f_n,i and present in Init, the pull cue (Eq. 17),
-// the release ramp with the virtual sliding angle ϑ_g (Eq. 18): abort, cue and back to f_n,i on
-// the first attempt, a successful release on the second; and the precedence of "grip released".
+// R2R giver state machine (paper §3.3, SPEC §9.3): settle and present in Init, SA in Wait, the
+// pull cue (Eq. 17) records f_n,i, the release ramp with the virtual sliding angle ϑ_g (Eq. 18):
+// abort, back to f_n,i with the cue, then SA again on the first attempt, a successful release
+// from where SA has the grip on the second; and the precedence of "grip released".
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "fsm_test_support.hpp"
 
@@ -11,7 +14,7 @@ namespace {
 using testing::Driver;
 using testing::labelIs;
 
-TEST(R2rGiverFsm, InitRecordsTheGripForceThenPresents) {
+TEST(R2rGiverFsm, InitSettlesThenPresents) {
   R2rGiverFsm fsm;
   Driver<R2rGiverFsm> d(fsm);
   d.idealGripper = true;
@@ -24,7 +27,7 @@ TEST(R2rGiverFsm, InitRecordsTheGripForceThenPresents) {
   EXPECT_EQ(fsm.initPhase(), R2rGiverInitPhase::Settling);
   EXPECT_EQ(out.arm.kind, ArmMotionKind::Stop);
   ASSERT_TRUE(d.tickUntil([&] { return fsm.initPhase() == R2rGiverInitPhase::Presenting; }, 100));
-  EXPECT_DOUBLE_EQ(fsm.initialGripForce(), 3.0);  // f_n,i
+  EXPECT_TRUE(std::isnan(fsm.initialGripForce()));  // f_n,i: only when Release is entered
   out = d.tick();
   EXPECT_EQ(out.arm.kind, ArmMotionKind::Present);
   EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.0, 0.15, 0.05)));
@@ -37,7 +40,7 @@ TEST(R2rGiverFsm, InitRecordsTheGripForceThenPresents) {
   d.in.pullForce = 0.0;
   ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rGiverState::Wait; }, 600));
   EXPECT_TRUE(labelIs(d.events.back(), "Init", "Wait", "presented"));
-  EXPECT_DOUBLE_EQ(d.events.back().value("f_n,i"), 3.0);
+  EXPECT_DOUBLE_EQ(d.events.back().value("f_n"), 3.0);
   EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::Ready);
   EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
 }
@@ -47,20 +50,22 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   Driver<R2rGiverFsm> d(fsm);
   d.minGrip = 3.0;
   ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Wait));
-  const double fni = fsm.initialGripForce();
-  ASSERT_DOUBLE_EQ(fni, 3.0);
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);  // SA in Wait (SPEC §9.3)
 
   // Small pulls are not the cue.
   d.in.pullForce = 0.6;
   d.tickFor(0.2);
   EXPECT_EQ(fsm.state(), R2rGiverState::Wait);
 
-  // The receiver's cue: Eq. 17 → Release, ramp at 0.3 N/s, ϑ_g from 0.
+  // The receiver's cue: Eq. 17 → Release, f_n,i = the grip now, ramp at 0.3 N/s, ϑ_g from 0.
   d.in.pullForce = 0.7;
   FsmOutput out = d.tick();
   ASSERT_TRUE(out.transition);
   EXPECT_TRUE(labelIs(*out.transition, "Wait", "Release", "Eq. 17"));
   EXPECT_DOUBLE_EQ(out.transition->value("f_pull,g"), 0.7);
+  const double fni = fsm.initialGripForce();
+  EXPECT_DOUBLE_EQ(fni, 3.0);
+  EXPECT_DOUBLE_EQ(out.transition->value("f_n,i"), fni);
   EXPECT_EQ(out.grip.mode, GripMode::ReleaseRamp);
   EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);
   d.in.pullForce = 0.1;
@@ -84,10 +89,11 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   EXPECT_EQ(fsm.aborts(), 1);
   EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::AbortCue);
 
-  // SA again and the forward-and-back cue towards the receiver; the pulls the cue causes are not
-  // taken as Eq. 17.
+  // Back to f_n,i and the forward-and-back cue towards the receiver; the pulls the cue causes
+  // are not taken as Eq. 17.
   out = d.last;
-  EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
+  EXPECT_EQ(out.grip.mode, GripMode::FixedForce);
+  EXPECT_DOUBLE_EQ(out.grip.fixedForce, fni);
   EXPECT_EQ(out.arm.kind, ArmMotionKind::Cue);
   EXPECT_TRUE(out.arm.returnToStart);
   EXPECT_DOUBLE_EQ(out.arm.duration, 0.2);
@@ -97,28 +103,34 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   d.tickFor(0.2);
   EXPECT_EQ(fsm.state(), R2rGiverState::Wait);
   d.in.pullForce = 0.0;
-  ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Recovered; }, 200));
+  EXPECT_DOUBLE_EQ(d.gripper.forceReference(), fni);  // back at f_n,i while the cue runs
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Ready; }, 200));
   EXPECT_EQ(d.arm.started(), 2);  // present + cue
 
-  // Back to the recorded grip f_n,i.
-  d.tick();
-  EXPECT_EQ(d.last.grip.mode, GripMode::FixedForce);
-  EXPECT_DOUBLE_EQ(d.last.grip.fixedForce, fni);
-  EXPECT_DOUBLE_EQ(d.gripper.forceReference(), fni);
+  // Then SA again: the grip follows the load while the receiver regrasps (here the receiver
+  // carries more of it: f_nLS 1.2 N).
+  d.minGrip = 1.2;
+  d.tickFor(0.5);
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
   EXPECT_EQ(d.last.arm.kind, ArmMotionKind::Stop);
+  EXPECT_NEAR(d.gripper.forceReference(), 1.2, 0.1);
 
-  // The receiver regrasped and cues again: second release, no virtual slip, grip reaches 0.
+  // The receiver regrasped and cues again: second release from where SA has the grip (f_n,i is
+  // recorded anew), no virtual slip, grip reaches 0.
   d.in.pullForce = 0.9;
   d.tick();
   ASSERT_EQ(fsm.state(), R2rGiverState::Release);
   EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);  // reset on entering Release
+  const double secondFni = fsm.initialGripForce();
+  EXPECT_NEAR(secondFni, 1.2, 0.1);
   d.in.pullForce = 0.0;
   d.in.virtualSlipVelocity = 0.005;  // a little, far from ψ_ϑ over the ramp
   const double secondStart = d.now();
   ASSERT_TRUE(d.tickUntil([&] { return fsm.state() != R2rGiverState::Release; }, 20000));
   const TransitionEvent end = d.events.back();
   EXPECT_TRUE(labelIs(end, "Release", "End", "grip released"));
-  EXPECT_NEAR(end.time - secondStart, (fni - 0.03) / 0.3, 0.01);  // measured < contact threshold
+  // From f_n,i at 0.3 N/s until the measured grip is under the contact threshold.
+  EXPECT_NEAR(end.time - secondStart, (secondFni - 0.03) / 0.3, 0.01);
   EXPECT_LT(std::abs(end.value("theta_g")), 0.087);
   EXPECT_TRUE(fsm.finished());
   EXPECT_EQ(fsm.aborts(), 1);
@@ -181,7 +193,7 @@ TEST(R2rGiverFsm, AbortCueIsIssuedAgainAfterAFaultStopsIt) {
   d.tick();
   EXPECT_NE(fsm.activeMotionId(), first);
   EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::AbortCue);
-  ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Recovered; }, 250));
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Ready; }, 250));
 }
 
 }  // namespace

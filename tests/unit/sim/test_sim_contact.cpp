@@ -1,6 +1,7 @@
 // The simulated soft contact's emergent limit surface: slow rotations about different centres
 // of rotation, imposed on the distributed LuGre patch until every element slides, give friction
-// loads on SPEC §1's curves (k = 4) within 3%.
+// loads on SPEC §1's curves (k = 4) within 3%; and the plant's own, velocity-saturating viscous
+// law against SPEC §9.2's three conditions.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,12 +18,12 @@ struct Sweep {
 };
 
 // Rotate the pad about a CoR at c̃·ρ along x at `rate` for `seconds`, then read the load.
-Sweep sweepAbout(ContactPatch& patch, double normalForce, double cor, double rate, double seconds) {
+Sweep sweepAbout(ContactPatch& patch, double normalForce, double cor, double rate, double seconds,
+                 double h = 1e-3) {
   patch.resetBristles();
   const double rho = patch.contactRadius(normalForce);
   const Vector2 centre(cor * rho, 0.0);
   const Vector2 velocity = -rate * Vector2(-centre.y(), centre.x());  // −ω·⊥(C): about C
-  const double h = 1e-3;
   for (int i = 0; i < static_cast<int>(seconds / h); ++i)
     patch.commit(normalForce, velocity, rate, h);
   const double mu = patch.properties().friction;
@@ -73,17 +74,18 @@ TEST(SimContact, SteadySlidingEqualsTheCoulombSweepAndRadiusFollowsTheForceLaw) 
   EXPECT_NEAR(s.torque, std::abs(coulomb.torsion) / (0.85 * xi * rho * fn), 3e-3);
 }
 
-TEST(SimContact, ViscousFrictionMatchesBetaA) {
+TEST(SimContact, ViscousFrictionMatchesBetaAAtSlowSlip) {
   PadProperties pad;  // β_a = 3.47e8
   ContactPatch patch(pad);
   const double fn = 2.0;
   const double rho = patch.contactRadius(fn);
-  // In steady sliding at speed v the viscous part adds β_a·π·ρ²·v (translation) and
-  // β_a·(π·ρ⁴/2)·ω (rotation about the centre); compare with and without viscosity.
+  // In steady slow sliding at speed v the viscous part adds β_a·π·ρ²·v (translation) and
+  // β_a·(π·ρ⁴/2)·ω (rotation about the centre); compare with and without viscosity. (At 20 µm/s
+  // the viscous stress is 5 % of where it saturates: tanh is linear there within 0.1 %.)
   PadProperties dry = pad;
   dry.viscousPerArea = 0.0;
   ContactPatch dryPatch(dry);
-  const double v = 2e-4;
+  const double v = 2e-5;
   for (int i = 0; i < 4000; ++i) {
     patch.commit(fn, Vector2(v, 0.0), 0.0, 1e-3);
     dryPatch.commit(fn, Vector2(v, 0.0), 0.0, 1e-3);
@@ -104,6 +106,149 @@ TEST(SimContact, TrueMinimumNormalForceBracketsTheLimit) {
   PadLoad pureForce;
   pureForce.force = Vector2(1.7, 0.0);
   EXPECT_NEAR(patch.minimumNormalForce(pureForce), 1.7 / 0.85, 0.01 * 2.0);
+}
+
+// The plant's pad for the SIA5F fingertips on box C (objects.json: μ 0.65, δ 4.8 mm, σ1 0.02
+// per fingertip): β_a for which Eq. 11 gives σ1 at the scenario's 11 N grip (5.5 N per finger).
+PadProperties sia5fOnBoxC() {
+  PadProperties pad;
+  pad.friction = 0.65;
+  pad.radiusScale = 4.8e-3;
+  const double rho = pad.radiusScale * std::pow(5.5, pad.radiusExponent);
+  pad.viscousPerArea = 0.02 / (0.5 * M_PI * std::pow(rho, 4.0));
+  return pad;
+}
+PadProperties iiwaOnBoxC() {
+  PadProperties pad;
+  pad.friction = 0.57;
+  pad.viscousPerArea = 2.61e8;
+  return pad;
+}
+
+// The viscous (velocity-dependent) load of steady motion: wet minus dry patch, same motion.
+PadLoad viscousLoad(const PadProperties& pad, double fn, const Vector2& velocity, double rate,
+                    double seconds) {
+  PadProperties dry = pad;
+  dry.viscousPerArea = 0.0;
+  ContactPatch wet(pad);
+  ContactPatch dryPatch(dry);
+  const double h = 1e-3;
+  for (int i = 0; i < static_cast<int>(seconds / h); ++i) {
+    wet.commit(fn, velocity, rate, h);
+    dryPatch.commit(fn, velocity, rate, h);
+  }
+  PadLoad load;
+  load.force = wet.fingertipLoad().force - dryPatch.fingertipLoad().force;
+  load.torsion = wet.fingertipLoad().torsion - dryPatch.fingertipLoad().torsion;
+  return load;
+}
+
+// SPEC §9.2 (a): at |ω| ≤ 0.1 rad/s the plant's rotational damping (viscous torsion / ω, about
+// the contact centre) is within 20 % of the σ1 the observer uses for that pad: the constant 0.02
+// for the SIA5F, Eq. 11 (β_a·π·ρ⁴/2 at c̃ = 0) for the iiwa, at the grips these pads hold with.
+TEST(SimContact, RotationalDampingAtSlowSlipIsTheObserversSigma1) {
+  struct Case {
+    const char* name;
+    PadProperties pad;
+    double fn;      // per finger
+    double sigma1;  // what the observer uses, per fingertip
+  };
+  const PadProperties iiwa = iiwaOnBoxC();
+  const auto eq11 = [&](double fn) {
+    const double rho = iiwa.radiusScale * std::pow(fn, iiwa.radiusExponent);
+    return 0.5 * M_PI * std::pow(rho, 4.0) * iiwa.viscousPerArea;
+  };
+  const Case cases[] = {{"SIA5F on C, 11 N", sia5fOnBoxC(), 5.5, 0.02},
+                        {"iiwa on C, 12.5 N", iiwa, 6.25, eq11(6.25)},
+                        {"iiwa on C, 3 N", iiwa, 1.5, eq11(1.5)}};
+  for (const Case& c : cases) {
+    for (const double rate : {0.01, 0.05, 0.1}) {
+      const PadLoad load = viscousLoad(c.pad, c.fn, Vector2::Zero(), rate, 3.0);
+      const double damping = std::abs(load.torsion) / rate;
+      EXPECT_NEAR(damping, c.sigma1, 0.2 * c.sigma1) << c.name << " at " << rate << " rad/s";
+    }
+  }
+}
+
+// SPEC §9.2 (b): sliding at 1 N grip (0.5 N per finger) and 6 mm/s — the R2R receiver's regrasp —
+// needs at most 2.5·μ·f_n (Coulomb and viscous together), on both pads. With the linear law the
+// iiwa's β_a would need about 20 times its Coulomb force.
+TEST(SimContact, SlidingAtTheRegraspSpeedNeedsAFewTimesTheCoulombForce) {
+  for (const PadProperties& pad : {iiwaOnBoxC(), sia5fOnBoxC()}) {
+    ContactPatch patch(pad);
+    const double fn = 0.5;
+    for (int i = 0; i < 2000; ++i) patch.commit(fn, Vector2(6e-3, 0.0), 0.0, 1e-3);
+    const double drag = patch.fingertipLoad().force.norm();
+    EXPECT_LE(drag, 2.5 * pad.friction * fn) << "mu " << pad.friction;
+    EXPECT_GT(drag, pad.friction * fn);  // and more than Coulomb alone: it is still viscous
+    PadProperties linear = pad;
+    linear.viscousSaturation = 0.0;
+    ContactPatch linearPatch(linear);
+    for (int i = 0; i < 2000; ++i) linearPatch.commit(fn, Vector2(6e-3, 0.0), 0.0, 1e-3);
+    EXPECT_GT(linearPatch.fingertipLoad().force.norm(), drag);
+  }
+}
+
+// SPEC §9.2 (c): with the saturating viscous law on, the limit surface that emerges from slow
+// rotations stays within 3 % of SPEC §1's curves, for both R2R pads. "Slow": no element moves
+// faster than 1 µm/s (the iiwa's β_a·A is ≈ 5 N per mm/s of a 3 N contact), 2 rad in 20 000
+// implicit bristle steps.
+TEST(SimContact, EmergentLimitSurfaceWithTheViscousLawStaysWithinThreePercent) {
+  const core::LimitSurfaceCurves reference(4.0);
+  for (const PadProperties& pad : {iiwaOnBoxC(), sia5fOnBoxC()}) {
+    ContactPatch patch(pad);
+    const double fn = 3.0;
+    for (const double cor : {0.0, 0.25, 1.0, 2.0, 5.0, 20.0}) {
+      const double rate = 1e-6 / ((cor + 1.0) * patch.contactRadius(fn));
+      const Sweep s = sweepAbout(patch, fn, cor, rate, 2.0 / rate, 1e-4 / rate);
+      const double expectedForce = std::abs(reference.normalisedForce(cor));
+      const double expectedTorque = reference.normalisedTorque(cor);
+      EXPECT_NEAR(s.force, expectedForce, 0.03 * std::max(expectedForce, 0.1))
+          << "f~ at c~=" << cor << " mu " << pad.friction;
+      EXPECT_NEAR(s.torque, expectedTorque, 0.03 * std::max(expectedTorque, 0.1))
+          << "tau~ at c~=" << cor << " mu " << pad.friction;
+    }
+  }
+}
+
+// The Newton solver of the plant needs the contact's Jacobian: with the saturating law its
+// viscous part is the derivative of the viscous load (checked against central differences, with
+// the bristles made negligible, at speeds where the law is saturated and where it is not).
+TEST(SimContact, ViscousJacobianIsTheDerivativeOfTheSaturatingLaw) {
+  PadProperties pad = iiwaOnBoxC();
+  pad.bristleStiffnessPerArea = 1.0;  // the bristles' frozen divisor is not part of this check
+  const ContactPatch patch(pad);
+  const double fn = 0.5;
+  for (const double scale : {1e-5, 1e-3, 1.0}) {  // linear, transition, saturated
+    const Vector2 v = scale * Vector2(4e-3, -2e-3);
+    const double w = scale * 0.3;
+    const ContactPatch::Response base = patch.respond(fn, v, w, 1e-3);
+    for (int k = 0; k < 3; ++k) {
+      const double step = (k < 2 ? 1e-4 : 0.03) * scale;
+      Vector2 vp = v, vm = v;
+      double wp = w, wm = w;
+      if (k < 2) {
+        vp[k] += step;
+        vm[k] -= step;
+      } else {
+        wp += step;
+        wm -= step;
+      }
+      const ContactPatch::Response plus = patch.respond(fn, vp, wp, 1e-3);
+      const ContactPatch::Response minus = patch.respond(fn, vm, wm, 1e-3);
+      const Eigen::Vector3d numeric =
+          (Eigen::Vector3d(plus.onObject.force.x(), plus.onObject.force.y(),
+                           plus.onObject.torsion) -
+           Eigen::Vector3d(minus.onObject.force.x(), minus.onObject.force.y(),
+                           minus.onObject.torsion)) /
+          (2.0 * step);
+      for (int r = 0; r < 3; ++r) {
+        const double size = base.jacobian.row(r).cwiseAbs().maxCoeff();
+        EXPECT_NEAR(base.jacobian(r, k), numeric[r], 1e-3 * size)
+            << "scale " << scale << " row " << r << " column " << k;
+      }
+    }
+  }
 }
 
 }  // namespace
