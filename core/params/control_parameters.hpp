@@ -48,7 +48,7 @@ struct ControlParameters {
   double cueDuration = 0.2;          // s, each way of a cue
   double moveBackDistance = 0.02;    // m, H2R MoveBack
   double moveBackDuration = 0.3;     // s
-  double regraspDuration = 1.0;      // s, R2R receiver Regrasp slide
+  double regraspDuration = 4.0;      // s, R2R receiver Regrasp slide (paper: 2.5 cm in ≈ 4 s)
   double presentDuration = 1.0;      // s, R2R giver presentation
   double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
   double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count: with
