@@ -11,10 +11,10 @@ add_library(handover_app STATIC
   runtime/telemetry.cpp
   runtime/tick_task.cpp
   runtime/machine_kind.cpp
-  task/pose_servo.cpp
   task/sim_handover_task.cpp
   vision/camera_snapshot.cpp
   vision/eye_in_hand.cpp
+  vision/object_targets.cpp
   vision/sim_vision_stage.cpp
   vision/vision_thread.cpp
 )
@@ -28,18 +28,22 @@ handover_use_precompiled_headers(handover_app)
 set_source_files_properties(task/sim_handover_task.cpp PROPERTIES
   COMPILE_DEFINITIONS "HANDOVER_TARGET_DIR=\"${HANDOVER_TARGET_DIR}\"")
 
-# The target image of every object of resources/objects.json at its grasp configuration, seen
-# by the simulated eye-in-hand camera (app/vision/eye_in_hand.hpp), rendered at build time into
-# the same folder as the simulated catalogue's (drivers/sim_camera).
+# The target images of every object of resources/objects.json, seen by the simulated eye-in-hand
+# camera (app/vision/eye_in_hand.hpp) at its default grasp and at each grasp robots[0] of a
+# shipped scenario servos to (app/vision/object_targets.hpp), rendered at build time into the
+# same folder as the simulated catalogue's (drivers/sim_camera).
 add_executable(handover_make_object_targets vision/make_object_targets.cpp)
 target_link_libraries(handover_make_object_targets PRIVATE handover_app handover_warnings)
 handover_use_precompiled_headers(handover_make_object_targets)
 set(HANDOVER_OBJECTS_JSON "${CMAKE_SOURCE_DIR}/resources/objects.json")
+set(HANDOVER_SCENARIO_DIR "${CMAKE_SOURCE_DIR}/resources/scenarios")
+file(GLOB HANDOVER_SCENARIO_FILES CONFIGURE_DEPENDS "${HANDOVER_SCENARIO_DIR}/*.json")
 add_custom_command(
   OUTPUT "${HANDOVER_TARGET_DIR}/object_targets.stamp"
-  COMMAND handover_make_object_targets "${HANDOVER_OBJECTS_JSON}" "${HANDOVER_TARGET_DIR}"
+  COMMAND handover_make_object_targets "${HANDOVER_OBJECTS_JSON}" "${HANDOVER_SCENARIO_DIR}"
+          "${HANDOVER_TARGET_DIR}"
   COMMAND ${CMAKE_COMMAND} -E touch "${HANDOVER_TARGET_DIR}/object_targets.stamp"
-  DEPENDS handover_make_object_targets "${HANDOVER_OBJECTS_JSON}"
+  DEPENDS handover_make_object_targets "${HANDOVER_OBJECTS_JSON}" ${HANDOVER_SCENARIO_FILES}
   COMMENT "Rendering the objects' target images (eye-in-hand grasp view)")
 add_custom_target(handover_object_targets ALL
   DEPENDS "${HANDOVER_TARGET_DIR}/object_targets.stamp")

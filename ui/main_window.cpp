@@ -591,14 +591,16 @@ void MainWindow::applySelection(ScenarioSelection selection) {
     limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
                                          parameters_->values().pressureExponent));
     cursor_->configure(robots);
-    const bool hasCamera =
-        !machines.empty() && !machines[0].empty() && machines[0][0] == app::MachineKind::H2R;
+    // robots[0] servos through its eye-in-hand camera as the H2R robot and the R2R receiver.
+    const bool hasCamera = !machines.empty() && !machines[0].empty() &&
+                           (machines[0][0] == app::MachineKind::H2R ||
+                            machines[0][0] == app::MachineKind::R2RReceiver);
     if (hasCamera) {
       camera_->clear();
     } else {
       camera_->setNoCamera(
-          QStringLiteral("No eye-in-hand camera in this task (the H2R robot "
-                         "carries it)"));
+          QStringLiteral("No eye-in-hand camera in this task (the H2R robot and the R2R "
+                         "receiver carry one)"));
     }
   }
   showBanner(QString(), false);

@@ -3,11 +3,10 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
-#include "config/json_fields.hpp"
 #include "fsm/estimate_inputs.hpp"
+#include "vision/object_targets.hpp"
 #include "vision/target_image.hpp"
 
 namespace handover::app {
@@ -34,27 +33,16 @@ Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
   return n > 1e-9 ? Eigen::Vector3d(-y / n) : Eigen::Vector3d(0.0, 0.0, 0.0);
 }
 
-std::string formatted(double value) {
-  return formatNumber(value).toStdString();
-}
-
-// The H2R robot's camera: the object's textured shape, its target image (rendered at build time
-// by handover_make_object_targets at the object's default grasp), the pipeline with t_f, λ, ε_v.
+// robots[0]'s camera (H2R robot, R2R receiver): the object's textured shape, the target image of
+// robots[0]'s grasp (rendered at build time by handover_make_object_targets: each object's default
+// grasp and the grasps of the shipped scenarios; vision/object_targets.hpp, which throws naming
+// the grasps there when none matches), the pipeline with t_f, λ, ε_v.
 std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenario,
                                                 const core::ControlParameters& parameters,
                                                 const SimTaskOptions& options) {
-  const sim::RobotSpec& robot = scenario.robots.front();
-  const sim::Vector2 targetGrasp = -scenario.object.graspToCog;
-  if ((robot.graspPoint - targetGrasp).norm() > 1e-3 ||
-      std::abs(std::remainder(robot.graspAngle - kTargetGraspAngle, 2.0 * M_PI)) > 1e-3) {
-    throw std::invalid_argument(
-        "scenario '" + scenario.name + "': robots[0] grasp_point (" +
-        formatted(robot.graspPoint.x()) + ", " + formatted(robot.graspPoint.y()) +
-        ") / grasp_angle " + formatted(robot.graspAngle) + " differ from the grasp of object " +
-        scenario.object.id + "'s target image; allowed for H2R: grasp_point (" +
-        formatted(targetGrasp.x()) + ", " + formatted(targetGrasp.y()) + ") (−grasp_to_cog) " +
-        "and grasp_angle " + formatted(kTargetGraspAngle));
-  }
+  const std::string directory =
+      options.targetDirectory.empty() ? std::string(HANDOVER_TARGET_DIR) : options.targetDirectory;
+  const std::string targetPath = targetImagePathFor(scenario, directory);
   SimVisionOptions vision = options.vision;
   vision.pipeline.trajectoryDuration = parameters.servoTrajectoryTime;  // t_f, Eq. 5
   vision.pipeline.gain = parameters.servoGain;                          // λ, Eq. 4
@@ -66,13 +54,10 @@ std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenari
   // is the fit's out-of-plane estimation error, which no planar motion removes.
   vision.pipeline.twistBasis = planarCameraTwistBasis(gripperFromCamera(vision.mount));
   vision.pipeline.errorNorm = core::ServoErrorNorm::ReachableRms;
-  const std::string directory =
-      options.targetDirectory.empty() ? std::string(HANDOVER_TARGET_DIR) : options.targetDirectory;
   core::TargetExpectation expected;
   expected.width = vision.camera.width;
   expected.height = vision.camera.height;
-  const core::TargetImage target =
-      core::loadTargetImage(directory + "/" + objectTargetFileName(scenario.object.id), expected);
+  const core::TargetImage target = core::loadTargetImage(targetPath, expected);
   const Eigen::Vector3d size(scenario.object.extent.x(), scenario.object.extent.y(),
                              scenario.object.width);
   return std::make_unique<SimVisionStage>(simulatedObject(scenario.object.id, size), target,
@@ -118,12 +103,11 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
   for (int i = 0; i < robotCount_; ++i) {
     Robot& robot = robots_[i];
     if (scenario.robots[i].startsHolding) robot.grip.reset(scenario.robots[i].initialGrip);
-    if (robot.machine == MachineKind::R2RReceiver) {
-      robot.servo.start(0.0, world_.armModel(i).pose(), graspTarget(i),
-                        parameters.servoTrajectoryTime);
-    }
   }
-  if (robotCount_ > 0 && robots_[0].machine == MachineKind::H2R) {
+  // robots[0] servos to its grasp through its eye-in-hand camera as the H2R robot and as the R2R
+  // receiver (SPEC §4); the R2H robot starts holding and has no servo phase.
+  if (robotCount_ > 0 &&
+      (robots_[0].machine == MachineKind::H2R || robots_[0].machine == MachineKind::R2RReceiver)) {
     visionRobot_ = 0;
     vision_ = makeVisionStage(scenario, parameters, options_);
     visionStaleLimit_ =
@@ -149,10 +133,27 @@ void SimHandoverTask::publishCameraPoses() noexcept {
   poses.time = world_.time();
   poses.gripper = PlanarPoseValue::of(world_.plant().gripper(visionRobot_).pose);  // truth: where
   poses.object = PlanarPoseValue::of(world_.plant().objectPose());  // the camera really is
-  poses.framesWanted =
-      robot.machine == MachineKind::H2R && (robot.h2r.state() == core::fsm::H2rState::Init ||
-                                            robot.h2r.state() == core::fsm::H2rState::Grasp);
+  poses.framesWanted = cameraServoing(robot);
   vision_->publishPoses(poses);
+}
+
+// The phases in which the servo runs on the camera's outputs: H2R Init and Grasp (servoing stays
+// on while closing), R2R receiver Init while servoing and closing (R2rReceiverInitPhase).
+bool SimHandoverTask::cameraServoing(const Robot& robot) const noexcept {
+  switch (robot.machine) {
+    case MachineKind::H2R:
+      return robot.h2r.state() == core::fsm::H2rState::Init ||
+             robot.h2r.state() == core::fsm::H2rState::Grasp;
+    case MachineKind::R2RReceiver:
+      return robot.receiver.state() == core::fsm::R2rReceiverState::Init &&
+             (robot.receiver.initPhase() == core::fsm::R2rReceiverInitPhase::Servoing ||
+              robot.receiver.initPhase() == core::fsm::R2rReceiverInitPhase::Closing);
+    case MachineKind::R2H:
+    case MachineKind::R2RGiver:
+    case MachineKind::None:
+      break;
+  }
+  return false;
 }
 
 void SimHandoverTask::adopt(const core::ControlParameters& parameters,
@@ -199,12 +200,6 @@ void SimHandoverTask::command(const WorkerCommand& command) noexcept {
 // until the operator stops it.
 bool SimHandoverTask::finished() const noexcept {
   return stopped_ || world_.time() >= scenario_.duration || world_.truth().dropped;
-}
-
-sim::PlanarPose SimHandoverTask::graspTarget(int index) const {
-  const sim::GraspPlant& plant = world_.plant();
-  return {plant.toWorld(graspPoints_[index]),
-          plant.objectPose().angle + scenario_.robots[index].graspAngle};
 }
 
 void SimHandoverTask::setHold(int index, HoldReason reason) noexcept {
@@ -278,9 +273,9 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   const core::GraspEstimate& e =
       robot.estimator->step(sample.fingers[0], sample.fingers[1], worldFromGrasp, context.period);
 
-  // The servo. H2R: the camera's newest VisionOutput (SPEC §4), its Eq. 4 twist turned into the
-  // gripper's planar twist; a missing, stale or lost output is no servo (the FSM stops the arm
-  // and does not close). R2R receiver: the pose-based stand-in on the world's truth.
+  // The servo (robots[0] as the H2R robot or the R2R receiver): the camera's newest VisionOutput
+  // (SPEC §4), its Eq. 4 twist turned into the gripper's planar twist; a missing, stale or lost
+  // output is no servo (the FSM stops the arm and does not close).
   const sim::PlanarPose pose = planarPose(arm.pose);
   bool servoAvailable = false;
   sim::PlanarTwist servoTwist;
@@ -298,22 +293,12 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
     out.visionFrames = vision.frameCount;
     out.visionStamp = vision.stamp;
     out.visionGraspReached = servoAvailable && vision.graspReached;
-    // While the servo needs the camera (H2R Init/Grasp), an output too old to use — or none by
+    // While the servo needs the camera (cameraServoing), an output too old to use — or none by
     // the time one is due — is a counted, visible condition, not a silent stop: a slow vision
     // thread (a loaded machine in real time) shows here.
-    const bool wanted =
-        robot.machine == MachineKind::H2R && (robot.h2r.state() == core::fsm::H2rState::Init ||
-                                              robot.h2r.state() == core::fsm::H2rState::Grasp);
-    out.visionStale = wanted && !fresh && now > visionStaleLimit_;
+    out.visionStale = cameraServoing(robot) && !fresh && now > visionStaleLimit_;
     if (out.visionStale) ++visionStaleTicks_;
     out.visionStaleTicks = visionStaleTicks_;
-  } else if (robot.servo.active()) {
-    const PoseServo::Output servo =
-        robot.servo.step(now, pose, graspTarget(index), parameters_.servoGain);
-    servoAvailable = true;
-    servoTwist = servo.twist;
-    servoErrorNorm = servo.errorNorm;
-    servoTrajectoryEnded = servo.trajectoryEnded;
   }
 
   core::fsm::FsmInputs in;

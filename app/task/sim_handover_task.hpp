@@ -1,8 +1,9 @@
 // The handover task on the simulated world: each tick reads the robots' ports, runs the grasp
 // estimator, the active state machine and the grip controller for every robot, sends the
 // commands, and steps the world in lockstep. The two R2R robots are independent controllers that
-// only meet through the plant. The H2R servo phase is driven by the eye-in-hand camera
-// (app/vision: the newest VisionOutput read each tick, the camera poses published each tick).
+// only meet through the plant. The servo phase of robots[0] (H2R, and R2R receiver) is driven by
+// its eye-in-hand camera (app/vision: the newest VisionOutput read each tick, the camera poses
+// published each tick); no controller reads the world's truth.
 // Also the safe hold (sensor silent, device fault, deadline misses, operator hold, e-stop) and
 // the telemetry record of every tick.
 #pragma once
@@ -18,7 +19,6 @@
 #include "fsm/handover_fsm.hpp"
 #include "runtime/machine_kind.hpp"
 #include "runtime/tick_task.hpp"
-#include "task/pose_servo.hpp"
 #include "vision/sim_vision_stage.hpp"
 #include "vision/vision_thread.hpp"
 
@@ -28,12 +28,13 @@ struct SimTaskOptions {
   int staleTicks = 5;                // no new fingertip sample for this many ticks: sensor silent
   double carryPause = 2.0;           // s in Holding before an H2R+R2H run presents the object
   double trueMinimumInterval = 0.1;  // s between evaluations of the plant's true minimum grip
-  // The H2R robot's eye-in-hand camera (frame rate, latency, lockstep or thread). Its
-  // pipeline's t_f, λ and ε_v are the parameters' at construction.
+  // robots[0]'s eye-in-hand camera when it servos (H2R, R2R receiver): frame rate, latency,
+  // lockstep or thread. Its pipeline's t_f, λ and ε_v are the parameters' at construction.
   SimVisionOptions vision;
   double visionStalePeriods = 3.0;  // an output older than latency + this many frame periods
                                     // is stale: vision invalid (the arm stops)
-  std::string targetDirectory;      // object_<id>.hvt; empty: the build's resources/targets
+  std::string targetDirectory;      // the target images (vision/object_targets.hpp); empty:
+                                    // the build's resources/targets
   bool cameraSnapshots = false;     // the camera stage publishes frames for a camera view
 };
 
@@ -56,7 +57,8 @@ class SimHandoverTask : public TickTask {
   const drivers::sim::SimWorld& world() const { return world_; }
   MachineKind machine(int robot) const { return robots_[robot].machine; }
   HoldReason holdReason(int robot) const { return robots_[robot].hold; }
-  // The H2R robot's camera stage (nullptr without an H2R phase) and its thread (Thread mode).
+  // robots[0]'s camera stage (nullptr unless it servos: H2R or R2R receiver) and its thread
+  // (Thread mode).
   SimVisionStage* vision() { return vision_.get(); }
   VisionThread* visionThread() { return visionThread_.get(); }
   // Ticks in which the servo needed the camera and its newest output was stale (older than
@@ -73,7 +75,6 @@ class SimHandoverTask : public TickTask {
     core::fsm::R2hFsm r2h;
     core::fsm::R2rGiverFsm giver;
     core::fsm::R2rReceiverFsm receiver;
-    PoseServo servo;  // R2R receiver: the pose-based stand-in servo (no camera there yet)
     std::uint32_t lastSequence = 0;
     int staleTicks = 0;
     int nonFiniteTicks = 0;
@@ -87,7 +88,7 @@ class SimHandoverTask : public TickTask {
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;
   core::fsm::FsmOutput stepMachine(Robot& robot, const core::fsm::FsmInputs& inputs) noexcept;
   void setHold(int index, HoldReason reason) noexcept;
-  drivers::sim::PlanarPose graspTarget(int index) const;
+  bool cameraServoing(const Robot& robot) const noexcept;
   void fillTruth(TelemetryRecord& record) noexcept;
   void publishCameraPoses() noexcept;
 
@@ -103,7 +104,7 @@ class SimHandoverTask : public TickTask {
   bool emergencyStop_ = false;
   std::uint32_t parameterVersion_ = 0;
   std::array<drivers::sim::Vector2, kMaxRobots> graspPoints_{};  // current grasp, object frame
-  int visionRobot_ = -1;           // the robot carrying the camera (H2R), −1: none
+  int visionRobot_ = -1;           // the robot servoing by camera (robots[0]), −1: none
   double visionStaleLimit_ = 0.0;  // s, age beyond which an output is not used
   std::uint32_t visionStaleTicks_ = 0;
   std::uint64_t posesSequence_ = 0;

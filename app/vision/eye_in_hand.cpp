@@ -86,8 +86,4 @@ drivers::TexturedObject simulatedObject(const std::string& id, const Eigen::Vect
   return drivers::makeTexturedBox("object_" + id, size, seed % 100000u);
 }
 
-std::string objectTargetFileName(const std::string& id) {
-  return "object_" + id + ".hvt";
-}
-
 }  // namespace handover::app

@@ -64,9 +64,6 @@ Eigen::Matrix<double, 6, 3> planarCameraTwistBasis(const Eigen::Isometry3d& grip
 // generator and at run time). The bottles (cylinders) are approximated by their bounding box.
 drivers::TexturedObject simulatedObject(const std::string& id, const Eigen::Vector3d& size);
 
-// The grasp configuration each target image is rendered at: the object's default grasp point
-// (−grasp_to_cog) and the scenarios' grasp angle.
-inline constexpr double kTargetGraspAngle = -1.5707963267948966;  // rad
-std::string objectTargetFileName(const std::string& id);          // "object_<id>.hvt"
+// The grasps the target images are rendered at and their files: vision/object_targets.hpp.
 
 }  // namespace handover::app

@@ -226,6 +226,10 @@ TEST(EndToEnd, RobotToRobotGiverReleasesOnTheCueAndTheReceiverKeepsTheObject) {
   EXPECT_EQ(receiver.front(), "R2R receiver:Init>Wait");
   EXPECT_EQ(receiver.back(), "R2R receiver:Wait>End");
   EXPECT_FALSE(run.dropped);
+  // The receiver servoed to its first grasp on its eye-in-hand camera's outputs, every one on time
+  // (VisionWiring.R2rReceiverServosToItsGraspThroughTheCamera looks at the servo phase).
+  EXPECT_GT(run.records.back().robots[0].visionFrames, 100u);
+  EXPECT_EQ(run.records.back().robots[0].visionStaleTicks, 0u);
   // The giver's release ramp: its grip reference falls at 0.3 N/s (SPEC §3).
   const double release = transitionTime(run, "R2R giver", "Release");
   const auto referenceAt = [&](double t) {

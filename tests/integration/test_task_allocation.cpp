@@ -1,6 +1,6 @@
 // The task controller's tick on the simulated world allocates nothing (DESIGN.md): a whole
-// H2R+R2H run (its servo phase through the camera: the tick reads the vision output and
-// publishes the camera poses) and an R2R run, estimator, state machines, grip control and the
+// H2R+R2H run and an R2R run (their servo phases through robot 0's camera: the tick reads the
+// vision output and publishes the camera poses), estimator, state machines, grip control and the
 // plant's lockstep steps included, under the counting operator new. The lockstep vision step
 // between the ticks allocates (OpenCV) and is not counted: it is not part of the tick.
 #include <gtest/gtest.h>

@@ -1,15 +1,19 @@
 // The vision stage wired to the task: a vision thread in real-time mode publishes outputs that
 // the worker's task reads (triple buffers both ways), an object lost during the servo phase keeps
 // the gripper open and the arm stopped until the object is seen again, and outputs that come too
-// late (a stalled or slow vision side) are counted and shown, and stop the servo.
+// late (a stalled or slow vision side) are counted and shown, and stop the servo. The R2R
+// receiver servos to its first grasp through its camera as the H2R robot does, and without
+// camera outputs it does not move (no servo on the world's truth is left).
 // The real-time test asserts on what crossed the buffers and in which order, never on how fast:
 // it passes on a machine loaded by other processes (scripts/with-cpu-hogs, label realtime).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "runtime/worker.hpp"
@@ -229,6 +233,135 @@ TEST(VisionWiring, StaleOutputsAreCountedShownAndStopTheServo) {
   EXPECT_LT(lastStale, kStallTo + frame + options.vision.latency + 0.01);
   ASSERT_FALSE(std::isnan(validAgainAt)) << "the servo must resume";
   EXPECT_LT(validAgainAt - kStallTo, 0.2);
+}
+
+// The R2R receiver (robots[0]) servos to its first grasp through its eye-in-hand camera: it sees
+// the box the giver holds from its start offset (12 cm short of the grasp), moves only on the
+// camera's outputs, and closes when the vision output says the grasp is reached (t ≥ t_f and
+// ‖e‖ < ε_v, the target image of its own grasp (-0.045, 0)); frames are wanted while it servos
+// and closes, and no more once it secures the grasp.
+TEST(VisionWiring, R2rReceiverServosToItsGraspThroughTheCamera) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("r2r_object_C.json");
+  spec.duration = 8.5;  // grasp reached at ≈ 5.7 s, the receiver's cue sent at ≈ 7.9 s
+  const core::ControlParameters parameters = testing::defaultParameters();
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  SimHandoverTask task(spec, parameters, curves);
+  ASSERT_EQ(task.machine(0), MachineKind::R2RReceiver);
+  ASSERT_NE(task.vision(), nullptr) << "the R2R receiver carries the camera";
+  std::vector<RuntimeEvent> events;
+  task.setEventSink(
+      [](void* list, const RuntimeEvent& event) {
+        static_cast<std::vector<RuntimeEvent>*>(list)->push_back(event);
+        return true;
+      },
+      &events);
+  TickContext context;
+  context.period = 1.0 / parameters.loopRate;
+  TelemetryRecord record;
+  std::vector<TelemetryRecord> records;
+  while (!task.finished()) {
+    task.tick(context, record);
+    records.push_back(record);
+    task.betweenTicks();
+    ++context.tick;
+  }
+
+  const auto fixedForce = static_cast<std::uint8_t>(core::GripMode::FixedForce);
+  const auto init = static_cast<std::uint8_t>(core::fsm::R2rReceiverState::Init);
+  const TelemetryRecord* closing = nullptr;  // first tick of Init/Closing
+  double firstOutput = NAN, peakError = 0.0;
+  for (const TelemetryRecord& r : records) {
+    const RobotTelemetry& receiver = r.robots[0];
+    EXPECT_EQ(r.robots[1].visionFrames, 0u) << "the giver has no camera";
+    if (receiver.fsmState == init && receiver.servoEnabled && receiver.gripMode == fixedForce) {
+      closing = &r;
+      break;
+    }
+    if (receiver.visionFrames > 0 && std::isnan(firstOutput)) firstOutput = r.time;
+    // Seen from the start offset on: once the first output is there, never lost.
+    if (receiver.visionFrames > 0) {
+      EXPECT_TRUE(receiver.visionValid) << "t=" << r.time;
+    }
+    // The arm servos only on a camera output.
+    if (receiver.armMotion == static_cast<std::uint8_t>(core::fsm::ArmMotionKind::Servo)) {
+      EXPECT_TRUE(receiver.visionValid) << "t=" << r.time;
+    }
+    peakError = std::max(peakError, receiver.servoError);
+  }
+  ASSERT_NE(closing, nullptr) << "the receiver never reached its grasp";
+  const RobotTelemetry& atGrasp = closing->robots[0];
+  std::printf("R2R receiver: grasp reached at %.3f s, |e| = %.3f mm (peak %.1f mm), %u frames\n",
+              closing->time, 1e3 * atGrasp.servoError, 1e3 * peakError, atGrasp.visionFrames);
+  EXPECT_LT(firstOutput, 0.1);  // the first frame and its latency
+  EXPECT_TRUE(atGrasp.visionValid);
+  EXPECT_TRUE(atGrasp.visionGraspReached);
+  EXPECT_TRUE(atGrasp.servoTrajectoryEnded);
+  EXPECT_LT(atGrasp.servoError, parameters.servoTolerance);  // ε_v
+  EXPECT_GT(peakError, 10.0 * parameters.servoTolerance);    // a real approach
+  EXPECT_GT(closing->time, parameters.servoTrajectoryTime);  // not before t_f
+  EXPECT_GT(atGrasp.visionFrames, 100u);
+  // The approach: 12 cm along world x from the start offset.
+  EXPECT_NEAR(atGrasp.armPosition[0] - records.front().robots[0].armPosition[0], 0.12, 0.01);
+  // It closes, secures and cues: Init → Wait ("cue sent"); no frames after the grasp is secured.
+  const auto cue = std::find_if(events.begin(), events.end(), [](const RuntimeEvent& e) {
+    return e.kind == RuntimeEvent::Kind::Transition && e.robot == 0 &&
+           std::string(e.transition.machine) == "R2R receiver" &&
+           std::string(e.transition.to) == "Wait";
+  });
+  ASSERT_NE(cue, events.end()) << "the receiver never sent its cue";
+  EXPECT_EQ(std::string(cue->transition.guard), "cue sent");
+  const std::uint32_t framesAtEnd = records.back().robots[0].visionFrames;
+  for (const TelemetryRecord& r : records) {
+    if (r.time >= cue->time) {
+      EXPECT_EQ(r.robots[0].visionFrames, framesAtEnd) << "t=" << r.time;
+    }
+  }
+  EXPECT_EQ(task.visionStaleTicks(), 0u);  // lockstep: every output on time
+}
+
+// Without camera outputs the R2R receiver does not move: there is no servo on the world's truth.
+// A vision side that never runs (lockstep without camera steps) makes every output stale once the
+// limit has passed; each tick says so and counts it, the arm stays at its start pose, the gripper
+// stays open and the receiver waits in Init.
+TEST(VisionWiring, R2rReceiverWithoutCameraOutputsStaysAndCountsStaleTicks) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("r2r_object_C.json");
+  spec.duration = 1.5;
+  const core::ControlParameters parameters = testing::defaultParameters();
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  SimTaskOptions options;
+  SimHandoverTask task(spec, parameters, curves, options);
+  ASSERT_NE(task.vision(), nullptr);
+  const double limit =
+      options.vision.latency + options.visionStalePeriods / options.vision.frameRate;
+  TickContext context;
+  context.period = 1.0 / parameters.loopRate;
+  TelemetryRecord record;
+  std::uint32_t count = 0;
+  double startX = NAN, startZ = NAN;
+  while (!task.finished()) {
+    task.tick(context, record);  // no betweenTicks(): the camera never delivers a frame
+    ++context.tick;
+    const RobotTelemetry& receiver = record.robots[0];
+    if (std::isnan(startX)) {
+      startX = receiver.armPosition[0];
+      startZ = receiver.armPosition[2];
+    }
+    count += receiver.visionStale ? 1u : 0u;
+    ASSERT_EQ(receiver.visionStaleTicks, count) << "t=" << record.time;
+    EXPECT_EQ(receiver.visionFrames, 0u);
+    EXPECT_FALSE(receiver.visionValid);
+    EXPECT_NE(receiver.armMotion, static_cast<std::uint8_t>(core::fsm::ArmMotionKind::Servo));
+    EXPECT_EQ(receiver.fsmState, static_cast<std::uint8_t>(core::fsm::R2rReceiverState::Init));
+    EXPECT_NEAR(receiver.gripReference, 0.0, 1e-12) << "t=" << record.time;
+    EXPECT_NEAR(receiver.armPosition[0], startX, 1e-9) << "t=" << record.time;
+    EXPECT_NEAR(receiver.armPosition[2], startZ, 1e-9) << "t=" << record.time;
+    if (record.time > limit + context.period) {
+      EXPECT_TRUE(receiver.visionStale) << "t=" << record.time;
+    }
+    EXPECT_FALSE(record.robots[1].visionStale) << "the giver needs no camera";
+  }
+  EXPECT_EQ(task.visionStaleTicks(), count);
+  EXPECT_GT(count, static_cast<std::uint32_t>((spec.duration - limit) / context.period) - 5u);
 }
 
 }  // namespace

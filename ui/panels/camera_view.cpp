@@ -18,8 +18,9 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   setMinimumSize(200, 160);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setToolTip(QStringLiteral(
-      "Eye-in-hand camera of the H2R robot: green ○ the tracked features s, blue + their desired "
-      "positions s*(t) (Eq. 5), red × the points Eq. 7 removed at the last matching"));
+      "Eye-in-hand camera of robot 0 (H2R robot, R2R receiver): green ○ the tracked features s, "
+      "blue + their desired positions s*(t) (Eq. 5), red × the points Eq. 7 removed at the last "
+      "matching"));
 }
 
 void CameraView::setSnapshot(const app::CameraSnapshot& s) {
