@@ -239,12 +239,12 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
                       {QStringLiteral("initial_grip_reference"), robot.initialGripReference}};
     if (std::isfinite(robot.plantMu)) {
       // What the world's pad really was (the controller's belief is above).
-      entry.insert(QStringLiteral("plant"),
-                   QJsonObject{{QStringLiteral("mu"), robot.plantMu},
-                               {QStringLiteral("delta"), robot.plantDelta},
-                               {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
-                               {QStringLiteral("viscous_saturation"),
-                                robot.plantViscousSaturation}});
+      entry.insert(
+          QStringLiteral("plant"),
+          QJsonObject{{QStringLiteral("mu"), robot.plantMu},
+                      {QStringLiteral("delta"), robot.plantDelta},
+                      {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
+                      {QStringLiteral("viscous_saturation"), robot.plantViscousSaturation}});
     }
     robots.append(entry);
   }
@@ -327,7 +327,8 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
         const JsonFields plant = r.child(QStringLiteral("plant"));
         info.plantMu = plant.number(QStringLiteral("mu"), 0.0, kAnyNumber);
         info.plantDelta = plant.number(QStringLiteral("delta"), 0.0, kAnyNumber);
-        info.plantViscousPerArea = plant.number(QStringLiteral("viscous_per_area"), 0.0, kAnyNumber);
+        info.plantViscousPerArea =
+            plant.number(QStringLiteral("viscous_per_area"), 0.0, kAnyNumber);
         info.plantViscousSaturation =
             plant.number(QStringLiteral("viscous_saturation"), 0.0, kAnyNumber);
       }

@@ -52,12 +52,12 @@ struct RobotRunInfo {
   // The machines this robot runs, in order ("h2r+r2h": {"H2R", "R2H"}); telemetry column
   // r<i>.machine (1 H2R, 2 R2H, 3 giver, 4 receiver) tells which one is active at each tick.
   std::vector<std::string> machines;
-  std::string robot;                  // e.g. "iiwa" (the friction entry of the object database)
-  double mu = 0.85;                   // μ
-  double delta = 1.83e-3;             // δ (m·N^−γ)
-  double viscousPerArea = 3.47e8;     // β_a
-  double sigma1 = 0.0;                // σ1 constant (N·m·s/rad); 0: Eq. 11 with β_a
-  double fingerOffset = 0.05;         // m, distance between the contact centres
+  std::string robot;               // e.g. "iiwa" (the friction entry of the object database)
+  double mu = 0.85;                // μ
+  double delta = 1.83e-3;          // δ (m·N^−γ)
+  double viscousPerArea = 3.47e8;  // β_a
+  double sigma1 = 0.0;             // σ1 constant (N·m·s/rad); 0: Eq. 11 with β_a
+  double fingerOffset = 0.05;      // m, distance between the contact centres
   // The simulated world's own pad (SPEC §9.2), for the record only: a replay never reads it.
   // NaN when the run had no simulated world or the sidecar predates it.
   double plantMu = std::numeric_limits<double>::quiet_NaN();

@@ -80,10 +80,9 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
     const sim::RobotSpec& spec = scenario.robots[i];
     Robot& robot = robots_[i];
     robot.estimator = std::make_unique<core::GraspEstimator>(
-        *curves_,
-        core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
-                                       spec.belief.viscousPerArea, spec.belief.sigma1,
-                                       scenario.object.width));
+        *curves_, core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
+                                                 spec.belief.viscousPerArea, spec.belief.sigma1,
+                                                 scenario.object.width));
     graspPoints_[i] = spec.graspPoint;
   }
   switch (scenario.task) {
@@ -164,10 +163,9 @@ void SimHandoverTask::adopt(const core::ControlParameters& parameters,
   for (int i = 0; i < robotCount_; ++i) {
     Robot& robot = robots_[i];
     const sim::RobotSpec& spec = scenario_.robots[i];
-    robot.estimator->setParameters(
-        core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
-                                       spec.belief.viscousPerArea, spec.belief.sigma1,
-                                       scenario_.object.width));
+    robot.estimator->setParameters(core::graspEstimatorParameters(
+        parameters, spec.belief.mu, spec.belief.delta, spec.belief.viscousPerArea,
+        spec.belief.sigma1, scenario_.object.width));
     core::GripControllerParameters grip = core::gripControllerParameters(parameters);
     grip.maxForce = std::min(grip.maxForce, spec.gripper.maxForce);  // the device's own limit
     robot.grip.setParameters(grip);

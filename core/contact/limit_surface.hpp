@@ -59,10 +59,10 @@ struct ContactFriction {
   double delta = 1.83e-3;          // δ, contact radius scale ρ = δ·f_n^γ (m·N^−γ)
   double gamma = 0.254;            // γ, contact radius exponent
   double viscousPerArea = 3.47e8;  // β_a, viscous friction per unit area (Eq. 11)
+  double contactThreshold = 0.03;  // below this normal force (N) the finger is not in contact
   // σ1 as one constant per fingertip (N·m·s/rad), as the authors' released observer runs it
   // (SPEC §9.1); 0: σ1 from Eq. 11 with β_a.
   double viscousCoefficient = 0.0;
-  double contactThreshold = 0.03;  // below this normal force (N) the finger is not in contact
 };
 
 // What one fingertip measures, reduced to the contact plane.
@@ -94,8 +94,8 @@ struct ContactLimitSurface {
   double freePivotForce = 0.0;       // f_t/μ (Coulomb only, Eq. 13's target)
   double frictionTorqueBound = 0.0;  // g = |c·f_tLS| + |τ_nLS| (Eq. 9), not floored here
   double generalizedTorque = 0.0;    // y = τ_n − c·f_t (Eq. 10)
-  double viscousCoefficient = 0.0;   // σ1 = π·ρ⁴·β_a·(c̃² + 1/2) (Eq. 11)
-  bool inside = true;                // f̃² + τ̃² ≤ f̃_LS² + τ̃_LS²
+  double viscousCoefficient = 0.0;  // σ1 = π·ρ⁴·β_a·(c̃² + 1/2) (Eq. 11), or the constant
+  bool inside = true;               // f̃² + τ̃² ≤ f̃_LS² + τ̃_LS²
 };
 
 // Evaluates the LS of one contact. previousCor is kept when the CoR is undefined. Never throws,

@@ -14,15 +14,18 @@ namespace handover::drivers::sim {
 using Vector2 = Eigen::Vector2d;
 
 struct PadProperties {
-  double friction = 0.85;                // μ, Coulomb coefficient of each element
-  double radiusScale = 1.83e-3;          // δ: ρ = δ·f_n^γ (m·N^−γ)
-  double radiusExponent = 0.254;         // γ
-  double pressureExponent = 4.0;         // k of the pressure distribution
-  double viscousPerArea = 3.47e8;        // β_a (N·s/m³): viscous stress β_a·v at slow slip
+  double friction = 0.85;          // μ, Coulomb coefficient of each element
+  double radiusScale = 1.83e-3;    // δ: ρ = δ·f_n^γ (m·N^−γ)
+  double radiusExponent = 0.254;   // γ
+  double pressureExponent = 4.0;   // k of the pressure distribution
+  double viscousPerArea = 3.47e8;  // β_a (N·s/m³): viscous stress β_a·v at slow slip
   // c: the viscous stress of an element saturates at c·μ·p (p its pressure), as
   // c·μ·p·tanh(β_a·v / (c·μ·p)) — rubber-like, so that a contact slides at a few times its
-  // Coulomb force however fast (SPEC §9.2). 0: no saturation, the linear β_a·v.
-  double viscousSaturation = 1.2;
+  // Coulomb force however fast (SPEC §9.2). 0: no saturation, the linear β_a·v. Off by default:
+  // on the H2R scenarios the saturated law let the empty bottle spin steadily in the receiver's
+  // fingers after MoveBack (energy from nowhere: under investigation, see the README); the R2R
+  // scenario turns it on (pad.viscous_saturation 1.2).
+  double viscousSaturation = 0.0;
   double bristleStiffnessPerArea = 5e9;  // k_b (N/m³): element stiffness k_b·A
   int rings = 8;                         // radial divisions of the disc
   int sectors = 16;                      // angular divisions

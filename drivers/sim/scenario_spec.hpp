@@ -31,16 +31,16 @@ struct ObjectPhysics {
 // What the robot's controller believes of its fingertips' friction on the object (the object
 // database's entry, paper Table 1). The plant never reads it: its own pad may differ.
 struct FrictionBelief {
-  double mu = 0.85;               // μ (Eq. 8)
-  double delta = 1.83e-3;         // δ (m·N^−γ)
+  double mu = 0.85;                // μ (Eq. 8)
+  double delta = 1.83e-3;          // δ (m·N^−γ)
   double viscousPerArea = 3.47e8;  // β_a (Eq. 11, N·s/m³)
-  double sigma1 = 0.0;            // σ1 constant per fingertip (N·m·s/rad, SPEC §9.1); 0: Eq. 11
+  double sigma1 = 0.0;  // σ1 constant per fingertip (N·m·s/rad, SPEC §9.1); 0: Eq. 11
 };
 
 struct RobotSpec {
-  std::string robot = "iiwa";  // whose fingertips (friction entry of the object database)
-  FrictionBelief belief;       // the controller's model (objects.json)
-  PadProperties pad;           // the plant's own pad: by default the belief, overridable
+  std::string robot = "iiwa";    // whose fingertips (friction entry of the object database)
+  FrictionBelief belief;         // the controller's model (objects.json)
+  PadProperties pad;             // the plant's own pad: by default the belief, overridable
   double padStiffness = 4000.0;  // N/m per fingertip
   GripperModelParameters gripper;
   ArmModelParameters arm;

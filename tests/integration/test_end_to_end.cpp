@@ -214,49 +214,95 @@ TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
   EXPECT_GT(full.holdingGrip, 1.5 * empty.holdingGrip);
 }
 
-TEST(EndToEnd, RobotToRobotGiverReleasesOnTheCueAndTheReceiverKeepsTheObject) {
-  const ScenarioRun run = runShipped("r2r_object_C.json", 45.0);
+// Paper §4.3 up to the regrasp, on a plant with its own friction (SPEC §9): the receiver servos on
+// its camera, grasps and cues; the giver releases on the cue, its virtual observer (σ1 = 0.02 per
+// SIA5F fingertip, §9.1) passes ψ_ϑ with grip left and it aborts — back to f_n,i with its own cue,
+// then SA (§9.3); the receiver feels that cue (Eq. 19) and slides 2.5 cm toward the centre of
+// gravity at the sliding force over T_regrasp. What this run does not yet show (issue 11): the
+// abort comes a fraction of a second into the release, from the receiver's cue itself (its 1 cm
+// between two stiff arms pulls several newtons), not 1–4 s into the ramp; and the second release
+// aborts too, because the load has not moved to the receiver before it.
+TEST(EndToEnd, RobotToRobotGiverAbortsOnItsVirtualObserverAndTheReceiverRegrasps) {
+  const ScenarioRun run = runShipped("r2r_object_C.json", 20.0);
   const std::vector<std::string> giver = transitionsOf(run, 1);
   const std::vector<std::string> receiver = transitionsOf(run, 0);
   ASSERT_GE(giver.size(), 3u);
-  EXPECT_EQ(giver.front(), "R2R giver:Init>Wait");
-  EXPECT_NE(std::find(giver.begin(), giver.end(), "R2R giver:Wait>Release"), giver.end());
-  EXPECT_EQ(giver.back(), "R2R giver:Release>End");
-  ASSERT_FALSE(receiver.empty());
-  EXPECT_EQ(receiver.front(), "R2R receiver:Init>Wait");
-  EXPECT_EQ(receiver.back(), "R2R receiver:Wait>End");
+  EXPECT_EQ(giver[0], "R2R giver:Init>Wait");
+  EXPECT_EQ(giver[1], "R2R giver:Wait>Release");
+  EXPECT_EQ(giver[2], "R2R giver:Release>Wait");
+  ASSERT_GE(receiver.size(), 3u);
+  EXPECT_EQ(receiver[0], "R2R receiver:Init>Wait");
+  EXPECT_EQ(receiver[1], "R2R receiver:Wait>Regrasp");
+  EXPECT_EQ(receiver[2], "R2R receiver:Regrasp>Init");
   EXPECT_FALSE(run.dropped);
   // The receiver servoed to its first grasp on its eye-in-hand camera's outputs, every one on time
   // (VisionWiring.R2rReceiverServosToItsGraspThroughTheCamera looks at the servo phase).
   EXPECT_GT(run.records.back().robots[0].visionFrames, 100u);
   EXPECT_EQ(run.records.back().robots[0].visionStaleTicks, 0u);
-  // The giver's release ramp: its grip reference falls at 0.3 N/s (SPEC §3).
-  const double release = transitionTime(run, "R2R giver", "Release");
-  const auto referenceAt = [&](double t) {
-    return meanOver(run, t, t + 0.01,
-                    [](const TelemetryRecord& r) { return r.robots[1].gripReference; });
-  };
-  EXPECT_NEAR((referenceAt(release + 1.0) - referenceAt(release + 11.0)) / 10.0, 0.3, 0.01);
-  // The receiver ends holding with both fingers.
-  EXPECT_TRUE(run.records.back().robots[0].trueContact);
-  // What the paper's abort would prevent, and why it does not happen here: the giver's virtual
-  // angle stays below ψ_ϑ over the whole release (Table 1's SIA5F fingertips bound ϑ_g, see
-  // VirtualSlipAngle in test_slip_observer.cpp), and once the giver has let go the receiver's
-  // 20 N at 4.5 cm from the centre of gravity cannot hold the box's torque: it turns in the
-  // receiver's fingers.
-  const double end = transitionTime(run, "R2R giver", "End");
-  double maxVirtualAngle = 0.0;
-  for (const TelemetryRecord& r : run.records) {
-    if (r.time >= release && r.time <= end) {
-      maxVirtualAngle = std::max(maxVirtualAngle, std::abs(r.robots[1].virtualAngle));
-    }
+
+  // The giver's release starts on the receiver's cue, while the receiver is cueing; f_n,i is the
+  // grip then, and the abort (Eq. 18) leaves grip on the object.
+  const RuntimeEvent* release = nullptr;
+  const RuntimeEvent* abort = nullptr;
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind != RuntimeEvent::Kind::Transition || e.robot != 1) continue;
+    if (release == nullptr && std::string(e.transition.to) == "Release") release = &e;
+    if (abort == nullptr && std::string(e.transition.guard) == "Eq. 18") abort = &e;
   }
-  EXPECT_GT(maxVirtualAngle, 0.005);
-  EXPECT_LT(maxVirtualAngle, 0.087);
-  EXPECT_GT(std::abs(run.records.back().objectAngle -
-                     meanOver(run, end - 1.0, end,
-                              [](const TelemetryRecord& r) { return r.objectAngle; })),
-            0.3);
+  ASSERT_NE(release, nullptr);
+  ASSERT_NE(abort, nullptr);
+  const double cueStart = firstTime(run, 0.0, [](const TelemetryRecord& r) {
+    return r.robots[0].armMotion == static_cast<std::uint8_t>(core::fsm::ArmMotionKind::Cue);
+  });
+  const double cueSent = transitionTime(run, "R2R receiver", "Wait");
+  EXPECT_GT(release->time, cueStart);  // on the cue, not on the grasp before it
+  EXPECT_LT(release->time, cueSent);
+  const double fni = release->transition.value("f_n,i");
+  EXPECT_GT(fni, 8.0);  // the giver's SA grip on the whole torsional load (≈ 11 N)
+  EXPECT_LT(fni, 14.0);
+  EXPECT_GT(abort->transition.value("f_n"), 1.0);
+  EXPECT_GT(std::abs(abort->transition.value("theta_g")), 0.087);
+  // During its abort cue the giver's grip reference is back at f_n,i; afterwards SA again.
+  const double abortTime = abort->time;
+  const auto giverAt = [&](double t) {
+    for (const TelemetryRecord& r : run.records) {
+      if (r.time >= t) return r.robots[1];
+    }
+    return run.records.back().robots[1];
+  };
+  EXPECT_EQ(giverAt(abortTime + 0.1).gripMode,
+            static_cast<std::uint8_t>(core::GripMode::FixedForce));
+  EXPECT_NEAR(giverAt(abortTime + 0.1).gripReference, fni, 1e-9);
+  EXPECT_EQ(giverAt(abortTime + 0.6).gripMode,
+            static_cast<std::uint8_t>(core::GripMode::SlippingAvoidanceDynamic));
+
+  // The receiver's regrasp: the fingers slide 2.5 cm along the box toward its centre of gravity
+  // at the sliding force (1 N) over T_regrasp (4 s), while the giver holds the box (it moves a
+  // few millimetres at most).
+  const double slideStart = transitionTime(run, "R2R receiver", "Regrasp");
+  const double slideEnd = transitionTime(run, "R2R receiver", "Init", 0);
+  ASSERT_FALSE(std::isnan(slideStart));
+  ASSERT_FALSE(std::isnan(slideEnd));
+  EXPECT_NEAR(slideEnd - slideStart, 4.0, 0.1);
+  const auto at = [&](double t) -> const TelemetryRecord& {
+    for (const TelemetryRecord& r : run.records) {
+      if (r.time >= t) return r;
+    }
+    return run.records.back();
+  };
+  const TelemetryRecord& before = at(slideStart);
+  const TelemetryRecord& after = at(slideEnd);
+  const double armTravel =
+      std::hypot(after.robots[0].armPosition[0] - before.robots[0].armPosition[0],
+                 after.robots[0].armPosition[1] - before.robots[0].armPosition[1]);
+  const double objectTravel = std::hypot(after.objectPosition[0] - before.objectPosition[0],
+                                         after.objectPosition[1] - before.objectPosition[1]);
+  EXPECT_NEAR(armTravel, 0.025, 0.005);
+  EXPECT_LT(objectTravel, 0.005);
+  EXPECT_NEAR(meanOver(run, slideStart + 1.0, slideEnd - 0.5,
+                       [](const TelemetryRecord& r) { return r.robots[0].gripReference; }),
+              1.0, 1e-9);
+  EXPECT_TRUE(at(slideEnd - 0.5).robots[0].trueContact);  // sliding, never let go
 }
 
 }  // namespace

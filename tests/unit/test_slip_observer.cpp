@@ -176,8 +176,7 @@ ReleaseAngle virtualAngleOverRelease(const ContactFriction& real, double startGr
 TEST(VirtualSlipAngle, TableOneFingertipsDecideWhetherEq18CanFireDuringARelease) {
   // Object C with the SIA5F giver's fingertips (Table 1: μ 0.65, β_a 4.61e8, δ 4.80e-3) from the
   // paper's 11 N: even a load that never leaves the real LS gives ϑ_g ≈ 0.03 rad over the whole
-  // 37 s ramp — Eq. 18 (ψ_ϑ = 0.087) cannot fire. This is why the R2R scenario cannot reproduce
-  // the paper's abort with Table 1's numbers (see the issue notes).
+  // 37 s ramp — Eq. 18 (ψ_ϑ = 0.087) cannot fire with Eq. 11's σ1 and Table 1's numbers.
   const ContactFriction sia5f{0.65, 4.80e-3, 0.254, 4.61e8, 0.03};
   const ReleaseAngle giver = virtualAngleOverRelease(sia5f, 11.0, 0.9);
   std::printf("SIA5F/C: virtual angle over the full release %.4f rad\n", giver.finalAngle);
@@ -194,6 +193,18 @@ TEST(VirtualSlipAngle, TableOneFingertipsDecideWhetherEq18CanFireDuringARelease)
   ASSERT_FALSE(std::isnan(small.timeToThreshold));
   EXPECT_LT(small.timeToThreshold, 6.0);
   EXPECT_GT(small.timeToThreshold, 0.5);
+
+  // SPEC §9.1: the SIA5F fingertips with σ1 as the authors' constant 0.02 per fingertip
+  // (objects.json "sigma1"): ϑ_g passes ψ_ϑ within seconds, as in the paper's Figure 14 — Eq. 18
+  // can fire again.
+  ContactFriction sia5fConstant = sia5f;
+  sia5fConstant.viscousCoefficient = 0.02;
+  const ReleaseAngle constant = virtualAngleOverRelease(sia5fConstant, 11.0, 0.9);
+  std::printf("SIA5F/C, sigma1 0.02: virtual angle passes psi_theta after %.2f s\n",
+              constant.timeToThreshold);
+  ASSERT_FALSE(std::isnan(constant.timeToThreshold));
+  EXPECT_LT(constant.timeToThreshold, 6.0);
+  EXPECT_GT(constant.timeToThreshold, 0.5);
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST(R2rReceiverFsm, RegraspPathThenSuccess) {
   EXPECT_EQ(out.grip.mode, GripMode::ControlledSliding);
   EXPECT_EQ(out.arm.kind, ArmMotionKind::Regrasp);
   EXPECT_FALSE(out.arm.returnToStart);
-  EXPECT_DOUBLE_EQ(out.arm.duration, 1.0);
+  EXPECT_DOUBLE_EQ(out.arm.duration, 4.0);  // T_regrasp: the paper's 2.5 cm in ≈ 4 s
   EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.0, 0.0, 0.025)));
   d.in.pullForce = 0.0;
   d.tickFor(0.5);
@@ -112,7 +112,7 @@ TEST(R2rReceiverFsm, RegraspPathThenSuccess) {
   EXPECT_EQ(d.last.arm.motionId, out.arm.motionId);
 
   // Motion done → Init (Securing: SA), then the cue again and Wait.
-  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rReceiverState::Init; }, 300));
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rReceiverState::Init; }, 1800));
   EXPECT_TRUE(labelIs(d.events.back(), "Regrasp", "Init", "regrasp done"));
   EXPECT_DOUBLE_EQ(d.events.back().value("distance"), 0.025);
   EXPECT_EQ(fsm.initPhase(), R2rReceiverInitPhase::Securing);

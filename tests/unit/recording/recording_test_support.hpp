@@ -31,6 +31,11 @@ inline RunMetadata testMetadata(int robotCount = 1) {
                                       : kMachineR2h};
     robot.robot = "iiwa";
     robot.mu = 0.85 - 0.1 * i;
+    robot.sigma1 = 0.02 * i;  // robot 1 (when there is one) with a constant σ1
+    robot.plantMu = 0.8;      // the world's own pad, not the belief
+    robot.plantDelta = 2.0e-3;
+    robot.plantViscousPerArea = 3.0e8;
+    robot.plantViscousSaturation = 1.2;
     robot.initialGripReference = 2.5;
     m.robots.push_back(robot);
   }

@@ -186,9 +186,20 @@ TEST(RecordingFormat, SidecarHoldsVersionScenarioTaskParametersEventsAndEnd) {
   EXPECT_DOUBLE_EQ(robot.value("mu").toDouble(), 0.85);
   EXPECT_TRUE(robot.contains("delta"));
   EXPECT_TRUE(robot.contains("viscous_per_area"));
+  EXPECT_TRUE(robot.contains("sigma1"));
   EXPECT_TRUE(robot.contains("finger_offset"));
+  // What the world's pad was, beside what the controller believed.
+  const QJsonObject plant = robot.value("plant").toObject();
+  EXPECT_DOUBLE_EQ(plant.value("mu").toDouble(), 0.8);
+  EXPECT_DOUBLE_EQ(plant.value("delta").toDouble(), 2.0e-3);
+  EXPECT_DOUBLE_EQ(plant.value("viscous_per_area").toDouble(), 3.0e8);
+  EXPECT_DOUBLE_EQ(plant.value("viscous_saturation").toDouble(), 1.2);
 
   const Recording recording = readRecording(csv);
+  ASSERT_EQ(recording.metadata().robots.size(), 1u);
+  EXPECT_DOUBLE_EQ(recording.metadata().robots[0].plantMu, 0.8);
+  EXPECT_DOUBLE_EQ(recording.metadata().robots[0].plantViscousPerArea, 3.0e8);
+  EXPECT_DOUBLE_EQ(recording.metadata().robots[0].mu, 0.85);
   ASSERT_EQ(recording.events().size(), 3u);
   EXPECT_EQ(recording.events()[1].kind, RuntimeEvent::Kind::HoldEntered);
   EXPECT_EQ(recording.events()[1].holdReason, holdReasonName(HoldReason::SensorSilent));

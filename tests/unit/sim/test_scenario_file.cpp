@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
+#include <cmath>
 #include <functional>
 
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
@@ -51,6 +52,48 @@ TEST(ScenarioFile, ShippedScenariosLoad) {
   EXPECT_DOUBLE_EQ(r2r.robots[1].pad.radiusScale, 4.8e-3);
   // The receiver's first grasp is 2.5 cm farther from the CoG than the 2 cm it can hold.
   EXPECT_NEAR(std::abs(r2r.robots[0].graspPoint.x()), 0.045, 1e-12);
+}
+
+// The controller's belief comes from objects.json; the plant's pad is the belief unless the
+// scenario overrides it, and where the entry has a constant σ1 the plant's β_a is the one for
+// which Eq. 11 gives that σ1 at the scenario's grip (SPEC §9.1, §9.2).
+TEST(ScenarioFile, PlantFrictionIsTheWorldsOwnAndMayDifferFromTheBelief) {
+  const ObjectDatabase database = objects();
+  const auto r2r =
+      loadScenario(kResources.filePath(QStringLiteral("scenarios/r2r_object_C.json")), database);
+  const drivers::sim::RobotSpec& iiwa = r2r.robots[0];
+  const drivers::sim::RobotSpec& sia5f = r2r.robots[1];
+  EXPECT_DOUBLE_EQ(iiwa.belief.mu, 0.57);
+  EXPECT_DOUBLE_EQ(iiwa.belief.sigma1, 0.0);  // Eq. 11 with β_a
+  EXPECT_DOUBLE_EQ(iiwa.pad.viscousPerArea, 2.61e8);
+  EXPECT_DOUBLE_EQ(sia5f.belief.viscousPerArea, 4.61e8);
+  EXPECT_DOUBLE_EQ(sia5f.belief.sigma1, 0.02);
+  // σ1 = β_a·π·ρ⁴/2 with ρ = δ·(11 N / 2)^γ: β_a ≈ 4.3e6 N·s/m³.
+  const double rho = 4.8e-3 * std::pow(5.5, 0.254);
+  EXPECT_NEAR(sia5f.pad.viscousPerArea, 0.02 / (0.5 * M_PI * std::pow(rho, 4.0)), 1.0);
+  EXPECT_NEAR(sia5f.pad.viscousPerArea, 4.3e6, 0.2e6);
+  EXPECT_DOUBLE_EQ(sia5f.pad.viscousSaturation, 1.2);
+
+  // A scenario's pad overrides the world's μ, δ, β_a and the saturation; the belief stays.
+  QFile source(kResources.filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")));
+  ASSERT_TRUE(source.open(QIODevice::ReadOnly));
+  QJsonObject root = QJsonDocument::fromJson(source.readAll()).object();
+  QJsonArray robots = root["robots"].toArray();
+  QJsonObject robot = robots[0].toObject();
+  robot["pad"] = QJsonObject{{"friction", 0.72},
+                             {"delta", 2.0e-3},
+                             {"viscous_per_area", 1.7e8},
+                             {"viscous_saturation", 0.0}};
+  robots[0] = robot;
+  root["robots"] = robots;
+  const auto spec = loadScenario(root, QStringLiteral("inline"), database);
+  EXPECT_DOUBLE_EQ(spec.robots[0].pad.friction, 0.72);
+  EXPECT_DOUBLE_EQ(spec.robots[0].pad.radiusScale, 2.0e-3);
+  EXPECT_DOUBLE_EQ(spec.robots[0].pad.viscousPerArea, 1.7e8);
+  EXPECT_DOUBLE_EQ(spec.robots[0].pad.viscousSaturation, 0.0);
+  EXPECT_DOUBLE_EQ(spec.robots[0].belief.mu, 0.85);
+  EXPECT_DOUBLE_EQ(spec.robots[0].belief.delta, 1.83e-3);
+  EXPECT_DOUBLE_EQ(spec.robots[0].belief.viscousPerArea, 3.47e8);
 }
 
 class ScenarioErrors : public ::testing::Test {
@@ -114,6 +157,18 @@ TEST_F(ScenarioErrors, EveryBadFieldIsNamed) {
         setRobot0(r, robot);
       }),
       AllOf(HasSubstr("robots[0].sensor.force_noise"), HasSubstr("9"), HasSubstr("[0, 5]")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject robot = robot0(r);
+                robot["pad"] = QJsonObject{{"friction", 5.0}};
+                setRobot0(r, robot);
+              }),
+              AllOf(HasSubstr("robots[0].pad.friction"), HasSubstr("[0.01, 3]")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject robot = robot0(r);
+                robot["pad"] = QJsonObject{{"mu", 0.5}};
+                setRobot0(r, robot);
+              }),
+              AllOf(HasSubstr("robots[0].pad"), HasSubstr("mu"), HasSubstr("not a known field")));
   EXPECT_THAT(errorOf([](QJsonObject& r) {
                 QJsonObject robot = robot0(r);
                 robot["grasp_point"] = QJsonArray{0.0, 0.5};

@@ -116,12 +116,14 @@ PadProperties sia5fOnBoxC() {
   pad.radiusScale = 4.8e-3;
   const double rho = pad.radiusScale * std::pow(5.5, pad.radiusExponent);
   pad.viscousPerArea = 0.02 / (0.5 * M_PI * std::pow(rho, 4.0));
+  pad.viscousSaturation = 1.2;  // as r2r_object_C.json
   return pad;
 }
 PadProperties iiwaOnBoxC() {
   PadProperties pad;
   pad.friction = 0.57;
   pad.viscousPerArea = 2.61e8;
+  pad.viscousSaturation = 1.2;
   return pad;
 }
 
