@@ -16,19 +16,16 @@ double cross(const Vector2& a, const Vector2& b) {
 }
 
 // One element's viscous stress law, φ(u) = −c·g·tanh(β·A·|u| / (c·g))·û (g its Coulomb force,
-// c the saturation), as the secant s (φ = −s·u) and the tangent t along û: ∂φ/∂u =
-// −[s·I + (t − s)·û·ûᵀ]. At slow slip both are β·A; c ≤ 0 is the linear law.
-struct ViscousSlope {
-  double secant;
-  double tangent;
-};
-ViscousSlope viscousSlope(double damping, double coulomb, double saturation, double speed) {
-  if (!(saturation > 0.0) || !(coulomb > 0.0)) return {damping, damping};
+// c the saturation), as its secant s: φ = −s·u. At slow slip s = β·A; c ≤ 0 is the linear law.
+// The Newton step of the plant linearises with the secant, as it does the bristles with their
+// divisor frozen: with the exact tangent (≈ 0 along û once saturated) next to the frozen
+// bristles the iteration did not converge and fed energy into a spinning object.
+double viscousSecant(double damping, double coulomb, double saturation, double speed) {
+  if (!(saturation > 0.0) || !(coulomb > 0.0)) return damping;
   const double limit = saturation * coulomb;
   const double x = damping * speed / limit;
-  if (x < 1e-6) return {damping, damping};
-  const double t = std::tanh(x);
-  return {limit * t / speed, damping * (1.0 - t * t)};
+  if (x < 1e-6) return damping;
+  return limit * std::tanh(x) / speed;
 }
 
 }  // namespace
@@ -127,21 +124,18 @@ ContactPatch::Response ContactPatch::respond(double normalForce, const Vector2& 
     const double divisor = 1.0 + h * stiffness * speed / coulomb;
     const double zx = (bristles_[j].x() + h * ux) / divisor;
     const double zy = (bristles_[j].y() + h * uy) / divisor;
-    const ViscousSlope viscous =
-        viscousSlope(damping, coulomb, properties_.viscousSaturation, speed);
-    const double fx = -(stiffness * zx + viscous.secant * ux);  // on the object
-    const double fy = -(stiffness * zy + viscous.secant * uy);
+    const double viscous = viscousSecant(damping, coulomb, properties_.viscousSaturation, speed);
+    const double fx = -(stiffness * zx + viscous * ux);  // on the object
+    const double fy = -(stiffness * zy + viscous * uy);
     forceX += fx;
     forceY += fy;
     torsion += ox * fy - oy * fx;
-    // ∂force/∂u with the divisor frozen: −[(σ0·h/divisor + s)·I + (t − s)·û·ûᵀ]; u = v + ω·⊥r.
-    const double gain = stiffness * h / divisor + viscous.secant;
-    const double along = speed > 0.0 ? (viscous.tangent - viscous.secant) / (speed * speed) : 0.0;
+    // ∂force/∂u with the divisor and the viscous secant frozen: −(σ0·h/divisor + s)·I;
+    // u = v + ω·⊥r.
+    const double gain = stiffness * h / divisor + viscous;
     const double du[2][3] = {{1.0, 0.0, lx}, {0.0, 1.0, ly}};
     for (int k = 0; k < 3; ++k) {
-      const double projection = along * (ux * du[0][k] + uy * du[1][k]);
-      const double d0 = -(gain * du[0][k] + projection * ux);
-      const double d1 = -(gain * du[1][k] + projection * uy);
+      const double d0 = -gain * du[0][k], d1 = -gain * du[1][k];
       jacobian[0][k] += d0;
       jacobian[1][k] += d1;
       jacobian[2][k] += ox * d1 - oy * d0;
@@ -174,8 +168,7 @@ void ContactPatch::commit(double normalForce, const Vector2& velocity, double an
     const double speed = u.norm();
     const double divisor = 1.0 + h * stiffness * speed / coulomb;
     bristles_[j] = (bristles_[j] + h * u) / divisor;
-    const double viscous =
-        viscousSlope(damping, coulomb, properties_.viscousSaturation, speed).secant;
+    const double viscous = viscousSecant(damping, coulomb, properties_.viscousSaturation, speed);
     const Vector2 onFinger = stiffness * bristles_[j] + viscous * u;
     fingertipLoad_.force += onFinger;
     fingertipLoad_.torsion += cross(offset, onFinger);

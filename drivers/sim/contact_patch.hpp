@@ -21,10 +21,10 @@ struct PadProperties {
   double viscousPerArea = 3.47e8;  // β_a (N·s/m³): viscous stress β_a·v at slow slip
   // c: the viscous stress of an element saturates at c·μ·p (p its pressure), as
   // c·μ·p·tanh(β_a·v / (c·μ·p)) — rubber-like, so that a contact slides at a few times its
-  // Coulomb force however fast (SPEC §9.2). 0: no saturation, the linear β_a·v. Off by default:
-  // on the H2R scenarios the saturated law let the empty bottle spin steadily in the receiver's
-  // fingers after MoveBack (energy from nowhere: under investigation, see the README); the R2R
-  // scenario turns it on (pad.viscous_saturation 1.2).
+  // Coulomb force however fast (SPEC §9.2). 0: no saturation, the linear β_a·v. Off by default
+  // for now: with it on, object C's R2H support at release falls from 0.90–0.92 to 0.88 of its
+  // weight (premature by the 0.9 metric; the thin margin of issue 13). The R2R scenario turns it
+  // on (pad.viscous_saturation 1.2); A and B succeed with it too.
   double viscousSaturation = 0.0;
   double bristleStiffnessPerArea = 5e9;  // k_b (N/m³): element stiffness k_b·A
   int rings = 8;                         // radial divisions of the disc

@@ -213,42 +213,37 @@ TEST(SimContact, EmergentLimitSurfaceWithTheViscousLawStaysWithinThreePercent) {
   }
 }
 
-// The Newton solver of the plant needs the contact's Jacobian: with the saturating law its
-// viscous part is the derivative of the viscous load (checked against central differences, with
-// the bristles made negligible, at speeds where the law is saturated and where it is not).
-TEST(SimContact, ViscousJacobianIsTheDerivativeOfTheSaturatingLaw) {
+// The plant's Newton step linearises the contact with the bristles' divisor and the viscous
+// secant frozen: at slow slip that is the exact derivative of the load (central differences).
+TEST(SimContact, ResponseJacobianIsTheDerivativeAtSlowSlip) {
   PadProperties pad = iiwaOnBoxC();
   pad.bristleStiffnessPerArea = 1.0;  // the bristles' frozen divisor is not part of this check
   const ContactPatch patch(pad);
   const double fn = 0.5;
-  for (const double scale : {1e-5, 1e-3, 1.0}) {  // linear, transition, saturated
-    const Vector2 v = scale * Vector2(4e-3, -2e-3);
-    const double w = scale * 0.3;
-    const ContactPatch::Response base = patch.respond(fn, v, w, 1e-3);
-    for (int k = 0; k < 3; ++k) {
-      const double step = (k < 2 ? 1e-4 : 0.03) * scale;
-      Vector2 vp = v, vm = v;
-      double wp = w, wm = w;
-      if (k < 2) {
-        vp[k] += step;
-        vm[k] -= step;
-      } else {
-        wp += step;
-        wm -= step;
-      }
-      const ContactPatch::Response plus = patch.respond(fn, vp, wp, 1e-3);
-      const ContactPatch::Response minus = patch.respond(fn, vm, wm, 1e-3);
-      const Eigen::Vector3d numeric =
-          (Eigen::Vector3d(plus.onObject.force.x(), plus.onObject.force.y(),
-                           plus.onObject.torsion) -
-           Eigen::Vector3d(minus.onObject.force.x(), minus.onObject.force.y(),
-                           minus.onObject.torsion)) /
-          (2.0 * step);
-      for (int r = 0; r < 3; ++r) {
-        const double size = base.jacobian.row(r).cwiseAbs().maxCoeff();
-        EXPECT_NEAR(base.jacobian(r, k), numeric[r], 1e-3 * size)
-            << "scale " << scale << " row " << r << " column " << k;
-      }
+  const Vector2 v = 1e-5 * Vector2(4e-3, -2e-3);
+  const double w = 1e-5 * 0.3;
+  const ContactPatch::Response base = patch.respond(fn, v, w, 1e-3);
+  for (int k = 0; k < 3; ++k) {
+    const double step = k < 2 ? 1e-9 : 3e-7;
+    Vector2 vp = v, vm = v;
+    double wp = w, wm = w;
+    if (k < 2) {
+      vp[k] += step;
+      vm[k] -= step;
+    } else {
+      wp += step;
+      wm -= step;
+    }
+    const ContactPatch::Response plus = patch.respond(fn, vp, wp, 1e-3);
+    const ContactPatch::Response minus = patch.respond(fn, vm, wm, 1e-3);
+    const Eigen::Vector3d numeric =
+        (Eigen::Vector3d(plus.onObject.force.x(), plus.onObject.force.y(), plus.onObject.torsion) -
+         Eigen::Vector3d(minus.onObject.force.x(), minus.onObject.force.y(),
+                         minus.onObject.torsion)) /
+        (2.0 * step);
+    for (int r = 0; r < 3; ++r) {
+      const double size = base.jacobian.row(r).cwiseAbs().maxCoeff();
+      EXPECT_NEAR(base.jacobian(r, k), numeric[r], 1e-3 * size) << "row " << r << " column " << k;
     }
   }
 }

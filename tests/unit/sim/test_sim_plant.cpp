@@ -113,6 +113,28 @@ TEST(SimPlant, FrictionCreatesNoEnergy) {
   EXPECT_EQ(increases, 0);
 }
 
+// The same with the saturating viscous law (SPEC §9.2) and a fast spin, the case where the
+// Newton step once fed energy in (with the law's exact tangent in its Jacobian): the empty
+// bottle spinning at 3 rad/s in a 20 N grip stops within a second and never gains energy.
+TEST(SimPlant, FrictionWithTheSaturatingViscousLawCreatesNoEnergy) {
+  ScenarioSpec spec = heldObject(20.0, Vector2(0.0, 0.03));
+  spec.object.mass = 0.103;
+  spec.robots[0].pad.viscousSaturation = 1.2;
+  SimWorld world(spec);
+  runFor(world, 0.5);
+  world.plant().objectTwist().angular = 3.0;
+  double energy = world.plant().mechanicalEnergy();
+  int increases = 0;
+  for (int i = 0; i < 1000; ++i) {
+    world.step(world.plantStep());
+    const double next = world.plant().mechanicalEnergy();
+    if (next > energy + 1e-12) ++increases;
+    energy = next;
+  }
+  EXPECT_EQ(increases, 0);
+  EXPECT_LT(std::abs(world.plant().objectTwist().angular), 0.01);
+}
+
 TEST(SimPlant, SameSeedSameRunDifferentSeedDifferentNoise) {
   auto run = [](std::uint64_t seed) {
     ScenarioSpec spec = heldObject(5.0);
