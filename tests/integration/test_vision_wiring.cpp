@@ -22,6 +22,24 @@
 namespace handover::app {
 namespace {
 
+// Runs the task to its end in lockstep and returns every tick's record; `betweenTicks(time)` runs
+// after each tick, where a lockstep driver would call TickTask::betweenTicks() (the camera step).
+template <typename BetweenTicks>
+std::vector<TelemetryRecord> runToEnd(SimHandoverTask& task, double period,
+                                      BetweenTicks betweenTicks) {
+  TickContext context;
+  context.period = period;
+  TelemetryRecord record;
+  std::vector<TelemetryRecord> records;
+  while (!task.finished()) {
+    task.tick(context, record);
+    records.push_back(record);
+    betweenTicks(task.time());
+    ++context.tick;
+  }
+  return records;
+}
+
 TEST(VisionWiring, VisionThreadPublishesOutputsTheWorkersTaskReads) {
   drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
   const core::ControlParameters parameters = testing::defaultParameters();
@@ -104,10 +122,6 @@ TEST(VisionWiring, ObjectLostKeepsTheGripperOpenAndTheArmStopped) {
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   SimHandoverTask task(spec, parameters, curves);
   ASSERT_NE(task.vision(), nullptr);
-  TickContext context;
-  context.period = 1.0 / parameters.loopRate;
-  TelemetryRecord record;
-  std::vector<TelemetryRecord> records;
   int transitions = 0;
   task.setEventSink(
       [](void* count, const RuntimeEvent& event) {
@@ -115,13 +129,11 @@ TEST(VisionWiring, ObjectLostKeepsTheGripperOpenAndTheArmStopped) {
         return true;
       },
       &transitions);
-  while (!task.finished()) {
-    task.tick(context, record);
-    records.push_back(record);
-    task.vision()->setCameraCovered(task.time() >= kCoverFrom && task.time() < kCoverTo);
-    task.betweenTicks();
-    ++context.tick;
-  }
+  const std::vector<TelemetryRecord> records =
+      runToEnd(task, 1.0 / parameters.loopRate, [&](double time) {
+        task.vision()->setCameraCovered(time >= kCoverFrom && time < kCoverTo);
+        task.betweenTicks();
+      });
   EXPECT_EQ(transitions, 0);  // never Grasp while the object was lost
 
   double lostAt = NAN, widthAtLoss = NAN, xAtStop = NAN, zAtStop = NAN;
@@ -181,16 +193,11 @@ TEST(VisionWiring, StaleOutputsAreCountedShownAndStopTheServo) {
   ASSERT_NE(task.vision(), nullptr);
   const double limit =
       options.vision.latency + options.visionStalePeriods / options.vision.frameRate;  // 0.14 s
-  TickContext context;
+  TickContext context;  // for its period
   context.period = 1.0 / parameters.loopRate;
-  TelemetryRecord record;
-  std::vector<TelemetryRecord> records;
-  while (!task.finished()) {
-    task.tick(context, record);
-    records.push_back(record);
-    if (task.time() < kStallFrom || task.time() >= kStallTo) task.betweenTicks();
-    ++context.tick;
-  }
+  const std::vector<TelemetryRecord> records = runToEnd(task, context.period, [&](double time) {
+    if (time < kStallFrom || time >= kStallTo) task.betweenTicks();
+  });
 
   std::uint32_t count = 0;
   double firstStale = NAN, lastStale = NAN, validAgainAt = NAN, widthAtStale = NAN;
@@ -255,16 +262,8 @@ TEST(VisionWiring, R2rReceiverServosToItsGraspThroughTheCamera) {
         return true;
       },
       &events);
-  TickContext context;
-  context.period = 1.0 / parameters.loopRate;
-  TelemetryRecord record;
-  std::vector<TelemetryRecord> records;
-  while (!task.finished()) {
-    task.tick(context, record);
-    records.push_back(record);
-    task.betweenTicks();
-    ++context.tick;
-  }
+  const std::vector<TelemetryRecord> records =
+      runToEnd(task, 1.0 / parameters.loopRate, [&](double) { task.betweenTicks(); });
 
   const auto fixedForce = static_cast<std::uint8_t>(core::GripMode::FixedForce);
   const auto init = static_cast<std::uint8_t>(core::fsm::R2rReceiverState::Init);

@@ -96,21 +96,27 @@ TEST(SimPlant, WithTheGripOpenedTheObjectFalls) {
   EXPECT_LT(world.truth().objectPose.position.y(), height);
 }
 
+// Steps the plant `steps` times and counts the steps after which the mechanical energy is higher
+// than before it.
+int energyIncreases(SimWorld& world, int steps) {
+  double energy = world.plant().mechanicalEnergy();
+  int increases = 0;
+  for (int i = 0; i < steps; ++i) {
+    world.step(world.plantStep());
+    const double next = world.plant().mechanicalEnergy();
+    if (next > energy + 1e-12) ++increases;
+    energy = next;
+  }
+  return increases;
+}
+
 TEST(SimPlant, FrictionCreatesNoEnergy) {
   // Sliding and spinning in a light grip, arm still, no partner: the mechanical energy
   // (kinetic + gravity + bristles) may only go down, step by step.
   SimWorld world(heldObject(1.5, Vector2(0.0, 0.03)));
   world.plant().objectTwist().linear = Vector2(0.0, 0.004);
   world.plant().objectTwist().angular = 0.5;
-  double energy = world.plant().mechanicalEnergy();
-  int increases = 0;
-  for (int i = 0; i < 3000; ++i) {
-    world.step(world.plantStep());
-    const double next = world.plant().mechanicalEnergy();
-    if (next > energy + 1e-12) ++increases;
-    energy = next;
-  }
-  EXPECT_EQ(increases, 0);
+  EXPECT_EQ(energyIncreases(world, 3000), 0);
 }
 
 // The same with the saturating viscous law (SPEC §9.2) and a fast spin, the case where the
@@ -123,15 +129,7 @@ TEST(SimPlant, FrictionWithTheSaturatingViscousLawCreatesNoEnergy) {
   SimWorld world(spec);
   runFor(world, 0.5);
   world.plant().objectTwist().angular = 3.0;
-  double energy = world.plant().mechanicalEnergy();
-  int increases = 0;
-  for (int i = 0; i < 1000; ++i) {
-    world.step(world.plantStep());
-    const double next = world.plant().mechanicalEnergy();
-    if (next > energy + 1e-12) ++increases;
-    energy = next;
-  }
-  EXPECT_EQ(increases, 0);
+  EXPECT_EQ(energyIncreases(world, 1000), 0);
   EXPECT_LT(std::abs(world.plant().objectTwist().angular), 0.01);
 }
 
