@@ -88,6 +88,9 @@ GripCommand GripController::step(const GripDirective& directive, const GripContr
       break;
     }
     case GripMode::ReleaseRamp:
+      if (std::isfinite(directive.fixedForce) && directive.fixedForce > 0.0) {
+        reference_ = std::min(reference_, directive.fixedForce);
+      }
       reference_ = std::max(0.0, reference_ - parameters_.releaseRate * period);
       break;
     case GripMode::ControlledSliding:

@@ -12,7 +12,9 @@ enum class GripMode : std::uint8_t {
   SlippingAvoidanceStatic,   // f_n = f_nLS (Eq. 12 with f_nd = 0)
   SlippingAvoidanceDynamic,  // f_n = f_nLS + |K_p·ω + I(ω)| (Eq. 12)
   Pivoting,                  // f_n → f_t/μ through the first-order filter of Eq. 13
-  ReleaseRamp,               // reference ramps to 0 at the release rate (R2R giver, SPEC §3)
+  ReleaseRamp,  // reference ramps to 0 at the release rate (R2R giver, SPEC §3), from at most
+                // GripDirective::fixedForce when that is > 0 (f_n,i: the grip, not a reference
+                // that a slip spike has just raised)
   ControlledSliding,  // hold the sliding force while the arm slides the fingers (R2R Regrasp)
   FixedForce,         // go to a given force (R2R giver back to f_n,i)
   Open,               // open the gripper: reference 0 (R2H Release); only a state machine asks
@@ -22,7 +24,7 @@ const char* gripModeName(GripMode mode);
 
 struct GripDirective {
   GripMode mode = GripMode::Hold;
-  double fixedForce = 0.0;  // N, for FixedForce
+  double fixedForce = 0.0;  // N, for FixedForce; for ReleaseRamp the most it starts from
 };
 
 struct GripControllerParameters {

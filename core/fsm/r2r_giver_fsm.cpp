@@ -135,7 +135,9 @@ void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
       }
       break;
     case R2rGiverState::Release:
-      out.grip = detail::gripMode(GripMode::ReleaseRamp);
+      // From f_n,i, the grip when Release was entered (SPEC §9.3): a slip spike in the tick
+      // before (the receiver's cue) may have raised the reference far above it.
+      out.grip = detail::gripMode(GripMode::ReleaseRamp, initialGripForce_);
       break;
     case R2rGiverState::End:
       out.grip = detail::gripMode(GripMode::Open);

@@ -33,6 +33,7 @@ void R2rReceiverFsm::reset() {
 void R2rReceiverFsm::enterInitPhase(R2rReceiverInitPhase phase) {
   initPhase_ = phase;
   settle_.reset();
+  shareTimer_.reset();
   contact_.reset();
   motionTracker_.clear();
 }
@@ -92,9 +93,9 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
         case R2rReceiverInitPhase::Securing: {
           const bool quiet =
               in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
-          if (settle_.update(quiet, in.period, parameters_.settleTime)) {
-            enterInitPhase(R2rReceiverInitPhase::Cue);
-          }
+          const bool settled = settle_.update(quiet, in.period, parameters_.settleTime);
+          const bool shared = shareTimer_.update(true, in.period, parameters_.shareTime);
+          if (settled && shared) enterInitPhase(R2rReceiverInitPhase::Cue);
           break;
         }
         case R2rReceiverInitPhase::Cue:

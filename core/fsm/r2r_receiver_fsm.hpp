@@ -57,7 +57,8 @@ class R2rReceiverFsm {
   R2rReceiverState state_ = R2rReceiverState::Init;
   R2rReceiverInitPhase initPhase_ = R2rReceiverInitPhase::Servoing;
   detail::SettleTimer settle_;
-  detail::SettleTimer contact_;  // the grasp contact held for contactConfirmTime
+  detail::SettleTimer contact_;     // the grasp contact held for contactConfirmTime
+  detail::SettleTimer shareTimer_;  // time in Securing, for shareTime
   detail::RelativeMotionTracker motionTracker_;
   int regrasps_ = 0;
 };

@@ -41,6 +41,7 @@ constexpr std::array kBindings{
     ParameterBinding{"motion.regrasp_duration", &ControlParameters::regraspDuration},
     ParameterBinding{"motion.present_duration", &ControlParameters::presentDuration},
     ParameterBinding{"motion.settle_time", &ControlParameters::settleTime},
+    ParameterBinding{"motion.share_time", &ControlParameters::shareTime},
     ParameterBinding{"motion.contact_confirm_time", &ControlParameters::contactConfirmTime},
     ParameterBinding{"motion.pivot_min_duration", &ControlParameters::pivotMinDuration},
     ParameterBinding{"sensor.force_noise", &ControlParameters::forceNoise},

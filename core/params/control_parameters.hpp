@@ -51,6 +51,8 @@ struct ControlParameters {
   double regraspDuration = 4.0;      // s, R2R receiver Regrasp slide (paper: 2.5 cm in ≈ 4 s)
   double presentDuration = 1.0;      // s, R2R giver presentation
   double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
+  double shareTime = 0.0;            // s, R2R receiver: least time in SA after its grasp before
+                                     // its cue, for the load to settle between the two grasps
   double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count: with
                                      // 0.2 N sensor noise one sample over 0.5 N is no contact
   double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)

@@ -99,6 +99,20 @@ TEST(GripController, ReleaseRampFallsAtPointThreeNewtonsPerSecond) {
   EXPECT_DOUBLE_EQ(controller.forceReference(), 0.0);
 }
 
+// The R2R giver's ramp starts from f_n,i, the grip when Release was entered, even when a slip
+// spike had just raised the reference (SPEC §9.3); a cap above the reference changes nothing.
+TEST(GripController, ReleaseRampStartsFromAtMostTheGivenGrip) {
+  GripController controller;
+  controller.reset(20.0);
+  controller.step({GripMode::ReleaseRamp, 2.5}, estimates(5.0, 1.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 2.5 - 0.3 * 0.002, 1e-12);
+  for (int i = 0; i < 499; ++i)
+    controller.step({GripMode::ReleaseRamp, 2.5}, estimates(5.0, 1.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 2.5 - 0.3, 1e-9);
+  controller.step({GripMode::ReleaseRamp, 9.0}, estimates(5.0, 1.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 2.5 - 0.3 - 0.3 * 0.002, 1e-9);
+}
+
 TEST(GripController, InvalidOrNonFiniteEstimatesHoldTheGrip) {
   GripController controller;
   const GripDirective sa{GripMode::SlippingAvoidanceDynamic, 0.0};

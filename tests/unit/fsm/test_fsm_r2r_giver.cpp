@@ -66,6 +66,7 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   const double fni = fsm.initialGripForce();
   EXPECT_DOUBLE_EQ(fni, 3.0);
   EXPECT_DOUBLE_EQ(out.transition->value("f_n,i"), fni);
+  EXPECT_DOUBLE_EQ(out.grip.fixedForce, fni);  // the ramp starts from at most f_n,i
   EXPECT_EQ(out.grip.mode, GripMode::ReleaseRamp);
   EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);
   d.in.pullForce = 0.1;

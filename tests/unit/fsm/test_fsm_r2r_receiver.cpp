@@ -11,6 +11,23 @@ namespace {
 using testing::Driver;
 using testing::labelIs;
 
+// T_share: the receiver stays in SA after its grasp at least that long before it cues, however
+// quiet the load (the load moves between the two grasps meanwhile).
+TEST(R2rReceiverFsm, SecuringLastsAtLeastTheShareTime) {
+  ControlParameters parameters;
+  parameters.shareTime = 2.0;
+  R2rReceiverFsm fsm(parameters);
+  Driver<R2rReceiverFsm> d(fsm);
+  d.in.servoTrajectoryEnded = true;
+  d.in.servoErrorNorm = 0.001;
+  d.in.contacts = 2;
+  d.in.gripForce = 0.5;
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.initPhase() == R2rReceiverInitPhase::Securing; }, 100));
+  const double securedAt = d.now();
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.initPhase() == R2rReceiverInitPhase::Cue; }, 2000));
+  EXPECT_NEAR(d.now() - securedAt, 2.0, 0.01);
+}
+
 TEST(R2rReceiverFsm, InitServosClosesSecuresAndCues) {
   R2rReceiverFsm fsm;
   Driver<R2rReceiverFsm> d(fsm);
