@@ -62,8 +62,9 @@ void readPlantFriction(const JsonFields& f, sim::RobotSpec& robot) {
   pad.radiusScale = robot.belief.delta;
   pad.viscousPerArea = robot.belief.viscousPerArea;
   if (!f.has(QStringLiteral("pad"))) {
-    if (robot.belief.sigma1 > 0.0)
+    if (robot.belief.sigma1 > 0.0) {
       pad.viscousPerArea = viscousPerAreaForSigma1(pad, robot.belief.sigma1, robot.initialGrip);
+    }
     return;
   }
   const JsonFields p = f.child(QStringLiteral("pad"));
