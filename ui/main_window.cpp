@@ -37,6 +37,7 @@
 #include "plots/limit_surface_plot.hpp"
 #include "plots/time_plots.hpp"
 #include "recording/recording_format.hpp"
+#include "vision/object_targets.hpp"
 
 // The window's icon lives in the library's resources (ui_resources.qrc); a static library must
 // register them itself.
@@ -592,10 +593,7 @@ void MainWindow::applySelection(ScenarioSelection selection) {
                                          parameters_->values().pressureExponent));
     cursor_->configure(robots);
     // robots[0] servos through its eye-in-hand camera as the H2R robot and the R2R receiver.
-    const bool hasCamera = !machines.empty() && !machines[0].empty() &&
-                           (machines[0][0] == app::MachineKind::H2R ||
-                            machines[0][0] == app::MachineKind::R2RReceiver);
-    if (hasCamera) {
+    if (app::taskServosThroughCamera(spec.task)) {
       camera_->clear();
     } else {
       camera_->setNoCamera(

@@ -33,6 +33,16 @@ Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
   return n > 1e-9 ? Eigen::Vector3d(-y / n) : Eigen::Vector3d(0.0, 0.0, 0.0);
 }
 
+// The robot's estimator on what its controller believes of the fingertips' friction (the object
+// database's entry, RobotSpec::belief), never on the simulated world's own pad.
+core::GraspEstimatorParameters estimatorParameters(const core::ControlParameters& parameters,
+                                                   const sim::RobotSpec& spec,
+                                                   double fingerOffset) {
+  return core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
+                                        spec.belief.viscousPerArea, spec.belief.sigma1,
+                                        fingerOffset);
+}
+
 // robots[0]'s camera (H2R robot, R2R receiver): the object's textured shape, the target image of
 // robots[0]'s grasp (rendered at build time by handover_make_object_targets: each object's default
 // grasp and the grasps of the shipped scenarios; vision/object_targets.hpp, which throws naming
@@ -80,9 +90,7 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
     const sim::RobotSpec& spec = scenario.robots[i];
     Robot& robot = robots_[i];
     robot.estimator = std::make_unique<core::GraspEstimator>(
-        *curves_, core::graspEstimatorParameters(parameters, spec.belief.mu, spec.belief.delta,
-                                                 spec.belief.viscousPerArea, spec.belief.sigma1,
-                                                 scenario.object.width));
+        *curves_, estimatorParameters(parameters, spec, scenario.object.width));
     graspPoints_[i] = spec.graspPoint;
   }
   switch (scenario.task) {
@@ -106,8 +114,7 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
   }
   // robots[0] servos to its grasp through its eye-in-hand camera as the H2R robot and as the R2R
   // receiver (SPEC §4); the R2H robot starts holding and has no servo phase.
-  if (robotCount_ > 0 &&
-      (robots_[0].machine == MachineKind::H2R || robots_[0].machine == MachineKind::R2RReceiver)) {
+  if (robotCount_ > 0 && taskServosThroughCamera(scenario.task)) {
     visionRobot_ = 0;
     vision_ = makeVisionStage(scenario, parameters, options_);
     visionStaleLimit_ =
@@ -163,9 +170,7 @@ void SimHandoverTask::adopt(const core::ControlParameters& parameters,
   for (int i = 0; i < robotCount_; ++i) {
     Robot& robot = robots_[i];
     const sim::RobotSpec& spec = scenario_.robots[i];
-    robot.estimator->setParameters(core::graspEstimatorParameters(
-        parameters, spec.belief.mu, spec.belief.delta, spec.belief.viscousPerArea,
-        spec.belief.sigma1, scenario_.object.width));
+    robot.estimator->setParameters(estimatorParameters(parameters, spec, scenario_.object.width));
     core::GripControllerParameters grip = core::gripControllerParameters(parameters);
     grip.maxForce = std::min(grip.maxForce, spec.gripper.maxForce);  // the device's own limit
     robot.grip.setParameters(grip);

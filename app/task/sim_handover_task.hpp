@@ -3,7 +3,8 @@
 // commands, and steps the world in lockstep. The two R2R robots are independent controllers that
 // only meet through the plant. The servo phase of robots[0] (H2R, and R2R receiver) is driven by
 // its eye-in-hand camera (app/vision: the newest VisionOutput read each tick, the camera poses
-// published each tick); no controller reads the world's truth.
+// published each tick). What still comes from the world's truth (issue 14): the R2R receiver's
+// regrasp direction and its grasp point after a regrasp.
 // Also the safe hold (sensor silent, device fault, deadline misses, operator hold, e-stop) and
 // the telemetry record of every tick.
 #pragma once
