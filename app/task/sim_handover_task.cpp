@@ -367,6 +367,9 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
           sim::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, servoTwist.angular);
       armCommand.kind = drivers::ArmCommand::Kind::Twist;
       armCommand.twist << linear, angular;
+    } else if (decision.arm.kind == core::fsm::ArmMotionKind::Comply) {
+      armCommand.kind = drivers::ArmCommand::Kind::Twist;
+      armCommand.twist << decision.arm.velocity, Eigen::Vector3d::Zero();
     } else if (decision.arm.isRelativeMotion()) {
       armCommand.kind = drivers::ArmCommand::Kind::RelativeMotion;
       armCommand.displacement = decision.arm.displacement;

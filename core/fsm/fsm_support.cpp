@@ -1,6 +1,7 @@
 // Shared helpers of the state machines: fault checks, motion tracking, events, names.
 #include "fsm/fsm_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -21,6 +22,8 @@ const char* armMotionKindName(ArmMotionKind kind) {
       return "regrasp";
     case ArmMotionKind::Present:
       return "present";
+    case ArmMotionKind::Comply:
+      return "comply";
   }
   return "unknown";
 }
@@ -58,6 +61,19 @@ bool directedDisplacement(const Eigen::Vector3d& direction, double distance,
   if (!(norm > 1e-6)) return false;
   displacement = direction * (distance / norm);
   return true;
+}
+
+ArmDirective armComply(const Eigen::Vector3d& direction, double speed) {
+  ArmDirective directive;
+  Eigen::Vector3d velocity;
+  if (!std::isfinite(speed) ||
+      !directedDisplacement(direction, std::clamp(speed, -kMaxComplySpeed, kMaxComplySpeed),
+                            velocity)) {
+    return directive;  // Stop
+  }
+  directive.kind = ArmMotionKind::Comply;
+  directive.velocity = velocity;
+  return directive;
 }
 
 GripDirective gripMode(GripMode mode, double fixedForce) {

@@ -27,6 +27,10 @@ FsmOutput faultHoldOutput();
 GripDirective gripMode(GripMode mode, double fixedForce = 0.0);
 ArmDirective armStop();
 ArmDirective armServo();
+// Comply: move along `direction` (normalised) at `speed` m/s (negative: against it), at most
+// kMaxComplySpeed; Stop when the direction is unusable or the speed not finite.
+inline constexpr double kMaxComplySpeed = 0.005;  // m/s
+ArmDirective armComply(const Eigen::Vector3d& direction, double speed);
 
 // How long a condition has held without interruption.
 class SettleTimer {
@@ -42,6 +46,29 @@ class SettleTimer {
 
  private:
   double elapsed_ = 0.0;
+};
+
+// The load along y_pull the R2R cue guards (Eqs. 17, 19, 20) compare with ±ψ_p, measured from
+// the load the robot already counteracts (ours, not the paper's: its guards are absolute). A grasp,
+// a regrasp slide or a cue's return leaves a preload between two stiff grasps (sliding at 1 N
+// leaves ≈ μ·f_n); a cue is a fast change on top of it. The baseline is reset to the measured
+// f_pull when the robot starts listening and then follows it with a first-order lag of
+// timeConstant, so slow changes (the load moving between the grasps during a release) are not cues.
+// timeConstant ≤ 0: no baseline, the paper's absolute guards.
+class PullBaseline {
+ public:
+  void reset(double pull) { baseline_ = pull; }
+  // f_pull − baseline for this tick's guards; then the baseline moves towards f_pull.
+  double update(double pull, double period, double timeConstant) {
+    if (!(timeConstant > 0.0)) return pull;
+    const double deviation = pull - baseline_;
+    baseline_ += deviation * period / (timeConstant + period);
+    return deviation;
+  }
+  double baseline() const { return baseline_; }
+
+ private:
+  double baseline_ = 0.0;
 };
 
 // One relative arm motion at a time, identified by an id the arm echoes when it is done

@@ -85,6 +85,7 @@ enum class ArmMotionKind : std::uint8_t {
   MoveBack,  // H2R haptic cue: move away from the giver and stay there
   Regrasp,   // R2R receiver: slide regraspDistance towards the centre of gravity
   Present,   // R2R giver: bring the object into the receiver camera's field of view
+  Comply,    // follow ArmDirective::velocity (ArmCommand::Twist): the R2R receiver's unloading
 };
 
 const char* armMotionKindName(ArmMotionKind kind);
@@ -95,6 +96,7 @@ struct ArmDirective {
   double duration = 0.0;       // s, for the outward leg (a cue takes as long again to return)
   bool returnToStart = false;  // true for Cue
   std::uint32_t motionId = 0;  // 0 unless a relative motion
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, world (Comply)
 
   bool isRelativeMotion() const {
     return kind == ArmMotionKind::Cue || kind == ArmMotionKind::MoveBack ||

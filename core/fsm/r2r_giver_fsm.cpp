@@ -30,6 +30,7 @@ void R2rGiverFsm::reset() {
   state_ = R2rGiverState::Init;
   initPhase_ = R2rGiverInitPhase::Settling;
   waitPhase_ = R2rGiverWaitPhase::Ready;
+  releasePhase_ = R2rGiverReleasePhase::CueEnding;
   settle_.reset();
   motionTracker_.clear();
   virtualAngle_.reset();
@@ -45,7 +46,9 @@ void R2rGiverFsm::enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out,
   state_ = next;
   motionTracker_.clear();
   settle_.reset();
+  if (next == R2rGiverState::Wait) pullBaseline_.reset(detail::effectivePull(in));
   if (next == R2rGiverState::Release) {
+    releasePhase_ = R2rGiverReleasePhase::CueEnding;
     virtualAngle_.reset();             // ϑ_g from 0 (SPEC §2)
     initialGripForce_ = in.gripForce;  // f_n,i: the grip the ramp starts from (SPEC §9.3)
   }
@@ -82,13 +85,26 @@ void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
     case R2rGiverState::Wait:
       if (waitPhase_ == R2rGiverWaitPhase::AbortCue) {
         // The own cue pushes and pulls the object: Eq. 17 is not armed until it is over.
-        if (motionTracker_.done()) waitPhase_ = R2rGiverWaitPhase::Ready;
-      } else if (giverPullCueDetected(pull, p.pullThreshold)) {
-        enter(R2rGiverState::Release, in, out, "Eq. 17",
-              {{"f_pull,g", pull}, {"psi_p", p.pullThreshold}, {"f_n,i", in.gripForce}});
+        if (motionTracker_.done()) {
+          waitPhase_ = R2rGiverWaitPhase::Ready;
+          pullBaseline_.reset(pull);
+        }
+      } else {
+        const double cue = pullBaseline_.update(pull, in.period, p.cueBaselineTime);
+        if (giverPullCueDetected(cue, p.pullThreshold)) {
+          enter(R2rGiverState::Release, in, out, "Eq. 17",
+                {{"f_pull,g", cue}, {"psi_p", p.pullThreshold}, {"f_n,i", in.gripForce}});
+        }
       }
       break;
     case R2rGiverState::Release:
+      if (releasePhase_ == R2rGiverReleasePhase::CueEnding) {
+        const double cue = pullBaseline_.update(pull, in.period, p.cueBaselineTime);
+        if (settle_.update(cue < p.pullThreshold, in.period, p.settleTime)) {
+          releasePhase_ = R2rGiverReleasePhase::Ramping;
+        }
+        break;
+      }
       virtualAngle_.step(in.virtualSlipVelocity, in.period);
       // Grip at 0 first → success; ϑ_g over ψ_ϑ with grip left → abort.
       if (gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold)) {
@@ -137,7 +153,9 @@ void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
     case R2rGiverState::Release:
       // From f_n,i, the grip when Release was entered (SPEC §9.3): a slip spike in the tick
       // before (the receiver's cue) may have raised the reference far above it.
-      out.grip = detail::gripMode(GripMode::ReleaseRamp, initialGripForce_);
+      out.grip = releasePhase_ == R2rGiverReleasePhase::CueEnding
+                     ? detail::gripMode(GripMode::FixedForce, initialGripForce_)
+                     : detail::gripMode(GripMode::ReleaseRamp, initialGripForce_);
       break;
     case R2rGiverState::End:
       out.grip = detail::gripMode(GripMode::Open);

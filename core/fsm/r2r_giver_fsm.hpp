@@ -17,7 +17,8 @@ namespace handover::core::fsm {
 enum class R2rGiverState : std::uint8_t {
   Init,     // SA dynamic; present the object once the grasp is stable
   Wait,     // SA dynamic; wait for the receiver's cue (Eq. 17)
-  Release,  // f_n,i = the grip on entry; release ramp at 0.3 N/s; ϑ_g = ∫ω_g dt from 0
+  Release,  // f_n,i = the grip on entry; once the cue is over, the release ramp at 0.3 N/s and
+            // ϑ_g = ∫ω_g dt from 0 (see R2rGiverReleasePhase)
   End,      // fully released (gripper open)
 };
 
@@ -30,6 +31,13 @@ enum class R2rGiverWaitPhase : std::uint8_t {
   Ready,     // SA dynamic, Eq. 17 armed (from Init, and after an abort cue)
   AbortCue,  // after Eq. 18: grip back to f_n,i (FixedForce) and the forward-and-back cue to the
              // receiver; Eq. 17 not armed; then Ready (SPEC §9.3)
+};
+
+enum class R2rGiverReleasePhase : std::uint8_t {
+  CueEnding,  // grip held at f_n,i while the receiver's cue returns: its pull is the receiver's
+              // message, not a load to foresee a slip from (paper §4.3: cue at t = 27 s, ramp
+              // from t = 30 s). Over once f_pull,g − baseline < ψ_p for settleTime
+  Ramping,    // the release ramp from f_n,i, ϑ_g integrated (Eq. 18)
 };
 
 const char* stateName(R2rGiverState state);
@@ -50,6 +58,7 @@ class R2rGiverFsm {
 
   R2rGiverState state() const { return state_; }
   R2rGiverInitPhase initPhase() const { return initPhase_; }
+  R2rGiverReleasePhase releasePhase() const { return releasePhase_; }
   R2rGiverWaitPhase waitPhase() const { return waitPhase_; }
   bool finished() const { return state_ == R2rGiverState::End; }
   // f_n,i (N): the grip when Release was last entered; NaN before the first Release.
@@ -68,10 +77,12 @@ class R2rGiverFsm {
   R2rGiverState state_ = R2rGiverState::Init;
   R2rGiverInitPhase initPhase_ = R2rGiverInitPhase::Settling;
   R2rGiverWaitPhase waitPhase_ = R2rGiverWaitPhase::Ready;
+  R2rGiverReleasePhase releasePhase_ = R2rGiverReleasePhase::CueEnding;
   detail::SettleTimer settle_;
   detail::RelativeMotionTracker motionTracker_;
-  SlipAngleIntegrator virtualAngle_;  // ϑ_g (Eq. 18)
-  double initialGripForce_;           // f_n,i
+  SlipAngleIntegrator virtualAngle_;   // ϑ_g (Eq. 18)
+  detail::PullBaseline pullBaseline_;  // Eq. 17 compares f_pull,g − baseline with ψ_p
+  double initialGripForce_;            // f_n,i
   int aborts_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include "fsm/r2r_receiver_fsm.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "fsm/guards.hpp"
 
@@ -34,6 +35,7 @@ void R2rReceiverFsm::enterInitPhase(R2rReceiverInitPhase phase) {
   initPhase_ = phase;
   settle_.reset();
   shareTimer_.reset();
+  unloadTimer_.reset();
   contact_.reset();
   motionTracker_.clear();
 }
@@ -47,6 +49,7 @@ void R2rReceiverFsm::enter(R2rReceiverState next, const FsmInputs& in, FsmOutput
   settle_.reset();
   contact_.reset();
   motionTracker_.clear();
+  if (next == R2rReceiverState::Wait) pullBaseline_.reset(detail::effectivePull(in));
 }
 
 FsmOutput R2rReceiverFsm::step(const FsmInputs& in) noexcept {
@@ -87,9 +90,18 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
         case R2rReceiverInitPhase::Closing:
           if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
                               in.period, parameters_.contactConfirmTime)) {
+            enterInitPhase(R2rReceiverInitPhase::Unloading);
+          }
+          break;
+        case R2rReceiverInitPhase::Unloading: {
+          const bool unloaded = std::abs(pull) < 0.5 * p.pullThreshold;
+          const bool timedOut = unloadTimer_.update(true, in.period, p.unloadTime);
+          if (settle_.update(unloaded, in.period, p.settleTime) || timedOut ||
+              !(p.unloadGain > 0.0)) {
             enterInitPhase(R2rReceiverInitPhase::Securing);
           }
           break;
+        }
         case R2rReceiverInitPhase::Securing: {
           const bool quiet =
               in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
@@ -106,23 +118,25 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
           break;
       }
       break;
-    case R2rReceiverState::Wait:
-      if (receiverAbortCueDetected(pull, p.pullThreshold)) {
+    case R2rReceiverState::Wait: {
+      const double cue = pullBaseline_.update(pull, in.period, p.cueBaselineTime);
+      if (receiverAbortCueDetected(cue, p.pullThreshold)) {
         enter(R2rReceiverState::Regrasp, in, out, "Eq. 19",
-              {{"f_pull,r", pull}, {"psi_p", p.pullThreshold}});
+              {{"f_pull,r", cue}, {"psi_p", p.pullThreshold}});
         ++regrasps_;
-      } else if (fullLoadArrived(pull, in.slipVelocity, p.pullThreshold, p.slipVelocityThreshold)) {
+      } else if (fullLoadArrived(cue, in.slipVelocity, p.pullThreshold, p.slipVelocityThreshold)) {
         enter(R2rReceiverState::End, in, out, "Eq. 20",
-              {{"f_pull,r", pull},
+              {{"f_pull,r", cue},
                {"omega_r", in.slipVelocity},
                {"psi_omega", p.slipVelocityThreshold}});
       }
       break;
+    }
     case R2rReceiverState::Regrasp:
       if (motionTracker_.done()) {
         enter(R2rReceiverState::Init, in, out, "regrasp done",
               {{"f_n", in.gripForce}, {"distance", p.regraspDistance}});
-        enterInitPhase(R2rReceiverInitPhase::Securing);  // then SA: secure, cue again
+        enterInitPhase(R2rReceiverInitPhase::Unloading);  // then SA: unload, secure, cue again
       }
       break;
     case R2rReceiverState::End:
@@ -145,6 +159,11 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
           out.arm = detail::armServo();
           out.servoEnabled = true;
           break;
+        case R2rReceiverInitPhase::Unloading:
+          out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+          out.arm = detail::armComply(in.retreatDirection,
+                                      -parameters_.unloadGain * detail::effectivePull(in));
+          break;
         case R2rReceiverInitPhase::Securing:
           out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
           break;
@@ -158,6 +177,12 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
       }
       break;
     case R2rReceiverState::Wait:
+      // Keeps letting go of the preload its cue's return leaves (friction hysteresis in the
+      // pads): slow against a cue (k_u·3 N moves ≈ 0.2 mm in a 0.2 s abort cue).
+      out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      out.arm = detail::armComply(in.retreatDirection,
+                                  -parameters_.unloadGain * detail::effectivePull(in));
+      break;
     case R2rReceiverState::End:
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
       break;

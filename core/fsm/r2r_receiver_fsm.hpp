@@ -19,15 +19,18 @@ enum class R2rReceiverState : std::uint8_t {
 };
 
 enum class R2rReceiverInitPhase : std::uint8_t {
-  Servoing,  // visual servo, gripper open; "grasp reached" → Closing
-  Closing,   // close at the minimum grip force, servo on; contact → Securing
-  Securing,  // servo off, SA dynamic until the load is stable for settleTime
-  Cue,       // SA dynamic, backward-and-forward cue to the giver; done → Wait
+  Servoing,   // visual servo, gripper open; "grasp reached" → Closing
+  Closing,    // close at the minimum grip force, servo on; contact → Unloading
+  Unloading,  // SA dynamic; the arm follows f_pull (velocity −k_u·f_pull along retreatDirection)
+              // until |f_pull| < ψ_p/2 for settleTime or unloadTime has passed → Securing
+  Securing,   // servo off, SA dynamic until the load is stable for settleTime
+  Cue,        // SA dynamic, backward-and-forward cue to the giver; done → Wait
 };
 
 const char* stateName(R2rReceiverState state);
 
-// After Regrasp, Init restarts at Securing (the fingers already hold the object at the new place).
+// After Regrasp, Init restarts at Unloading (the fingers already hold the object at the new place;
+// the slide leaves a preload of about μ·f_n between the grasps).
 class R2rReceiverFsm {
  public:
   static constexpr const char* kMachineName = "R2R receiver";
@@ -57,9 +60,11 @@ class R2rReceiverFsm {
   R2rReceiverState state_ = R2rReceiverState::Init;
   R2rReceiverInitPhase initPhase_ = R2rReceiverInitPhase::Servoing;
   detail::SettleTimer settle_;
-  detail::SettleTimer contact_;     // the grasp contact held for contactConfirmTime
-  detail::SettleTimer shareTimer_;  // time in Securing, for shareTime
+  detail::SettleTimer contact_;      // the grasp contact held for contactConfirmTime
+  detail::SettleTimer shareTimer_;   // time in Securing, for shareTime
+  detail::SettleTimer unloadTimer_;  // time in Unloading, for unloadTime
   detail::RelativeMotionTracker motionTracker_;
+  detail::PullBaseline pullBaseline_;  // Eqs. 19, 20 compare f_pull,r − baseline with −ψ_p
   int regrasps_ = 0;
 };
 

@@ -43,16 +43,20 @@ struct ControlParameters {
   double virtualAngleThreshold = 0.087;  // ψ_ϑ (Eq. 18, rad)
   double slipVelocityThreshold = 0.05;   // ψ_ω (Eq. 20, rad/s)
   double regraspDistance = 0.025;        // m, R2R receiver Regrasp
+  double cueBaselineTime = 0.5;  // s, T_b: the R2R cue guards' f_pull baseline lag (≤ 0: absolute)
   // state-machine arm motions and timers (SPEC §5: cues, MoveBack, Regrasp, "load stable")
-  double cueDistance = 0.01;         // m, each haptic cue (out and back)
+  double cueDistance = 0.002;        // m, each haptic cue (out and back)
   double cueDuration = 0.2;          // s, each way of a cue
   double moveBackDistance = 0.02;    // m, H2R MoveBack
   double moveBackDuration = 0.3;     // s
   double regraspDuration = 4.0;      // s, R2R receiver Regrasp slide (paper: 2.5 cm in ≈ 4 s)
   double presentDuration = 1.0;      // s, R2R giver presentation
   double settleTime = 0.1;           // s, |ω| < ψ_ω this long = "load stable"
-  double shareTime = 0.0;            // s, R2R receiver: least time in SA after its grasp before
+  double shareTime = 20.0;           // s, R2R receiver: least time in SA after its grasp before
                                      // its cue, for the load to settle between the two grasps
+  double unloadGain = 3e-4;          // m/(N·s), R2R receiver: arm speed per N of f_pull while it
+                                     // lets go of the preload between the grasps (0: no unloading)
+  double unloadTime = 5.0;           // s, the longest the unloading lasts
   double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count: with
                                      // 0.2 N sensor noise one sample over 0.5 N is no contact
   double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)

@@ -223,7 +223,8 @@ TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
 // between two stiff arms pulls several newtons), not 1–4 s into the ramp; and the second release
 // aborts too, because the load has not moved to the receiver before it.
 TEST(EndToEnd, RobotToRobotGiverAbortsOnItsVirtualObserverAndTheReceiverRegrasps) {
-  const ScenarioRun run = runShipped("r2r_object_C.json", 20.0);
+  // T_share (20 s) after the grasp at ≈ 7 s, the release, its abort, the 4 s regrasp.
+  const ScenarioRun run = runShipped("r2r_object_C.json", 34.0);
   const std::vector<std::string> giver = transitionsOf(run, 1);
   const std::vector<std::string> receiver = transitionsOf(run, 0);
   ASSERT_GE(giver.size(), 3u);
@@ -257,10 +258,22 @@ TEST(EndToEnd, RobotToRobotGiverAbortsOnItsVirtualObserverAndTheReceiverRegrasps
   const double cueSent = transitionTime(run, "R2R receiver", "Wait");
   EXPECT_GT(release->time, cueStart);  // on the cue, not on the grasp before it
   EXPECT_LT(release->time, cueSent);
+  // The grasp, the cue and the release are distinct: the receiver held in SA for T_share first,
+  // and the giver's SA grip followed the load onto the receiver's grasp (from ≈ 11 N on the whole
+  // torsional load to near its own need, SPEC §9.1's reading of the paper's t = 20 s).
+  const double grasped = firstTime(run, 0.0, [](const TelemetryRecord& r) {
+    return r.robots[0].fsmState == static_cast<std::uint8_t>(core::fsm::R2rReceiverState::Init) &&
+           r.robots[0].gripMode ==
+               static_cast<std::uint8_t>(core::GripMode::SlippingAvoidanceDynamic);
+  });
+  EXPECT_GT(cueStart - grasped, 20.0);
   const double fni = release->transition.value("f_n,i");
-  EXPECT_GT(fni, 8.0);  // the giver's SA grip on the whole torsional load (≈ 11 N)
-  EXPECT_LT(fni, 14.0);
-  EXPECT_GT(abort->transition.value("f_n"), 1.0);
+  EXPECT_GT(fni, 1.0);
+  EXPECT_LT(fni, 4.0);
+  // The abort 1–4 s into the release (paper: 2 s), with grip left on the box.
+  EXPECT_GT(abort->time - release->time, 1.0);
+  EXPECT_LT(abort->time - release->time, 4.0);
+  EXPECT_GT(abort->transition.value("f_n"), 0.5);
   EXPECT_GT(std::abs(abort->transition.value("theta_g")), 0.087);
   // During its abort cue the giver's grip reference is back at f_n,i; afterwards SA again.
   const double abortTime = abort->time;

@@ -13,11 +13,13 @@
 namespace handover::app {
 namespace {
 
-long allocationsDuringTicks(const char* file, double seconds) {
+long allocationsDuringTicks(const char* file, double seconds, double shareTime = 20.0) {
   drivers::sim::ScenarioSpec spec = testing::shippedScenario(file);
   spec.duration = seconds;
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
-  SimHandoverTask task(spec, testing::defaultParameters(), curves);
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.shareTime = shareTime;
+  SimHandoverTask task(spec, parameters, curves);
   long events = 0;
   task.setEventSink(
       [](void* context, const RuntimeEvent&) {
@@ -48,7 +50,8 @@ long allocationsDuringTicks(const char* file, double seconds) {
 
 TEST(TaskAllocation, TicksOnTheSimulatedWorldAllocateNothing) {
   EXPECT_EQ(allocationsDuringTicks("h2r_r2h_object_B.json", 28.0), 0);
-  EXPECT_EQ(allocationsDuringTicks("r2r_object_C.json", 8.0), 0);
+  // The R2R receiver cues 0.5 s after its grasp (T_share): unloading, cue, release within 9 s.
+  EXPECT_EQ(allocationsDuringTicks("r2r_object_C.json", 9.0, 0.5), 0);
 }
 
 }  // namespace

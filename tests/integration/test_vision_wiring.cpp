@@ -250,7 +250,8 @@ TEST(VisionWiring, StaleOutputsAreCountedShownAndStopTheServo) {
 TEST(VisionWiring, R2rReceiverServosToItsGraspThroughTheCamera) {
   drivers::sim::ScenarioSpec spec = testing::shippedScenario("r2r_object_C.json");
   spec.duration = 8.5;  // grasp reached at ≈ 5.7 s, the receiver's cue sent at ≈ 7.9 s
-  const core::ControlParameters parameters = testing::defaultParameters();
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.shareTime = 0.5;  // cue soon after the grasp (20 s by default)
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   SimHandoverTask task(spec, parameters, curves);
   ASSERT_EQ(task.machine(0), MachineKind::R2RReceiver);

@@ -189,7 +189,10 @@ inline bool driveGiver(Driver<R2rGiverFsm>& d, const R2rGiverFsm& m, R2rGiverSta
   if (target == R2rGiverState::Wait) return true;
   d.in.pullForce = 0.8;  // the receiver's cue
   if (!d.tickUntil([&] { return m.state() == R2rGiverState::Release; }, 10)) return false;
-  d.in.pullForce = 0.0;
+  d.in.pullForce = 0.0;  // the cue is over: the ramp starts
+  if (!d.tickUntil([&] { return m.releasePhase() == R2rGiverReleasePhase::Ramping; }, 200)) {
+    return false;
+  }
   if (target == R2rGiverState::Release) return true;
   return d.tickUntil([&] { return m.state() == R2rGiverState::End; }, 20000);
 }
@@ -210,7 +213,8 @@ inline bool driveReceiver(Driver<R2rReceiverFsm>& d, const R2rReceiverFsm& m,
   d.tickFor(0.02);
   d.in.contacts = 2;
   d.in.gripForce = 0.6;
-  if (!d.tickUntil([&] { return m.state() == R2rReceiverState::Wait; }, 2000)) return false;
+  // Unloading, Securing (T_share, 20 s by default) and the cue.
+  if (!d.tickUntil([&] { return m.state() == R2rReceiverState::Wait; }, 15000)) return false;
   if (target == R2rReceiverState::Wait) return true;
   if (target == R2rReceiverState::Regrasp) {
     d.in.pullForce = -0.9;  // the giver's abort cue

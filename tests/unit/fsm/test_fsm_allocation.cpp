@@ -77,10 +77,12 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
   giver.run(0.01);  // Release
   giver.in.pullForce = 0.0;
   giver.in.virtualSlipVelocity = 1.0;
-  giver.run(0.2);  // Eq. 18 → Wait, cue done → Ready (SA)
+  giver.run(0.7);  // cue over, ramp, Eq. 18 → Wait, abort cue done → Ready (SA)
   giver.in.virtualSlipVelocity = 0.0;
   giver.in.pullForce = 1.0;
-  giver.run(0.01);
+  giver.run(0.01);  // Release
+  giver.in.pullForce = 0.0;
+  giver.run(0.2);  // the cue is over: ramp
   giver.in.gripForce = 0.0;
   giver.run(0.01);  // End
   EXPECT_TRUE(giver.fsm.finished());
@@ -96,11 +98,11 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
   receiver.in.servoTrajectoryEnded = true;
   receiver.in.servoErrorNorm = 0.001;
   receiver.in.gripForce = 1.0;
-  receiver.run(0.2);  // Init → Wait
+  receiver.run(21.0);  // Init (unloading, T_share = 20 s, cue) → Wait
   receiver.in.pullForce = -1.0;
   receiver.run(0.01);  // Regrasp
   receiver.in.pullForce = 0.0;
-  receiver.run(0.2);  // Init → Wait
+  receiver.run(21.0);  // Init → Wait
   receiver.in.slipVelocity = 0.2;
   receiver.run(0.01);  // End
   EXPECT_TRUE(receiver.fsm.finished());

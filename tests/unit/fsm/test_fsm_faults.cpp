@@ -346,7 +346,9 @@ class RandomInputs {
   std::mt19937 rng_;
 };
 
-// Re-evaluates the guard an event names on the inputs of its tick.
+// Re-evaluates the guard an event names on the inputs of its tick. The R2R cue guards (Eqs. 17,
+// 19, 20) compare f_pull measured from the machine's baseline: the value the event logs, which
+// must be finite and within the range of loads the inputs can make.
 bool guardHeld(const TransitionEvent& e, const FsmInputs& in, const ControlParameters& p,
                double fzInitial, double virtualAngle) {
   const std::string guard = e.guard;
@@ -355,11 +357,13 @@ bool guardHeld(const TransitionEvent& e, const FsmInputs& in, const ControlParam
   if (guard == "Eq. 15") return loadSharingWithdrawn(in.verticalForce, fzInitial, p.withdrawRatio);
   if (guard == "Eq. 16")
     return releaseCueDetected(in.verticalForce, pull, p.liftThreshold, p.pullThreshold);
-  if (guard == "Eq. 17") return giverPullCueDetected(pull, p.pullThreshold);
+  const double giverCue = e.value("f_pull,g");
+  const double receiverCue = e.value("f_pull,r");
+  if (guard == "Eq. 17") return giverPullCueDetected(giverCue, p.pullThreshold);
   if (guard == "Eq. 18") return virtualSlipExceeded(virtualAngle, p.virtualAngleThreshold);
-  if (guard == "Eq. 19") return receiverAbortCueDetected(pull, p.pullThreshold);
+  if (guard == "Eq. 19") return receiverAbortCueDetected(receiverCue, p.pullThreshold);
   if (guard == "Eq. 20")
-    return fullLoadArrived(pull, in.slipVelocity, p.pullThreshold, p.slipVelocityThreshold);
+    return fullLoadArrived(receiverCue, in.slipVelocity, p.pullThreshold, p.slipVelocityThreshold);
   if (guard == "grasp reached")
     return graspPoseReached(in.servoTrajectoryEnded, in.servoErrorNorm, p.servoTolerance);
   if (guard == "contact at min grip force")
@@ -378,6 +382,8 @@ void randomRun(unsigned seed, const Extra& extra, std::set<std::string>& guardsS
   fast.cueDuration = 0.05;
   fast.moveBackDuration = 0.1;
   fast.regraspDuration = 0.1;
+  fast.shareTime = 0.2;  // the R2R receiver cues within a run of 10 s
+  fast.unloadTime = 0.2;
   Machine fsm(fast);
   testing::IdealArm arm;
   RandomInputs random(seed);

@@ -56,20 +56,39 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   d.in.pullForce = 0.6;
   d.tickFor(0.2);
   EXPECT_EQ(fsm.state(), R2rGiverState::Wait);
+  d.in.pullForce = 0.0;
+  d.tickFor(3.0);  // the baseline (T_b = 0.5 s) is back at 0
 
-  // The receiver's cue: Eq. 17 → Release, f_n,i = the grip now, ramp at 0.3 N/s, ϑ_g from 0.
+  // The receiver's cue: Eq. 17 → Release, f_n,i = the grip now, held while the cue returns.
   d.in.pullForce = 0.7;
   FsmOutput out = d.tick();
   ASSERT_TRUE(out.transition);
   EXPECT_TRUE(labelIs(*out.transition, "Wait", "Release", "Eq. 17"));
-  EXPECT_DOUBLE_EQ(out.transition->value("f_pull,g"), 0.7);
+  EXPECT_NEAR(out.transition->value("f_pull,g"), 0.7, 1e-3);
   const double fni = fsm.initialGripForce();
   EXPECT_DOUBLE_EQ(fni, 3.0);
   EXPECT_DOUBLE_EQ(out.transition->value("f_n,i"), fni);
-  EXPECT_DOUBLE_EQ(out.grip.fixedForce, fni);  // the ramp starts from at most f_n,i
-  EXPECT_EQ(out.grip.mode, GripMode::ReleaseRamp);
+  EXPECT_EQ(fsm.releasePhase(), R2rGiverReleasePhase::CueEnding);
+  EXPECT_EQ(out.grip.mode, GripMode::FixedForce);
+  EXPECT_DOUBLE_EQ(out.grip.fixedForce, fni);
   EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);
+  // While the cue's pull lasts neither the ramp nor ϑ_g starts, whatever ω_g says.
+  d.in.pullForce = 1.5;
+  d.in.virtualSlipVelocity = 1.0;
+  d.tickFor(0.3);
+  EXPECT_EQ(fsm.state(), R2rGiverState::Release);
+  EXPECT_EQ(fsm.releasePhase(), R2rGiverReleasePhase::CueEnding);
+  EXPECT_DOUBLE_EQ(fsm.virtualAngle(), 0.0);
+  EXPECT_DOUBLE_EQ(d.gripper.forceReference(), fni);
+  d.in.virtualSlipVelocity = 0.0;
+  // The cue is over once f_pull,g − baseline has stayed under ψ_p for T_settle; then the ramp
+  // starts from f_n,i (the ramp starts from at most f_n,i).
   d.in.pullForce = 0.1;
+  ASSERT_TRUE(
+      d.tickUntil([&] { return fsm.releasePhase() == R2rGiverReleasePhase::Ramping; }, 100));
+  out = d.tick();
+  EXPECT_EQ(out.grip.mode, GripMode::ReleaseRamp);
+  EXPECT_DOUBLE_EQ(out.grip.fixedForce, fni);
 
   // First attempt: the receiver grasps too far from the CoG; as the grip drops below 2 N the
   // virtual (κ·μ) observer sees slip at 0.1 rad/s.
@@ -98,7 +117,7 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   EXPECT_EQ(out.arm.kind, ArmMotionKind::Cue);
   EXPECT_TRUE(out.arm.returnToStart);
   EXPECT_DOUBLE_EQ(out.arm.duration, 0.2);
-  EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.01, 0.0, 0.0)));  // −retreat
+  EXPECT_TRUE(out.arm.displacement.isApprox(Eigen::Vector3d(0.002, 0.0, 0.0)));  // −retreat
   d.in.virtualSlipVelocity = 0.0;
   d.in.pullForce = 1.5;
   d.tickFor(0.2);
@@ -125,6 +144,8 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   const double secondFni = fsm.initialGripForce();
   EXPECT_NEAR(secondFni, 1.2, 0.1);
   d.in.pullForce = 0.0;
+  ASSERT_TRUE(
+      d.tickUntil([&] { return fsm.releasePhase() == R2rGiverReleasePhase::Ramping; }, 100));
   d.in.virtualSlipVelocity = 0.005;  // a little, far from ψ_ϑ over the ramp
   const double secondStart = d.now();
   ASSERT_TRUE(d.tickUntil([&] { return fsm.state() != R2rGiverState::Release; }, 20000));
@@ -172,6 +193,8 @@ TEST(R2rGiverFsm, VirtualAngleIntegratesOnlyInReleaseAndInBothDirections) {
   d.tick();
   ASSERT_EQ(fsm.state(), R2rGiverState::Release);
   d.in.pullForce = 0.0;
+  ASSERT_TRUE(
+      d.tickUntil([&] { return fsm.releasePhase() == R2rGiverReleasePhase::Ramping; }, 100));
   d.tickFor(1.0);
   EXPECT_NEAR(fsm.virtualAngle(), -0.05, 1e-9);
   ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rGiverState::Wait; }, 2000));
@@ -195,6 +218,39 @@ TEST(R2rGiverFsm, AbortCueIsIssuedAgainAfterAFaultStopsIt) {
   EXPECT_NE(fsm.activeMotionId(), first);
   EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::AbortCue);
   ASSERT_TRUE(d.tickUntil([&] { return fsm.waitPhase() == R2rGiverWaitPhase::Ready; }, 250));
+}
+
+// Eq. 17 compares f_pull,g measured from a baseline that follows the load with a lag T_b: a preload
+// that builds over seconds (the receiver's regrasp slide) is not the cue; the receiver's cue, a
+// fast pull on top of it, is. With T_b = 0 the guard is the paper's absolute one.
+TEST(R2rGiverFsm, CueIsAFastPullOnTopOfASlowPreload) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  d.minGrip = 3.0;
+  ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Wait));
+  for (int i = 0; i < 2500; ++i) {  // 0 → 1.5 N over 5 s
+    d.in.pullForce = 1.5 * i / 2500.0;
+    d.tick();
+  }
+  d.tickFor(2.0);
+  EXPECT_EQ(fsm.state(), R2rGiverState::Wait);
+  d.in.pullForce = 1.5 + 0.7;
+  d.tick();
+  ASSERT_EQ(fsm.state(), R2rGiverState::Release);
+  EXPECT_NEAR(d.events.back().value("f_pull,g"), 0.7, 0.01);
+
+  ControlParameters absolute;
+  absolute.cueBaselineTime = 0.0;
+  R2rGiverFsm paper(absolute);
+  Driver<R2rGiverFsm> e(paper);
+  e.minGrip = 3.0;
+  ASSERT_TRUE(testing::driveGiver(e, paper, R2rGiverState::Wait));
+  for (int i = 0; i < 2500 && paper.state() == R2rGiverState::Wait; ++i) {
+    e.in.pullForce = 1.5 * i / 2500.0;
+    e.tick();
+  }
+  EXPECT_EQ(paper.state(), R2rGiverState::Release);  // the preload crossed ψ_p
+  EXPECT_NEAR(e.events.back().value("f_pull,g"), 0.6, 0.01);
 }
 
 }  // namespace
