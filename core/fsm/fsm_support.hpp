@@ -65,7 +65,6 @@ class PullBaseline {
     baseline_ += deviation * period / (timeConstant + period);
     return deviation;
   }
-  double baseline() const { return baseline_; }
 
  private:
   double baseline_ = 0.0;

@@ -144,6 +144,13 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
   }
 }
 
+ArmDirective R2rReceiverFsm::unloadMotion(const FsmInputs& in) const {
+  // Pushed in (f_pull < 0) → away from the giver; pulled out → towards it.
+  if (!(parameters_.unloadGain > 0.0)) return detail::armStop();
+  return detail::armComply(in.retreatDirection,
+                           -parameters_.unloadGain * detail::effectivePull(in));
+}
+
 void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
   out.arm = detail::armStop();
   switch (state_) {
@@ -161,8 +168,7 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
           break;
         case R2rReceiverInitPhase::Unloading:
           out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
-          out.arm = detail::armComply(in.retreatDirection,
-                                      -parameters_.unloadGain * detail::effectivePull(in));
+          out.arm = unloadMotion(in);
           break;
         case R2rReceiverInitPhase::Securing:
           out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
@@ -180,8 +186,7 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
       // Keeps letting go of the preload its cue's return leaves (friction hysteresis in the
       // pads): slow against a cue (k_u·3 N moves ≈ 0.2 mm in a 0.2 s abort cue).
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
-      out.arm = detail::armComply(in.retreatDirection,
-                                  -parameters_.unloadGain * detail::effectivePull(in));
+      out.arm = unloadMotion(in);
       break;
     case R2rReceiverState::End:
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);

@@ -55,6 +55,8 @@ class R2rReceiverFsm {
   void enter(R2rReceiverState next, const FsmInputs& in, FsmOutput& out, const char* guard,
              std::initializer_list<GuardValue> values);
   void enterInitPhase(R2rReceiverInitPhase phase);
+  // Comply at −k_u·f_pull along the retreat direction (Unloading, Wait); Stop when k_u is 0.
+  ArmDirective unloadMotion(const FsmInputs& in) const;
 
   ControlParameters parameters_;
   R2rReceiverState state_ = R2rReceiverState::Init;
