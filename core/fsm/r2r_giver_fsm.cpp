@@ -49,6 +49,7 @@ void R2rGiverFsm::enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out,
   if (next == R2rGiverState::Wait) pullBaseline_.reset(detail::effectivePull(in));
   if (next == R2rGiverState::Release) {
     releasePhase_ = R2rGiverReleasePhase::CueEnding;
+    releaseConfirm_.reset();
     virtualAngle_.reset();             // ϑ_g from 0 (SPEC §2)
     initialGripForce_ = in.gripForce;  // f_n,i: the grip the ramp starts from (SPEC §9.3)
   }
@@ -106,8 +107,13 @@ void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
         break;
       }
       virtualAngle_.step(in.virtualSlipVelocity, in.period);
-      // Grip at 0 first → success; ϑ_g over ψ_ϑ with grip left → abort.
-      if (gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold)) {
+      // Grip at 0 first → success; ϑ_g over ψ_ϑ with grip left → abort. A measured grip under the
+      // contact threshold counts once it has lasted contactConfirmTime: at ≈ 0.5 N per finger and
+      // 0.2 N noise both fingers read "no contact" on some single tick of a release.
+      if (!(in.gripForceReference > 0.0) ||
+          releaseConfirm_.update(
+              gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold), in.period,
+              p.contactConfirmTime)) {
         enter(R2rGiverState::End, in, out, "grip released",
               {{"f_n", in.gripForce},
                {"f_n,ref", in.gripForceReference},

@@ -79,6 +79,7 @@ class R2rGiverFsm {
   R2rGiverWaitPhase waitPhase_ = R2rGiverWaitPhase::Ready;
   R2rGiverReleasePhase releasePhase_ = R2rGiverReleasePhase::CueEnding;
   detail::SettleTimer settle_;
+  detail::SettleTimer releaseConfirm_;  // measured grip under the contact threshold, how long
   detail::RelativeMotionTracker motionTracker_;
   SlipAngleIntegrator virtualAngle_;   // ϑ_g (Eq. 18)
   detail::PullBaseline pullBaseline_;  // Eq. 17 compares f_pull,g − baseline with ψ_p

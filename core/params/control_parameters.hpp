@@ -57,8 +57,9 @@ struct ControlParameters {
   double unloadGain = 3e-4;          // m/(N·s), R2R receiver: arm speed per N of f_pull while it
                                      // lets go of the preload between the grasps (0: no unloading)
   double unloadTime = 5.0;           // s, the longest the unloading lasts
-  double contactConfirmTime = 0.03;  // s, a grasp contact must hold this long to count: with
-                                     // 0.2 N sensor noise one sample over 0.5 N is no contact
+  double contactConfirmTime = 0.03;  // s, a grasp contact (and the R2R giver's released grip)
+                                     // must hold this long to count: with 0.2 N sensor noise one
+                                     // sample over 0.5 N is no contact
   double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
   // sensing
   double forceNoise = 0.2;         // N, fingertip force error (for the ν_w − ν_s check)

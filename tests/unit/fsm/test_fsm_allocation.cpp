@@ -84,7 +84,7 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
   giver.in.pullForce = 0.0;
   giver.run(0.2);  // the cue is over: ramp
   giver.in.gripForce = 0.0;
-  giver.run(0.01);  // End
+  giver.run(0.05);  // End (the grip under the contact threshold for contactConfirmTime)
   EXPECT_TRUE(giver.fsm.finished());
 
   Runner<H2rFsm> h2r;

@@ -151,8 +151,9 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   ASSERT_TRUE(d.tickUntil([&] { return fsm.state() != R2rGiverState::Release; }, 20000));
   const TransitionEvent end = d.events.back();
   EXPECT_TRUE(labelIs(end, "Release", "End", "grip released"));
-  // From f_n,i at 0.3 N/s until the measured grip is under the contact threshold.
-  EXPECT_NEAR(end.time - secondStart, (secondFni - 0.03) / 0.3, 0.01);
+  // From f_n,i at 0.3 N/s until the measured grip has been under the contact threshold for
+  // contactConfirmTime (30 ms).
+  EXPECT_NEAR(end.time - secondStart, (secondFni - 0.03) / 0.3 + 0.03, 0.01);
   EXPECT_LT(std::abs(end.value("theta_g")), 0.087);
   EXPECT_TRUE(fsm.finished());
   EXPECT_EQ(fsm.aborts(), 1);
@@ -173,12 +174,37 @@ TEST(R2rGiverFsm, GripReleasedWinsOverEq18OnTheSameTick) {
   d.in.gripForceReference = 0.8;
   d.tickFor(0.1);
   ASSERT_EQ(fsm.state(), R2rGiverState::Release);
-  d.in.virtualSlipVelocity = 100.0;  // ϑ_g = 0.2 rad in one tick
-  d.in.gripForce = 0.02;             // and the grip is gone on that tick
+  // The measured grip is gone (for contactConfirmTime, 30 ms) …
+  d.in.gripForce = 0.02;
+  d.tickFor(0.03 - 0.002);
+  ASSERT_EQ(fsm.state(), R2rGiverState::Release);
+  d.in.virtualSlipVelocity = 100.0;  // … and ϑ_g = 0.2 rad on the tick that confirms it
   const FsmOutput out = d.tick();
   ASSERT_TRUE(out.transition);
   EXPECT_STREQ(out.transition->guard, "grip released");
   EXPECT_EQ(fsm.state(), R2rGiverState::End);
+}
+
+// One tick on which both noisy fingers read under the contact threshold while the reference is
+// still 1 N is not a released grip (the object would be let go with its share of the weight).
+TEST(R2rGiverFsm, ASingleNoGripSampleDoesNotEndTheRelease) {
+  R2rGiverFsm fsm;
+  Driver<R2rGiverFsm> d(fsm);
+  ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Release));
+  d.idealGripper = false;
+  d.in.gripForceReference = 1.0;
+  d.in.gripForce = 1.0;
+  d.tickFor(0.1);
+  d.in.gripForce = 0.0;
+  d.tick();
+  d.tick();
+  d.in.gripForce = 1.1;
+  d.tickFor(0.1);
+  EXPECT_EQ(fsm.state(), R2rGiverState::Release);
+  d.in.gripForce = 0.0;  // gone for good
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2rGiverState::End; }, 20));
+  EXPECT_NEAR(d.events.back().time - (d.now() - 0.002), 0.0, 1e-9);
+  EXPECT_STREQ(d.events.back().guard, "grip released");
 }
 
 TEST(R2rGiverFsm, VirtualAngleIntegratesOnlyInReleaseAndInBothDirections) {
