@@ -10,6 +10,7 @@
 
 #include "config/json_fields.hpp"
 #include "config/scenario_file.hpp"
+#include "drivers/sim/scenario_spec.hpp"
 
 namespace handover::app {
 namespace {
@@ -25,6 +26,30 @@ QJsonArray scaled(const QJsonArray& vector, double factor) {
   QJsonArray out;
   for (const QJsonValue& value : vector) out.append(value.toDouble() * factor);
   return out;
+}
+
+// A point on the template's object (object frame: x, y) moved to the same place relative to the
+// new object's extent, so that a hand or a touch inside the one is inside the other.
+QJsonArray onNewObject(const QJsonArray& point, const ObjectSpec& original,
+                       const ObjectSpec& target) {
+  QJsonArray out;
+  for (int i = 0; i < 2 && i < point.size(); ++i) {
+    out.append(point.at(i).toDouble() * target.size[static_cast<std::size_t>(i)] /
+               original.size[static_cast<std::size_t>(i)]);
+  }
+  return out;
+}
+
+// The hand point of a partner entry, moved onto the new object.
+void moveHandPoint(QJsonObject& json, const QString& partner, const ObjectSpec& original,
+                   const ObjectSpec& target) {
+  if (!json.contains(partner)) return;
+  QJsonObject entry = json[partner].toObject();
+  if (entry.contains(QStringLiteral("hand_point"))) {
+    entry[QStringLiteral("hand_point")] =
+        onNewObject(entry[QStringLiteral("hand_point")].toArray(), original, target);
+  }
+  json[partner] = entry;
 }
 
 }  // namespace
@@ -106,15 +131,23 @@ ComposedScenario ScenarioCatalog::compose(const std::string& task,
             .arg(templateName, QString::fromStdString(object), QString::fromStdString(target->name),
                  QString::fromStdString(templateEntry->object));
     if (!robotToRobot) {
+      // The hands hold the new object where the template's hold theirs, relative to its size.
+      moveHandPoint(json, QStringLiteral("human_giver"), *original, *target);
+      moveHandPoint(json, QStringLiteral("human_receiver"), *original, *target);
       // The receiver's touches push with a fraction of the weight: keep the template's ratio
-      // (a heavier object keeps the template's forces).
+      // (a heavier object keeps the template's forces), at the same relative place.
       const double ratio = std::min(1.0, target->mass / original->mass);
       if (json.contains(QStringLiteral("human_receiver"))) {
         QJsonObject receiver = json[QStringLiteral("human_receiver")].toObject();
         QJsonArray touches = receiver[QStringLiteral("touches")].toArray();
+        const drivers::sim::TouchEvent defaults;
         for (QJsonValueRef touch : touches) {
           QJsonObject t = touch.toObject();
           t[QStringLiteral("force")] = scaled(t[QStringLiteral("force")].toArray(), ratio);
+          const QJsonArray point = t.contains(QStringLiteral("point"))
+                                       ? t[QStringLiteral("point")].toArray()
+                                       : QJsonArray{defaults.point.x(), defaults.point.y()};
+          t[QStringLiteral("point")] = onNewObject(point, *original, *target);
           touch = t;
         }
         receiver[QStringLiteral("touches")] = touches;

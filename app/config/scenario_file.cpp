@@ -25,6 +25,22 @@ Vector2 optionalVector2(const JsonFields& fields, const QString& key, double min
   return fields.has(key) ? vector2(fields, key, min, max) : fallback;
 }
 
+// A point on the object (object frame, centre of gravity at the origin): a grasp point, a hand's
+// hold, a touch. It must lie within the object's in-plane extent.
+Vector2 pointOnObject(const JsonFields& f, const QString& key, const ObjectSpec& object,
+                      const Vector2& fallback) {
+  const Vector2 point = optionalVector2(f, key, -1.0, 1.0, fallback);
+  const Vector2 half(0.5 * object.size[0], 0.5 * object.size[1]);
+  if (std::abs(point.x()) > half.x() || std::abs(point.y()) > half.y()) {
+    f.fail(key, QStringLiteral("(") + formatNumber(point.x()) + QStringLiteral(", ") +
+                    formatNumber(point.y()) +
+                    QStringLiteral(") lies outside the object; allowed |x| ≤ ") +
+                    formatNumber(half.x()) + QStringLiteral(", |y| ≤ ") + formatNumber(half.y()) +
+                    QStringLiteral(" m"));
+  }
+  return point;
+}
+
 void readSensor(const JsonFields& f, sim::FingertipSensorParameters& s) {
   f.rejectUnknownKeys({"rate", "delay", "force_noise", "torque_noise", "force_bias", "torque_bias",
                        "force_resolution", "torque_resolution", "spike_probability",
@@ -100,14 +116,8 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
   robot.belief.delta = friction->delta;
   robot.belief.viscousPerArea = friction->viscousPerArea;
   robot.belief.sigma1 = friction->sigma1;
-  const Vector2 half(0.5 * object.size[0], 0.5 * object.size[1]);
   const Vector2 defaultGrasp(-object.graspToCog[0], -object.graspToCog[1]);
-  robot.graspPoint = optionalVector2(f, QStringLiteral("grasp_point"), -1.0, 1.0, defaultGrasp);
-  if (std::abs(robot.graspPoint.x()) > half.x() || std::abs(robot.graspPoint.y()) > half.y()) {
-    f.fail(QStringLiteral("grasp_point"),
-           QStringLiteral("lies outside the object; allowed |x| ≤ ") + formatNumber(half.x()) +
-               QStringLiteral(", |y| ≤ ") + formatNumber(half.y()) + QStringLiteral(" m"));
-  }
+  robot.graspPoint = pointOnObject(f, QStringLiteral("grasp_point"), object, defaultGrasp);
   robot.graspAngle = f.optionalNumber(QStringLiteral("grasp_angle"), -7.0, 7.0, robot.graspAngle);
   robot.startOffset =
       optionalVector2(f, QStringLiteral("start_offset"), -2.0, 2.0, robot.startOffset);
@@ -166,13 +176,13 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
   return robot;
 }
 
-sim::HumanGiverSpec readGiver(const JsonFields& f, double duration) {
+sim::HumanGiverSpec readGiver(const JsonFields& f, const ObjectSpec& object, double duration) {
   f.rejectUnknownKeys({"hand_point", "grip_force", "stiffness", "tremor_amplitude",
                        "tremor_frequency", "rotation", "move", "share_after_grasp", "cue_threshold",
                        "reaction_time", "release_duration"});
   sim::HumanGiverSpec g;
   g.enabled = true;
-  g.handPoint = optionalVector2(f, QStringLiteral("hand_point"), -1.0, 1.0, g.handPoint);
+  g.handPoint = pointOnObject(f, QStringLiteral("hand_point"), object, g.handPoint);
   g.gripForce = f.optionalNumber(QStringLiteral("grip_force"), 0.5, 100.0, g.gripForce);
   g.stiffness = f.optionalNumber(QStringLiteral("stiffness"), 10.0, 1e4, g.stiffness);
   g.tremorAmplitude =
@@ -209,12 +219,13 @@ sim::HumanGiverSpec readGiver(const JsonFields& f, double duration) {
   return g;
 }
 
-sim::HumanReceiverSpec readReceiver(const JsonFields& f, double duration) {
+sim::HumanReceiverSpec readReceiver(const JsonFields& f, const ObjectSpec& object,
+                                    double duration) {
   f.rejectUnknownKeys({"hand_point", "grip_force", "stiffness", "touches", "shares", "withdrawals",
                        "pull", "timing_jitter"});
   sim::HumanReceiverSpec r;
   r.enabled = true;
-  r.handPoint = optionalVector2(f, QStringLiteral("hand_point"), -1.0, 1.0, r.handPoint);
+  r.handPoint = pointOnObject(f, QStringLiteral("hand_point"), object, r.handPoint);
   r.gripForce = f.optionalNumber(QStringLiteral("grip_force"), 0.5, 100.0, r.gripForce);
   r.stiffness = f.optionalNumber(QStringLiteral("stiffness"), 10.0, 1e4, r.stiffness);
   r.timingJitter = f.optionalNumber(QStringLiteral("timing_jitter"), 0.0, 5.0, r.timingJitter);
@@ -227,7 +238,7 @@ sim::HumanReceiverSpec readReceiver(const JsonFields& f, double duration) {
       touch.time = t.number(QStringLiteral("time"), 0.0, duration);
       touch.force = vector2(t, QStringLiteral("force"), -20.0, 20.0);
       touch.duration = t.optionalNumber(QStringLiteral("duration"), 0.01, 5.0, touch.duration);
-      touch.point = optionalVector2(t, QStringLiteral("point"), -1.0, 1.0, touch.point);
+      touch.point = pointOnObject(t, QStringLiteral("point"), object, touch.point);
       r.touches.push_back(touch);
     }
   }
@@ -341,10 +352,11 @@ sim::ScenarioSpec loadScenario(const QJsonObject& json, const QString& origin,
     spec.robots.push_back(readRobot(root.element(robots, QStringLiteral("robots"), i), *object));
   }
   if (root.has(QStringLiteral("human_giver"))) {
-    spec.giver = readGiver(root.child(QStringLiteral("human_giver")), spec.duration);
+    spec.giver = readGiver(root.child(QStringLiteral("human_giver")), *object, spec.duration);
   }
   if (root.has(QStringLiteral("human_receiver"))) {
-    spec.receiver = readReceiver(root.child(QStringLiteral("human_receiver")), spec.duration);
+    spec.receiver =
+        readReceiver(root.child(QStringLiteral("human_receiver")), *object, spec.duration);
   }
   const bool needsGiver = spec.task == sim::TaskKind::H2R || spec.task == sim::TaskKind::H2RThenR2H;
   const bool needsReceiver =

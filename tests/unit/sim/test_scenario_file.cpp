@@ -175,6 +175,31 @@ TEST_F(ScenarioErrors, EveryBadFieldIsNamed) {
                 setRobot0(r, robot);
               }),
               AllOf(HasSubstr("robots[0].grasp_point"), HasSubstr("outside the object")));
+  // A partner's hand, and a touch, must be on the object too (object A: 0.065 × 0.2 m).
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject giver = r["human_giver"].toObject();
+                giver["hand_point"] = QJsonArray{0.0, -0.3};
+                r["human_giver"] = giver;
+              }),
+              AllOf(HasSubstr("human_giver.hand_point"), HasSubstr("(0, -0.3)"),
+                    HasSubstr("outside the object"), HasSubstr("|y| ≤ 0.1 m")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject receiver = r["human_receiver"].toObject();
+                receiver["hand_point"] = QJsonArray{0.05, 0.0};
+                r["human_receiver"] = receiver;
+              }),
+              AllOf(HasSubstr("human_receiver.hand_point"), HasSubstr("outside the object"),
+                    HasSubstr("|x| ≤ 0.0325")));
+  EXPECT_THAT(errorOf([](QJsonObject& r) {
+                QJsonObject receiver = r["human_receiver"].toObject();
+                QJsonArray touches = receiver["touches"].toArray();
+                QJsonObject touch = touches[0].toObject();
+                touch["point"] = QJsonArray{0.0, 0.15};
+                touches[0] = touch;
+                receiver["touches"] = touches;
+                r["human_receiver"] = receiver;
+              }),
+              AllOf(HasSubstr("human_receiver.touches[0].point"), HasSubstr("outside the object")));
   EXPECT_THAT(errorOf([](QJsonObject& r) {
                 QJsonArray robots = r["robots"].toArray();
                 robots.append(robots[0]);
