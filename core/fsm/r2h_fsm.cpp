@@ -47,6 +47,8 @@ void R2hFsm::enter(R2hState next, const FsmInputs& in, FsmOutput& out, const cha
                                      static_cast<std::uint8_t>(state_),
                                      static_cast<std::uint8_t>(next), guard, values);
   state_ = next;
+  sharingTimer_.reset();
+  releaseCueTimer_.reset();
 }
 
 FsmOutput R2hFsm::step(const FsmInputs& in) noexcept {
@@ -108,9 +110,16 @@ void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
               {{"f_z^w", in.verticalForce},
                {"f_z,i^w", initialVerticalForce_},
                {"nu_w*f_z,i^w", p.withdrawRatio * initialVerticalForce_}});
-      } else if (releaseCueDetected(in.verticalForce, pull, p.liftThreshold, p.pullThreshold)) {
-        enter(R2hState::Release, in, out, "Eq. 16",
-              {{"f_z^w", in.verticalForce}, {"f_pull", pull}});
+      } else {
+        // Eq. 16 is armed once the partner has shared for releaseArmTime (a bump that lifts the
+        // object enters Sharing by Eq. 14 but is over before), and must hold for releaseCueTime.
+        const bool armed = sharingTimer_.update(true, in.period, p.releaseArmTime);
+        const bool cue =
+            releaseCueDetected(in.verticalForce, pull, p.liftThreshold, p.pullThreshold);
+        if (releaseCueTimer_.update(armed && cue, in.period, p.releaseCueTime)) {
+          enter(R2hState::Release, in, out, "Eq. 16",
+                {{"f_z^w", in.verticalForce}, {"f_pull", pull}});
+        }
       }
       break;
     case R2hState::Release:

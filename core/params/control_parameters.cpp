@@ -47,6 +47,8 @@ constexpr std::array kBindings{
     ParameterBinding{"motion.unload_time", &ControlParameters::unloadTime},
     ParameterBinding{"motion.contact_confirm_time", &ControlParameters::contactConfirmTime},
     ParameterBinding{"motion.pivot_min_duration", &ControlParameters::pivotMinDuration},
+    ParameterBinding{"fsm.release_arm_time", &ControlParameters::releaseArmTime},
+    ParameterBinding{"fsm.release_cue_time", &ControlParameters::releaseCueTime},
     ParameterBinding{"sensor.force_noise", &ControlParameters::forceNoise},
     ParameterBinding{"sensor.guard_filter_time", &ControlParameters::guardFilterTime},
 };

@@ -60,6 +60,8 @@ struct ControlParameters {
   double contactConfirmTime = 0.03;  // s, a grasp contact (and the R2R giver's released grip)
                                      // must hold this long to count: with 0.2 N sensor noise one
                                      // sample over 0.5 N is no contact
+  double releaseArmTime = 0.5;       // s, R2H: least time in Sharing before Eq. 16 is armed
+  double releaseCueTime = 0.0;       // s, R2H: how long Eq. 16 must hold before Release
   double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
   // sensing
   double forceNoise = 0.2;         // N, fingertip force error (for the ν_w − ν_s check)

@@ -33,6 +33,9 @@ handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless LABE
 # R2H runs, 5 to 15 s a case under ASan).
 handover_add_gtest(test_seed_batch SOURCES test_seed_batch.cpp LIBS handover_headless LABELS slow)
 
+# Bumps by a hand that does not hold the object, in Wait and while sharing (issue 12).
+handover_add_gtest(test_disturbances SOURCES test_disturbances.cpp LIBS handover_app)
+
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
 handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)
 

@@ -93,12 +93,13 @@ TEST_F(ReplayCommand, RecordedParametersReproduceEveryTransition) {
 }
 
 TEST_F(ReplayCommand, LowerSharingRatioMovesTheR2hTransitions) {
-  // ν_s = 0.3 with ψ_z = 0.3: sharing is entered later (Eq. 14 needs more of the weight taken)
-  // and never left, and the lift releases earlier (Eq. 16).
+  // ν_s = 0.45 with ψ_z = 0.3: sharing is entered later (Eq. 14 needs more of the weight taken:
+  // 55 % of it, the partner takes 60 %), and the lift releases earlier (Eq. 16). (With ν_s = 0.3
+  // the 60 % share never enters Sharing, the lift does, and Eq. 16 then waits for T_arm.)
   const QString report = path("changed.json");
   const Outcome o =
       replay({QStringLiteral("--replay"), csv_, QStringLiteral("--set"),
-              QStringLiteral("fsm.share_ratio=0.3"), QStringLiteral("--set"),
+              QStringLiteral("fsm.share_ratio=0.45"), QStringLiteral("--set"),
               QStringLiteral("fsm.lift_threshold=0.3"), QStringLiteral("--report"), report});
   ASSERT_EQ(o.status, 0) << o.err;
   const QJsonObject json = readJson(report);
@@ -110,7 +111,7 @@ TEST_F(ReplayCommand, LowerSharingRatioMovesTheR2hTransitions) {
     if (c[QStringLiteral("key")].toString() == QStringLiteral("fsm.share_ratio")) {
       sawShareRatio = true;
       EXPECT_DOUBLE_EQ(c[QStringLiteral("recorded")].toDouble(), 0.5);
-      EXPECT_DOUBLE_EQ(c[QStringLiteral("replayed")].toDouble(), 0.3);
+      EXPECT_DOUBLE_EQ(c[QStringLiteral("replayed")].toDouble(), 0.45);
     }
   }
   EXPECT_TRUE(sawShareRatio);

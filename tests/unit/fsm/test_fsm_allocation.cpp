@@ -61,6 +61,7 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
   r2h.in.verticalForce = -2.0;
   r2h.run(0.1);  // Wait
   r2h.in.verticalForce = -0.8;
+  r2h.run(0.6);  // Sharing, Eq. 16 armed (T_arm)
   r2h.in.pullForce = 1.0;
   r2h.run(0.1);  // Sharing → Release
   r2h.in.gripForce = 0.0;

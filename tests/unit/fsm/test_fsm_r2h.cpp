@@ -135,6 +135,7 @@ TEST(R2hFsm, ReleaseOnThePullPartOfEq16ThenEnd) {
   R2hFsm fsm;
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.tickFor(0.5);        // T_arm: Eq. 16 is armed
   d.in.pullForce = 0.6;  // at ψ_p: not yet
   d.tickFor(0.1);
   EXPECT_EQ(fsm.state(), R2hState::Sharing);
@@ -164,6 +165,7 @@ TEST(R2hFsm, ReleaseOnTheLiftPartOfEq16) {
   R2hFsm fsm;
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.tickFor(0.5);            // T_arm: Eq. 16 is armed
   d.in.verticalForce = 0.9;  // the human carries all and a bit: not over ψ_z
   d.tickFor(0.1);
   EXPECT_EQ(fsm.state(), R2hState::Sharing);
@@ -184,14 +186,52 @@ TEST(R2hFsm, LiftFromWaitGoesThroughSharingFirst) {
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Wait));
   const std::size_t before = d.events.size();
-  d.in.verticalForce = 1.5;  // fires Eq. 14, and Eq. 16 once in Sharing
+  d.in.verticalForce = 1.5;  // fires Eq. 14, and Eq. 16 once it is armed in Sharing
   d.tick();
   EXPECT_EQ(fsm.state(), R2hState::Sharing);
-  d.tick();
-  EXPECT_EQ(fsm.state(), R2hState::Release);
+  const double shared = d.now();
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2hState::Release; }, 300));
+  EXPECT_NEAR(d.now() - shared, 0.5, 0.003);  // T_arm
   ASSERT_EQ(d.transitionsSince(before), 2);
   EXPECT_STREQ(d.events[before].guard, "Eq. 14");
   EXPECT_STREQ(d.events[before + 1].guard, "Eq. 16");
+}
+
+// Issue 12: a bump that lifts the object for up to 0.3 s (twice its weight) enters Sharing by
+// Eq. 14 but is over before Eq. 16 is armed (T_arm = 0.5 s): back to Wait by Eq. 15, no release.
+TEST(R2hFsm, ABriefLiftFromWaitNeverReleases) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Wait));
+  d.in.verticalForce = -2.0 + 2.0 * 2.0;  // +2 N: twice the weight upwards
+  d.in.pullForce = 1.5;
+  d.tickFor(0.3);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.in.verticalForce = -2.0;
+  d.in.pullForce = 0.0;
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), R2hState::Wait);
+  EXPECT_STREQ(d.events.back().guard, "Eq. 15");
+}
+
+// With T_cue,16 > 0 Eq. 16 must hold that long once armed: a 0.3 s bump while the partner shares
+// does not release, a lift that lasts does, T_cue,16 after it began.
+TEST(R2hFsm, ReleaseCueTimeRejectsABumpWhileSharing) {
+  ControlParameters parameters;
+  parameters.releaseCueTime = 0.35;
+  R2hFsm fsm(parameters);
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.tickFor(1.0);
+  d.in.verticalForce = 1.5;
+  d.tickFor(0.3);
+  d.in.verticalForce = -0.8;
+  d.tickFor(0.5);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.in.verticalForce = 1.5;
+  const double lift = d.now();
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == R2hState::Release; }, 300));
+  EXPECT_NEAR(d.now() - lift, 0.35, 0.003);
 }
 
 TEST(R2hFsm, WithdrawalWinsOverAPullInSharing) {

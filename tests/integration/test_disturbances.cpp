@@ -1,0 +1,88 @@
+// Issue 12, disturbances: a brief push, bump or lift by a hand that does not hold the object (twice
+// its weight, 0.3 s) in any in-plane direction never makes the R2H robot release the bottle — in
+// Wait with the default parameters (Eq. 16 armed only after T_arm in Sharing), and while the
+// partner shares with T_cue,16 = 0.35 s (off by default: it adds as much to the release latency).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "scenario_runner_support.hpp"
+
+namespace handover::app {
+namespace {
+
+struct Bump {
+  const char* name;
+  drivers::sim::Vector2 direction;  // world plane: x horizontal (the pull direction), y up
+};
+
+const Bump kBumps[] = {
+    {"up", {0.0, 1.0}},
+    {"down", {0.0, -1.0}},
+    {"away", {1.0, 0.0}},
+    {"towards", {-1.0, 0.0}},
+};
+
+// The R2H robot holds the full bottle (A, 0.29 kg); another hand bumps it at `time` after the
+// robot presents it, with twice its weight for 0.3 s; with `share`, the partner carries 60 % of
+// the weight from 1 s on and never pulls.
+testing::ScenarioRun bumped(const Bump& bump, double time, bool share,
+                            const core::ControlParameters& parameters) {
+  drivers::sim::ScenarioSpec spec = testing::r2hFromHoldingScenario(5.0);
+  drivers::sim::HumanReceiverSpec& receiver = spec.receiver;
+  receiver.withdrawals.clear();
+  receiver.pull.time = -1.0;
+  receiver.shares.clear();
+  if (share) receiver.shares.push_back({1.0, 0.6, 0.4});
+  drivers::sim::TouchEvent touch;
+  touch.time = time;
+  touch.force = 2.0 * spec.object.mass * 9.81 * bump.direction;
+  touch.duration = 0.3;
+  receiver.touches = {touch};
+  return testing::runScenario(spec, parameters);
+}
+
+std::vector<std::string> guards(const testing::ScenarioRun& run) {
+  std::vector<std::string> out;
+  for (const RuntimeEvent& e : run.events) {
+    if (e.kind == RuntimeEvent::Kind::Transition) out.emplace_back(e.transition.guard);
+  }
+  return out;
+}
+
+bool released(const testing::ScenarioRun& run) {
+  for (const std::string& g : guards(run)) {
+    if (g == "Eq. 16") return true;
+  }
+  return false;
+}
+
+TEST(Disturbances, ABumpInWaitNeverReleases) {
+  const core::ControlParameters parameters = testing::defaultParameters();
+  for (const Bump& bump : kBumps) {
+    const testing::ScenarioRun run = bumped(bump, 2.0, false, parameters);
+    EXPECT_FALSE(released(run)) << bump.name;
+    EXPECT_FALSE(run.dropped) << bump.name;
+    std::string sequence;
+    for (const std::string& g : guards(run)) sequence += g + " ";
+    std::printf("bump %-8s in Wait: %s\n", bump.name, sequence.c_str());
+  }
+}
+
+TEST(Disturbances, ABumpWhileSharingNeverReleasesWithAReleaseCueTime) {
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.releaseCueTime = 0.35;
+  for (const Bump& bump : kBumps) {
+    const testing::ScenarioRun run = bumped(bump, 3.0, true, parameters);
+    EXPECT_FALSE(released(run)) << bump.name;
+    EXPECT_FALSE(run.dropped) << bump.name;
+    // The partner did share: the robot was in Sharing when the bump came.
+    bool shared = false;
+    for (const std::string& g : guards(run)) shared = shared || g == "Eq. 14";
+    EXPECT_TRUE(shared) << bump.name;
+  }
+}
+
+}  // namespace
+}  // namespace handover::app
