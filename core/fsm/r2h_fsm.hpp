@@ -58,7 +58,7 @@ class R2hFsm {
   detail::SettleTimer settle_;
   detail::SettleTimer sharingTimer_;     // time in Sharing, for releaseArmTime
   detail::SettleTimer releaseCueTimer_;  // Eq. 16 held (while armed), for releaseCueTime
-  double weightSum_ = 0.0;  // Σ f_z^w over the current stable window
+  double weightSum_ = 0.0;               // Σ f_z^w over the current stable window
   int weightSamples_ = 0;
   double initialVerticalForce_;  // f_z,i^w
 };
