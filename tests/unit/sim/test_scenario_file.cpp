@@ -54,6 +54,43 @@ TEST(ScenarioFile, ShippedScenariosLoad) {
   EXPECT_NEAR(std::abs(r2r.robots[0].graspPoint.x()), 0.045, 1e-12);
 }
 
+// Issue 12's world ≠ model cases: H2R+R2H of A, B, C with one pad property of the plant off the
+// controller's belief (μ ±15 %, δ ±10 %, β_a ×0.5 and ×2); the belief stays objects.json's.
+TEST(ScenarioFile, RobustnessScenariosChangeOnePlantPropertyEach) {
+  const ObjectDatabase database = objects();
+  const QDir folder(kResources.filePath(QStringLiteral("scenarios/robustness")));
+  const QStringList files = folder.entryList({QStringLiteral("*.json")});
+  ASSERT_EQ(files.size(), 18);
+  for (const QString& file : files) {
+    const auto spec = loadScenario(folder.filePath(file), database);
+    const std::string name = file.toStdString();
+    ASSERT_EQ(spec.robots.size(), 1u) << name;
+    const auto& pad = spec.robots[0].pad;
+    const auto& belief = spec.robots[0].belief;
+    const double mu = pad.friction / belief.mu;
+    const double delta = pad.radiusScale / belief.delta;
+    const double viscous = pad.viscousPerArea / belief.viscousPerArea;
+    const int changed = (std::abs(mu - 1.0) > 1e-6) + (std::abs(delta - 1.0) > 1e-6) +
+                        (std::abs(viscous - 1.0) > 1e-6);
+    EXPECT_EQ(changed, 1) << name;
+    // The file's name says which property and by how much.
+    const struct {
+      const char* tag;
+      double factor;
+      double actual;
+    } cases[] = {{"mu_minus15", 0.85, mu},       {"mu_plus15", 1.15, mu},
+                 {"delta_minus10", 0.9, delta},  {"delta_plus10", 1.1, delta},
+                 {"viscous_x0.5", 0.5, viscous}, {"viscous_x2", 2.0, viscous}};
+    int named = 0;
+    for (const auto& c : cases) {
+      if (!file.contains(QString::fromUtf8(c.tag))) continue;
+      ++named;
+      EXPECT_NEAR(c.actual, c.factor, 1e-5) << name;
+    }
+    EXPECT_EQ(named, 1) << name;
+  }
+}
+
 // The controller's belief comes from objects.json; the plant's pad is the belief unless the
 // scenario overrides it, and where the entry has a constant σ1 the plant's β_a is the one for
 // which Eq. 11 gives that σ1 at the scenario's grip (SPEC §9.1, §9.2).
