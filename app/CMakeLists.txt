@@ -51,6 +51,8 @@ add_custom_target(handover_object_targets ALL
 add_subdirectory(recording)
 # The headless runner and the SPEC §8 score (handover_headless).
 add_subdirectory(headless)
+# Studies: parameter grids over seeds, shards and their merge (handover_study).
+add_subdirectory(study)
 # The realtime worker loop (handover_runtime).
 add_subdirectory(runtime)
 
@@ -58,7 +60,7 @@ add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}"
   HANDOVER_TARGET_DIR="${HANDOVER_TARGET_DIR}" HANDOVER_VERSION="${PROJECT_VERSION}")
 add_dependencies(handover-studio handover_object_targets)
-target_link_libraries(handover-studio PRIVATE handover_headless handover_app handover_ui
+target_link_libraries(handover-studio PRIVATE handover_headless handover_study handover_app handover_ui
   handover_warnings)
 handover_use_precompiled_headers(handover-studio)
 

@@ -15,12 +15,15 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "core_demo.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"
 #include "main_window.hpp"
+#include "study/study_command.hpp"
 
 #ifndef HANDOVER_RESOURCE_DIR
 #error "HANDOVER_RESOURCE_DIR must be defined by the build"
@@ -44,6 +47,9 @@ void printUsage() {
                " (see --headless --help)\n"
                "       handover-studio --replay RECORDING.csv [--set key=value ...]"
                " (see --replay --help)\n"
+               "       handover-studio --study FILE [--shard I/N] [--jobs N] [--report F]"
+               " (see --study --help)\n"
+               "       handover-studio --merge OUT.json SHARD.json... (see --study --help)\n"
                "       handover-studio --demo [--resources DIR] [--set key=value ...]\n"
                "\n"
                "  --scenario FILE   the window opens on this scenario (a file, or the name of\n"
@@ -201,7 +207,8 @@ int main(int argc, char** argv) {
     }
     return false;
   };
-  if (!has("--headless") && !has("--replay") && !has("--demo") && !has("--help") && !has("-h")) {
+  if (!has("--headless") && !has("--replay") && !has("--study") && !has("--merge") &&
+      !has("--demo") && !has("--help") && !has("-h")) {
     const std::optional<WindowArguments> window = parseWindowArguments(arguments);
     if (!window) return 2;
     return runWindow(argc, argv, resources, targets, *window);
@@ -211,6 +218,13 @@ int main(int argc, char** argv) {
   const QStringList list = QCoreApplication::arguments();
   if (list.contains(QStringLiteral("--headless"))) {
     return handover::app::runHeadless(list.mid(1), resources, std::cout, std::cerr);
+  }
+  if (list.contains(QStringLiteral("--study"))) {
+    return handover::app::runStudyCommand(list.mid(1), resources, std::cout, std::cerr,
+                                          ::isatty(STDERR_FILENO) == 1);
+  }
+  if (list.contains(QStringLiteral("--merge"))) {
+    return handover::app::runMergeCommand(list.mid(1), std::cout, std::cerr);
   }
   if (list.contains(QStringLiteral("--replay"))) {
     return handover::app::runReplayCommand(list.mid(1), resources, std::cout, std::cerr);

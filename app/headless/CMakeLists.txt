@@ -7,6 +7,7 @@ add_library(handover_headless STATIC
   recording_observer.cpp
   replay_command.cpp
   run_metrics.cpp
+  parallel_runs.cpp
   seed_batch.cpp
 )
 target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -69,14 +69,13 @@ std::string outcome(const RunResult& run) {
   return text;
 }
 
-// FILE as given, or resources/scenarios/FILE when only that exists.
+}  // namespace
+
 QString resolveScenario(const QString& path, const QString& resources) {
   if (QFileInfo::exists(path)) return path;
   const QString shipped = QDir(resources).filePath(QStringLiteral("scenarios/") + path);
   return QFileInfo::exists(shipped) ? shipped : path;
 }
-
-}  // namespace
 
 void setRunObserverFactory(RunObserverFactory factory) {
   observerFactory() = std::move(factory);
@@ -89,7 +88,7 @@ bool runObserverAvailable() {
 RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
                           const core::ControlParameters& parameters,
                           const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
-                          RunObserver* observer) {
+                          RunObserver* observer, const std::atomic<bool>* abandon) {
   const auto wallStart = std::chrono::steady_clock::now();
   RunMetrics metrics(scenario.task);
   SimHandoverTask task(scenario, parameters, curves);
@@ -110,7 +109,12 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   context.period = 1.0 / parameters.loopRate;
   context.measuredPeriod = context.period;
   TelemetryRecord record;
+  bool abandoned = false;
   while (!task.finished()) {
+    if (abandon != nullptr && abandon->load(std::memory_order_relaxed)) {
+      abandoned = true;
+      break;
+    }
     task.tick(context, record);
     metrics.onRecord(record);
     if (observer != nullptr) observer->onRecord(record);
@@ -130,6 +134,7 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   result.transitions = metrics.transitions();
   result.droppedTransitions = metrics.droppedTransitions();
   result.simulatedTime = task.time();
+  result.abandoned = abandoned;
   result.wallTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;

@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -63,13 +64,17 @@ struct RunResult {
   int droppedTransitions = 0;
   double simulatedTime = 0.0;  // s
   double wallTime = 0.0;       // s
+  bool abandoned = false;      // stopped before its end (runScenarioOnce's abandon)
 };
 
-// Runs the scenario to its end (duration or drop) in lockstep and scores it.
+// Runs the scenario to its end (duration or drop) in lockstep and scores it. Once `abandon` (may
+// be null) is set the run stops at the next tick and comes back with abandoned = true (its
+// figures are those of a run cut short: not to be reported).
 RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
                           const core::ControlParameters& parameters,
                           const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
-                          RunObserver* observer = nullptr);
+                          RunObserver* observer = nullptr,
+                          const std::atomic<bool>* abandon = nullptr);
 
 struct MetricSummary {
   std::string key;
@@ -96,6 +101,9 @@ struct HeadlessOptions {
   bool failOnFailure = false;
   int jobs = 1;
 };
+
+// A scenario argument: FILE as given, or resources/scenarios/FILE when only that exists.
+QString resolveScenario(const QString& path, const QString& resources);
 
 // Parses the arguments after the program name (--headless may be among them). Throws ConfigError
 // for an unknown option, a missing value or a value out of range.

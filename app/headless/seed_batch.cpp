@@ -6,12 +6,11 @@
 #include <QJsonArray>
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <mutex>
-#include <thread>
 #include <utility>
 
+#include "headless/parallel_runs.hpp"
 #include "headless/recording_observer.hpp"
 
 #ifndef HANDOVER_VERSION
@@ -25,16 +24,25 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBatchTimingJitter = 0.2;  // s, receiver events, when the scenario has none
 constexpr double kWilsonZ = 1.96;           // 95 %
 
-QJsonValue jsonNumber(double value) {
-  return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
-}
-
 QJsonValue jsonFailure(FailureKind kind) {
   const char* name = failureKindName(kind);
   return name != nullptr ? QJsonValue(QString::fromLatin1(name)) : QJsonValue(QJsonValue::Null);
 }
 
-QJsonObject runJson(const RunResult& run) {
+}  // namespace
+
+QJsonValue reportNumber(double value) {
+  return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject metricSummaryJson(const MetricSummary& s) {
+  return QJsonObject{
+      {QStringLiteral("mean"), reportNumber(s.mean)}, {QStringLiteral("std"), reportNumber(s.std)},
+      {QStringLiteral("ci95"), reportNumber(s.ci95)}, {QStringLiteral("min"), reportNumber(s.min)},
+      {QStringLiteral("max"), reportNumber(s.max)},   {QStringLiteral("n"), s.n}};
+}
+
+QJsonObject runResultJson(const RunResult& run, bool withTransitions) {
   QJsonObject object;
   object[QStringLiteral("scenario")] = QString::fromStdString(run.scenario);
   object[QStringLiteral("seed")] = static_cast<qint64>(run.seed);
@@ -43,8 +51,8 @@ QJsonObject runJson(const RunResult& run) {
                                             : QJsonValue(QString::fromStdString(run.recording));
   object[QStringLiteral("success")] = run.success;
   object[QStringLiteral("failure")] = jsonFailure(run.failure);
-  object[QStringLiteral("simulated_time_s")] = jsonNumber(run.simulatedTime);
-  object[QStringLiteral("wall_time_s")] = jsonNumber(run.wallTime);
+  object[QStringLiteral("simulated_time_s")] = reportNumber(run.simulatedTime);
+  object[QStringLiteral("wall_time_s")] = reportNumber(run.wallTime);
   QJsonArray phases;
   for (const PhaseScore& phase : run.phases) {
     QJsonObject p;
@@ -52,16 +60,17 @@ QJsonObject runJson(const RunResult& run) {
     p[QStringLiteral("started")] = phase.started;
     p[QStringLiteral("success")] = phase.success;
     p[QStringLiteral("failure")] = jsonFailure(phase.failure);
-    p[QStringLiteral("start_time_s")] = jsonNumber(phase.started ? phase.startTime : kNaN);
-    p[QStringLiteral("end_time_s")] = jsonNumber(phase.started ? phase.endTime : kNaN);
+    p[QStringLiteral("start_time_s")] = reportNumber(phase.started ? phase.startTime : kNaN);
+    p[QStringLiteral("end_time_s")] = reportNumber(phase.started ? phase.endTime : kNaN);
     phases.append(p);
   }
   object[QStringLiteral("phases")] = phases;
   QJsonObject metrics;
   for (const MetricValue& metric : run.metrics) {
-    metrics[QString::fromStdString(metric.key)] = jsonNumber(metric.value);
+    metrics[QString::fromStdString(metric.key)] = reportNumber(metric.value);
   }
   object[QStringLiteral("metrics")] = metrics;
+  if (!withTransitions) return object;
   QJsonArray transitions;
   for (const TransitionEntry& t : run.transitions) {
     QJsonObject entry;
@@ -77,6 +86,29 @@ QJsonObject runJson(const RunResult& run) {
   object[QStringLiteral("transitions_dropped")] = run.droppedTransitions;
   return object;
 }
+
+RunResult runResultFromJson(const QJsonObject& object) {
+  RunResult run;
+  run.scenario = object.value(QStringLiteral("scenario")).toString().toStdString();
+  run.seed = static_cast<std::uint64_t>(object.value(QStringLiteral("seed")).toInteger());
+  run.success = object.value(QStringLiteral("success")).toBool();
+  const QString failure = object.value(QStringLiteral("failure")).toString();
+  run.failure = FailureKind::None;
+  for (const FailureKind kind : {FailureKind::Drop, FailureKind::Timeout,
+                                 FailureKind::PrematureRelease, FailureKind::Fault}) {
+    if (failure == QLatin1String(failureKindName(kind))) run.failure = kind;
+  }
+  const QJsonObject metrics = object.value(QStringLiteral("metrics")).toObject();
+  for (auto it = metrics.begin(); it != metrics.end(); ++it) {
+    run.metrics.push_back(
+        {it.key().toStdString(), it.value().isDouble() ? it.value().toDouble() : kNaN});
+  }
+  run.simulatedTime = object.value(QStringLiteral("simulated_time_s")).toDouble(kNaN);
+  run.wallTime = object.value(QStringLiteral("wall_time_s")).toDouble(kNaN);
+  return run;
+}
+
+namespace {
 
 // Centre and half-width of the Wilson score interval.
 std::pair<double, double> wilsonInterval(int successes, int n) {
@@ -101,15 +133,20 @@ double wilsonHigh(int successes, int n) {
   return std::clamp(centre + half, 0.0, 1.0);
 }
 
+drivers::sim::ScenarioSpec seedBatchScenario(const drivers::sim::ScenarioSpec& base,
+                                             std::uint64_t firstSeed, int index, int seeds) {
+  drivers::sim::ScenarioSpec spec = base;
+  spec.seed = firstSeed + static_cast<std::uint64_t>(index);
+  if (seeds > 1 && spec.receiver.enabled && spec.receiver.timingJitter == 0.0) {
+    spec.receiver.timingJitter = kBatchTimingJitter;
+  }
+  return spec;
+}
+
 std::vector<drivers::sim::ScenarioSpec> seedBatchScenarios(const SeedBatchOptions& options) {
   std::vector<drivers::sim::ScenarioSpec> specs;
   for (int i = 0; i < options.seeds; ++i) {
-    drivers::sim::ScenarioSpec spec = options.scenario;
-    spec.seed = options.firstSeed + static_cast<std::uint64_t>(i);
-    if (options.seeds > 1 && spec.receiver.enabled && spec.receiver.timingJitter == 0.0) {
-      spec.receiver.timingJitter = kBatchTimingJitter;
-    }
-    specs.push_back(std::move(spec));
+    specs.push_back(seedBatchScenario(options.scenario, options.firstSeed, i, options.seeds));
   }
   return specs;
 }
@@ -147,47 +184,24 @@ SeedBatchResult runSeedBatchWithObservers(
   std::vector<RunResult> runsBySeed(
       specs.size());  // sized once: a finished run's address is stable
   std::vector<bool> runFinished(specs.size(), false);
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex lock;  // guards finished, runFinished, firstError and the progress calls
+  std::mutex lock;  // guards finished, runFinished and the progress calls
   int finished = 0;
-  std::exception_ptr firstError;
-  const auto cancelled = [cancel] {
-    return cancel != nullptr && cancel->load(std::memory_order_relaxed);
-  };
-
-  auto worker = [&] {
-    while (!failed.load() && !cancelled()) {
-      const int i = next++;
-      if (i >= total) return;
-      try {
+  runIndicesInParallel(
+      total, options.jobs,
+      [&](int i) {
+        const auto at = static_cast<std::size_t>(i);
         SeedRunObserver observed;
-        if (observers) observed = observers(i, specs[static_cast<std::size_t>(i)]);
-        RunResult run = runScenarioOnce(specs[static_cast<std::size_t>(i)], options.parameters,
-                                        curves, observed.observer.get());
+        if (observers) observed = observers(i, specs[at]);
+        RunResult run =
+            runScenarioOnce(specs[at], options.parameters, curves, observed.observer.get());
         if (observed.observer) run.recording = observed.recordingPath.toStdString();
         const std::lock_guard<std::mutex> guard(lock);
-        runsBySeed[static_cast<std::size_t>(i)] = std::move(run);
-        runFinished[static_cast<std::size_t>(i)] = true;
+        runsBySeed[at] = std::move(run);
+        runFinished[at] = true;
         ++finished;
-        if (progress) progress({finished, total, &runsBySeed[static_cast<std::size_t>(i)]});
-      } catch (...) {
-        const std::lock_guard<std::mutex> guard(lock);
-        if (!firstError) firstError = std::current_exception();
-        failed = true;
-        return;
-      }
-    }
-  };
-  const int jobs = std::clamp(options.jobs, 1, std::max(total, 1));
-  if (jobs == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    for (std::thread& thread : threads) thread.join();
-  }
-  if (firstError) std::rethrow_exception(firstError);
+        if (progress) progress({finished, total, &runsBySeed[at]});
+      },
+      [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); });
 
   SeedBatchResult result;
   for (std::size_t i = 0; i < runsBySeed.size(); ++i) {
@@ -228,7 +242,7 @@ QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResu
       {QStringLiteral("receiver_timing_jitter_s"), result.receiverTimingJitter}};
   root[QStringLiteral("parameters")] = parameterJson;
   QJsonArray runArray;
-  for (const RunResult& run : result.runs) runArray.append(runJson(run));
+  for (const RunResult& run : result.runs) runArray.append(runResultJson(run));
   root[QStringLiteral("runs")] = runArray;
   QJsonObject failureCounts;
   for (const auto& [kind, count] : result.failures) {
@@ -236,10 +250,7 @@ QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResu
   }
   QJsonObject metricSummaries;
   for (const MetricSummary& s : result.metrics) {
-    metricSummaries[QString::fromStdString(s.key)] = QJsonObject{
-        {QStringLiteral("mean"), jsonNumber(s.mean)}, {QStringLiteral("std"), jsonNumber(s.std)},
-        {QStringLiteral("ci95"), jsonNumber(s.ci95)}, {QStringLiteral("min"), jsonNumber(s.min)},
-        {QStringLiteral("max"), jsonNumber(s.max)},   {QStringLiteral("n"), s.n}};
+    metricSummaries[QString::fromStdString(s.key)] = metricSummaryJson(s);
   }
   root[QStringLiteral("summary")] =
       QJsonObject{{QStringLiteral("runs"), static_cast<int>(result.runs.size())},

@@ -50,6 +50,10 @@ struct SeedBatchResult {
   double receiverTimingJitter = 0.0;  // s, the receiver's timing_jitter the runs had
 };
 
+// Seed `index` (0-based) of a batch of `seeds` from `base`: seed firstSeed + index and, when
+// seeds > 1, the partner timing randomised (receiver timing_jitter 0.2 s when it has none).
+drivers::sim::ScenarioSpec seedBatchScenario(const drivers::sim::ScenarioSpec& base,
+                                             std::uint64_t firstSeed, int index, int seeds);
 // The seed specs exactly as the headless command makes them: seeds S, S+1, … and, when seeds > 1,
 // the partner timing randomised (receiver timing_jitter 0.2 s when the scenario has none).
 std::vector<drivers::sim::ScenarioSpec> seedBatchScenarios(const SeedBatchOptions& options);
@@ -89,6 +93,18 @@ SeedBatchResult runSeedBatchWithObservers(
 // failures, metrics).
 QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResult& result,
                             const QJsonObject& parameterJson);
+
+// A figure of a report: the number, or null where it is not defined (NaN, infinite).
+QJsonValue reportNumber(double value);
+// The summary of one metric as a report gives it: mean, std, ci95, min, max (null where not
+// defined), n.
+QJsonObject metricSummaryJson(const MetricSummary& summary);
+// One run of a report: scenario, seed, recording, success, failure, simulated and wall time,
+// phases, metrics (NaN as null) and, withTransitions, the logged transitions.
+QJsonObject runResultJson(const RunResult& run, bool withTransitions = true);
+// What a report's run entry gives back: scenario, seed, success, failure, metrics (null → NaN),
+// simulated and wall time (the fields a summary is computed from).
+RunResult runResultFromJson(const QJsonObject& object);
 
 // Wilson score interval of a success rate, 95 % (z = 1.96); [0, 1] without runs (n = 0).
 double wilsonLow(int successes, int n);

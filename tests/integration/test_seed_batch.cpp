@@ -23,6 +23,7 @@
 #include "config/scenario_file.hpp"
 #include "headless/seed_batch.hpp"
 #include "recording/recording_reader.hpp"
+#include "scenario_files.hpp"
 
 namespace handover::app {
 namespace {
@@ -34,25 +35,7 @@ constexpr double kDuration = 14.0;
 
 // The shipped object A scenario as an R2H handover of kDuration seconds, written to `dir`.
 QString r2hScenarioFile(const QTemporaryDir& dir) {
-  QFile in(QDir(kResources).filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")));
-  EXPECT_TRUE(in.open(QIODevice::ReadOnly));
-  QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
-  root[QStringLiteral("task")] = QStringLiteral("r2h");
-  root[QStringLiteral("name")] = QStringLiteral("short_r2h_A");
-  root[QStringLiteral("duration")] = kDuration;
-  root.remove(QStringLiteral("human_giver"));
-  QJsonArray robots = root[QStringLiteral("robots")].toArray();
-  QJsonObject robot = robots[0].toObject();
-  robot[QStringLiteral("starts_holding")] = true;
-  robot[QStringLiteral("initial_grip")] = 6.0;
-  robot[QStringLiteral("start_offset")] = QJsonArray{0.0, 0.0};
-  robots[0] = robot;
-  root[QStringLiteral("robots")] = robots;
-  const QString path = dir.filePath(QStringLiteral("short_r2h.json"));
-  QFile out(path);
-  EXPECT_TRUE(out.open(QIODevice::WriteOnly));
-  out.write(QJsonDocument(root).toJson());
-  return path;
+  return testing::writeR2hFromHoldingScenario(dir.path(), kDuration);
 }
 
 ParameterSchema schema() {

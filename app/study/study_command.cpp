@@ -1,0 +1,326 @@
+// The --study and --merge commands: options, the progress line (runs done, runs per minute, time
+// left), SIGINT/SIGTERM as a clean stop (first: no new run; second: abandon the runs in
+// progress), the per-point summary and the reports written atomically.
+#include "study/study_command.hpp"
+
+#include <unistd.h>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <ostream>
+
+#include "config/json_fields.hpp"
+#include "headless/command_line.hpp"
+#include "study/study_report.hpp"
+
+namespace handover::app {
+namespace {
+
+constexpr int kMaxStudyJobs = 256;
+
+std::atomic<bool> gStopRequested{false};
+std::atomic<bool> gAbandonRequested{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler sets these");
+
+extern "C" void onStopSignal(int /*signal*/) {
+  if (!gStopRequested.exchange(true)) {
+    static const char message[] =
+        "\nhandover-studio: stopping: no new run starts, the runs in progress finish (again to "
+        "abandon them); the report keeps every finished run\n";
+    [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message, sizeof message - 1);
+  } else {
+    gAbandonRequested.store(true);
+    static const char message[] =
+        "\nhandover-studio: abandoning the runs in progress; writing the report\n";
+    [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message, sizeof message - 1);
+  }
+}
+
+// SIGINT and SIGTERM (Ctrl-C, scancel, a Slurm time limit) stop the study while it lives.
+class StopSignals {
+ public:
+  StopSignals() {
+    gStopRequested = false;
+    gAbandonRequested = false;
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previousInt_);
+    sigaction(SIGTERM, &action, &previousTerm_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &previousInt_, nullptr);
+    sigaction(SIGTERM, &previousTerm_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction previousInt_ {};
+  struct sigaction previousTerm_ {};
+};
+
+std::string duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) return "—";
+  const long s = std::lround(seconds);
+  char text[48];
+  if (s >= 3600) {
+    std::snprintf(text, sizeof text, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
+  } else if (s >= 60) {
+    std::snprintf(text, sizeof text, "%ld min %02ld s", s / 60, s % 60);
+  } else {
+    std::snprintf(text, sizeof text, "%ld s", s);
+  }
+  return text;
+}
+
+// "[######------] 12/40 runs · 28.3 runs/min · 1 min 00 s left": one redrawn line on a terminal,
+// otherwise a line at every 2 % (a Slurm log stays short).
+class ProgressLine {
+ public:
+  ProgressLine(std::ostream& err, int total, bool terminal)
+      : err_(err), total_(total), terminal_(terminal), start_(std::chrono::steady_clock::now()) {}
+
+  void update(int finished) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double perMinute = elapsed > 0.0 ? 60.0 * finished / elapsed : 0.0;
+    const double left = perMinute > 0.0 ? 60.0 * (total_ - finished) / perMinute : -1.0;
+    char line[160];
+    constexpr int kBar = 24;
+    const int filled = total_ > 0 ? kBar * finished / total_ : kBar;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(kBar, '-');
+    std::snprintf(line, sizeof line, "[%s] %d/%d runs · %.1f runs/min · %s left", bar.c_str(),
+                  finished, total_, perMinute, duration(left).c_str());
+    if (terminal_) {
+      err_ << '\r' << line << "\x1b[K" << (finished == total_ ? "\n" : "") << std::flush;
+      return;
+    }
+    const int step = std::max(1, total_ / 50);
+    if (finished % step == 0 || finished == total_) err_ << line << '\n' << std::flush;
+  }
+
+ private:
+  std::ostream& err_;
+  int total_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::unique_ptr<QSaveFile> openOutput(const QString& path, const QString& option) {
+  auto file = std::make_unique<QSaveFile>(path);
+  if (!file->open(QIODevice::WriteOnly)) {
+    usageError(option + QStringLiteral(": cannot write \"") + path + QStringLiteral("\": ") +
+               file->errorString());
+  }
+  return file;
+}
+
+bool commit(QSaveFile& file, const QByteArray& bytes, const QString& option, std::ostream& err) {
+  if (file.write(bytes) != bytes.size() || !file.commit()) {
+    err << "handover-studio: " << option.toStdString() << ": cannot write \""
+        << file.fileName().toStdString() << "\": " << file.errorString().toStdString() << "\n";
+    return false;
+  }
+  return true;
+}
+
+std::string percent(const QJsonValue& value) {
+  if (!value.isDouble()) return "—";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.0f %%", 100.0 * value.toDouble());
+  return text;
+}
+
+// One line per point: its values and its success rate with the Wilson interval.
+void printPoints(const QJsonObject& report, std::ostream& out) {
+  for (const QJsonValue& value : report.value(QStringLiteral("points")).toArray()) {
+    const QJsonObject point = value.toObject();
+    QStringList values;
+    const QJsonObject v = point.value(QStringLiteral("values")).toObject();
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      values << it.key() + QLatin1Char('=') + formatNumber(it.value().toDouble());
+    }
+    const QJsonArray ci = point.value(QStringLiteral("success_rate_ci95")).toArray();
+    out << "point " << point.value(QStringLiteral("point")).toInt() << "  "
+        << point.value(QStringLiteral("scenario")).toString().toStdString();
+    if (!values.isEmpty()) out << "  " << values.join(QStringLiteral(" ")).toStdString();
+    out << ": " << point.value(QStringLiteral("successes")).toInt() << "/"
+        << point.value(QStringLiteral("runs")).toInt() << " successes ("
+        << percent(point.value(QStringLiteral("success_rate"))) << ", 95 % " << percent(ci[0])
+        << "–" << percent(ci[1]) << ")\n";
+  }
+}
+
+}  // namespace
+
+void printStudyUsage(std::ostream& out) {
+  out << "usage: handover-studio --study FILE [--shard I/N] [--jobs N] [--report FILE]\n"
+         "                       [--csv FILE] [--resources DIR] [--quiet]\n"
+         "       handover-studio --merge OUT.json SHARD.json... [--csv FILE]\n"
+         "\n"
+         "  --study FILE     a study: scenarios, a parameter grid and seeds per point (README,\n"
+         "                   \"Studies\")\n"
+         "  --shard I/N      run only shard I of N (1 <= I <= N): the runs whose number is\n"
+         "                   I-1 modulo N, the same on every machine\n"
+         "  --jobs N         runs in parallel (default 1)\n"
+         "  --report FILE    the JSON report (written atomically, also after Ctrl-C)\n"
+         "  --csv FILE       the points' summaries as CSV\n"
+         "  --quiet          no progress line\n"
+         "  --merge OUT ...  combine shard reports of one study into OUT (refuses shards of\n"
+         "                   another study or software version, and a run held twice)\n"
+         "Ctrl-C (or SIGTERM) stops: no new run starts and the runs in progress finish; a second\n"
+         "one abandons them. The report then holds the finished runs (\"complete\": false).\n"
+         "exit status: 0 ran, 130 stopped by a signal, 2 usage or configuration error\n";
+}
+
+int runStudyCommand(const QStringList& arguments, const QString& defaultResources,
+                    std::ostream& out, std::ostream& err, bool terminal) {
+  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+    printStudyUsage(out);
+    return 0;
+  }
+  StudySpec study;
+  StudyShard shard;
+  int jobs = 1;
+  bool quiet = false;
+  std::unique_ptr<QSaveFile> report;
+  std::unique_ptr<QSaveFile> csv;
+  try {
+    QString studyPath;
+    QString resources = defaultResources;
+    QString reportPath;
+    QString csvPath;
+    for (int i = 0; i < arguments.size(); ++i) {
+      const QString& a = arguments[i];
+      if (a == QStringLiteral("--study")) {
+        studyPath = optionText(arguments, i, a);
+      } else if (a == QStringLiteral("--shard")) {
+        shard = parseStudyShard(optionText(arguments, i, a), a);
+      } else if (a == QStringLiteral("--jobs")) {
+        jobs = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxStudyJobs));
+      } else if (a == QStringLiteral("--report")) {
+        reportPath = optionText(arguments, i, a);
+      } else if (a == QStringLiteral("--csv")) {
+        csvPath = optionText(arguments, i, a);
+      } else if (a == QStringLiteral("--resources")) {
+        resources = optionText(arguments, i, a);
+      } else if (a == QStringLiteral("--quiet")) {
+        quiet = true;
+      } else {
+        usageError(QStringLiteral("unknown argument \"") + a +
+                   QStringLiteral("\" for --study; try --study --help"));
+      }
+    }
+    if (studyPath.isEmpty()) usageError(QStringLiteral("--study needs a study file"));
+    study = loadStudy(studyPath, resources);
+    if (!reportPath.isEmpty()) report = openOutput(reportPath, QStringLiteral("--report"));
+    if (!csvPath.isEmpty()) csv = openOutput(csvPath, QStringLiteral("--csv"));
+  } catch (const std::exception& error) {
+    err << "handover-studio: " << error.what() << "\n";
+    return 2;
+  }
+
+  const int total = shard.size(study.runCount());
+  err << "study " << study.name << ": " << study.points.size() << " points × " << study.seeds
+      << " seeds = " << study.runCount() << " runs";
+  if (shard.count > 1) err << "; shard " << shard.index << "/" << shard.count << ": " << total;
+  err << ", on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
+
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  ProgressLine line(err, total, terminal);
+  StudyResult result;
+  bool stopped = false;
+  {
+    const StopSignals stopSignals;
+    try {
+      result = runStudy(
+          study, shard, jobs, curves,
+          [&](const StudyProgress& progress) {
+            if (!quiet) line.update(progress.finished);
+          },
+          &gStopRequested, &gAbandonRequested);
+    } catch (const std::exception& error) {
+      err << "handover-studio: " << error.what() << "\n";
+      return 2;
+    }
+    stopped = gStopRequested.load();
+  }
+
+  const QJsonObject json = studyReport(study, result);
+  printPoints(json, out);
+  out << result.runs.size() << " of " << total << " runs finished";
+  if (result.cancelled) out << " (stopped: the report says \"complete\": false)";
+  out << "\n" << std::flush;
+  bool written = true;
+  if (report) {
+    written = commit(*report, QJsonDocument(json).toJson(QJsonDocument::Indented),
+                     QStringLiteral("--report"), err) &&
+              written;
+  }
+  if (csv) written = commit(*csv, studyCsv(json), QStringLiteral("--csv"), err) && written;
+  if (!written) return 2;
+  return stopped ? 130 : 0;
+}
+
+int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostream& err) {
+  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+    printStudyUsage(out);
+    return 0;
+  }
+  QJsonObject merged;
+  std::unique_ptr<QSaveFile> output;
+  std::unique_ptr<QSaveFile> csv;
+  int missing = 0;
+  try {
+    QString outputPath;
+    QString csvPath;
+    QStringList shards;
+    for (int i = 0; i < arguments.size(); ++i) {
+      const QString& a = arguments[i];
+      if (a == QStringLiteral("--merge")) {
+        outputPath = optionText(arguments, i, a);
+      } else if (a == QStringLiteral("--csv")) {
+        csvPath = optionText(arguments, i, a);
+      } else if (a.startsWith(QStringLiteral("--"))) {
+        usageError(QStringLiteral("unknown argument \"") + a +
+                   QStringLiteral("\" for --merge; try --merge --help"));
+      } else {
+        shards << a;
+      }
+    }
+    if (outputPath.isEmpty() || shards.isEmpty()) {
+      usageError(QStringLiteral("--merge needs OUT.json and at least one shard report"));
+    }
+    std::vector<QJsonObject> reports;
+    for (const QString& file : shards) reports.push_back(readJsonObjectFile(file));
+    merged = mergeStudyReports(reports, shards, &missing);
+    output = openOutput(outputPath, QStringLiteral("--merge"));
+    if (!csvPath.isEmpty()) csv = openOutput(csvPath, QStringLiteral("--csv"));
+  } catch (const std::exception& error) {
+    err << "handover-studio: " << error.what() << "\n";
+    return 2;
+  }
+  if (missing > 0) {
+    err << "handover-studio: --merge: " << missing << " of "
+        << merged.value(QStringLiteral("summary"))
+               .toObject()
+               .value(QStringLiteral("expected_runs"))
+               .toInt()
+        << " runs of the study are in none of the shards; the report says \"complete\": false\n";
+  }
+  printPoints(merged, out);
+  bool written = commit(*output, QJsonDocument(merged).toJson(QJsonDocument::Indented),
+                        QStringLiteral("--merge"), err);
+  if (csv) written = commit(*csv, studyCsv(merged), QStringLiteral("--csv"), err) && written;
+  return written ? 0 : 2;
+}
+
+}  // namespace handover::app
