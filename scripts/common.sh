@@ -11,10 +11,14 @@ required_packages=(
   libeigen3-dev libceres-dev libvisp-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+# What the tests need beyond the build: a one-node Slurm cluster for the study test
+# (tests/integration/slurm/one_node_cluster.sh). scripts/test installs them.
+test_packages=(slurm-wlm munge)
 
+# install_missing_packages [EXTRA_PACKAGE ...]: the build's packages and any extra ones.
 install_missing_packages() {
   local missing=()
-  for package in "${required_packages[@]}"; do
+  for package in "${required_packages[@]}" "$@"; do
     if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$package")
     fi

@@ -12,13 +12,15 @@
 #                the replay suite); scheduled first (COST) so that they overlap the short ones
 #   realtime     runs threads on the wall clock (worker, vision thread, recorder): proven on a
 #                loaded machine with scripts/with-cpu-hogs
+#   slurm        starts a private one-node Slurm cluster (root, slurm-wlm and munge, which
+#                scripts/test installs) for the study commands
 # A folder sets its kind once, before declaring its tests: set(HANDOVER_TEST_KIND unit). The kind
 # becomes the folder's LABELS directory property (ctest gives it to every test of the folder, also
 # to those gtest_discover_tests finds at build time); the traits are set on the tests themselves.
 include(GoogleTest)
 
 set(HANDOVER_TEST_KINDS unit integration gui bench)
-set(HANDOVER_TEST_TRAITS slow realtime)
+set(HANDOVER_TEST_TRAITS slow realtime slurm)
 
 # The environment of every test: Qt's offscreen platform, and one OpenMP thread (ViSP and OpenCV
 # parallelise the camera's image work with OpenMP; ctest already runs two tests at a time on the

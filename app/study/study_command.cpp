@@ -163,7 +163,7 @@ void printPoints(const QJsonObject& report, std::ostream& out) {
 
 void printStudyUsage(std::ostream& out) {
   out << "usage: handover-studio --study FILE [--shard I/N] [--jobs N] [--report FILE]\n"
-         "                       [--csv FILE] [--resources DIR] [--quiet]\n"
+         "                       [--csv FILE] [--resources DIR] [--quiet] [--check]\n"
          "       handover-studio --merge OUT.json SHARD.json... [--csv FILE]\n"
          "\n"
          "  --study FILE     a study: scenarios, a parameter grid and seeds per point (README,\n"
@@ -174,6 +174,7 @@ void printStudyUsage(std::ostream& out) {
          "  --report FILE    the JSON report (written atomically, also after Ctrl-C)\n"
          "  --csv FILE       the points' summaries as CSV\n"
          "  --quiet          no progress line\n"
+         "  --check          check the study file (and the shard), run nothing\n"
          "  --merge OUT ...  combine shard reports of one study into OUT (refuses shards of\n"
          "                   another study or software version, and a run held twice)\n"
          "Ctrl-C (or SIGTERM) stops: no new run starts and the runs in progress finish; a second\n"
@@ -191,6 +192,7 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   StudyShard shard;
   int jobs = 1;
   bool quiet = false;
+  bool checkOnly = false;
   std::unique_ptr<QSaveFile> report;
   std::unique_ptr<QSaveFile> csv;
   try {
@@ -214,6 +216,8 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
         resources = optionText(arguments, i, a);
       } else if (a == QStringLiteral("--quiet")) {
         quiet = true;
+      } else if (a == QStringLiteral("--check")) {
+        checkOnly = true;
       } else {
         usageError(QStringLiteral("unknown argument \"") + a +
                    QStringLiteral("\" for --study; try --study --help"));
@@ -232,14 +236,18 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   err << "study " << study.name << ": " << study.points.size() << " points × " << study.seeds
       << " seeds = " << study.runCount() << " runs";
   if (shard.count > 1) err << "; shard " << shard.index << "/" << shard.count << ": " << total;
+  if (checkOnly) {
+    err << ": the study is valid\n" << std::flush;
+    return 0;
+  }
   err << ", on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
 
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   ProgressLine line(err, total, terminal);
   StudyResult result;
-  bool stopped = false;
+  // Until the report is written: a signal then must not end the program before it is.
+  const StopSignals stopSignals;
   {
-    const StopSignals stopSignals;
     try {
       result = runStudy(
           study, shard, jobs, curves,
@@ -251,7 +259,6 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
       err << "handover-studio: " << error.what() << "\n";
       return 2;
     }
-    stopped = gStopRequested.load();
   }
 
   const QJsonObject json = studyReport(study, result);
@@ -267,7 +274,7 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   }
   if (csv) written = commit(*csv, studyCsv(json), QStringLiteral("--csv"), err) && written;
   if (!written) return 2;
-  return stopped ? 130 : 0;
+  return gStopRequested.load() ? 130 : 0;
 }
 
 int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostream& err) {

@@ -1,0 +1,110 @@
+// `handover-studio --study` as a process stopped by a signal: Ctrl-C lets the run in progress
+// finish and writes a valid partial report; a second SIGTERM abandons the runs in progress. The
+// test waits for the program's own output (a finished run, the stop message), never for time.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <csignal>
+
+#include "config/json_fields.hpp"
+#include "study_process_support.hpp"
+
+namespace handover::app {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr int kSafetyMs = 600000;  // a safety net only: every wait ends on the program's output
+constexpr int kSeeds = 100;        // 200 runs: far more than finish before the signal lands
+
+struct Stopped {
+  int exitCode = -1;
+  QByteArray err;
+  QJsonObject report;
+};
+
+// Starts a study of 200 runs of `duration` seconds, waits until the program has written
+// `startedText`, sends `stopSignals` (one after the other, each after the program said it saw
+// the previous one), and reads the report.
+Stopped stopAStudy(const std::vector<int>& stopSignals, double duration,
+                   const QByteArray& startedText) {
+  testing::ensureCoreApplication();
+  QTemporaryDir folder;
+  const QString study = testing::writeArmTimeStudy(folder.path(), kSeeds, duration);
+  const QString report = folder.filePath(QStringLiteral("report.json"));
+  QProcess process;
+  process.start(QStringLiteral(HANDOVER_STUDIO_BINARY),
+                {QStringLiteral("--study"), study, QStringLiteral("--report"), report});
+  EXPECT_TRUE(process.waitForStarted());
+  Stopped stopped;
+  EXPECT_TRUE(testing::waitForStandardError(process, startedText, stopped.err, kSafetyMs))
+      << stopped.err.toStdString();
+  const char* acknowledgements[] = {"stopping: no new run starts", "abandoning the runs"};
+  for (std::size_t i = 0; i < stopSignals.size(); ++i) {
+    // (kill(0, …) would signal this test's own process group.)
+    if (process.state() != QProcess::Running || process.processId() <= 0) break;
+    ::kill(static_cast<pid_t>(process.processId()), stopSignals[i]);
+    EXPECT_TRUE(testing::waitForStandardError(process, acknowledgements[i], stopped.err, kSafetyMs))
+        << stopped.err.toStdString();
+  }
+  if (process.state() != QProcess::NotRunning) {
+    EXPECT_TRUE(process.waitForFinished(kSafetyMs));
+  }
+  stopped.err += process.readAllStandardError();
+  stopped.exitCode = process.exitCode();
+  try {
+    stopped.report = readJsonObjectFile(report);
+  } catch (const ConfigError& e) {
+    ADD_FAILURE() << e.what() << "\n" << stopped.err.toStdString();
+  }
+  return stopped;
+}
+
+void expectAValidPartialReport(const QJsonObject& report, double duration) {
+  EXPECT_FALSE(report.value(QStringLiteral("complete")).toBool());
+  EXPECT_TRUE(report.value(QStringLiteral("cancelled")).toBool());
+  const QJsonArray runs = report.value(QStringLiteral("runs")).toArray();
+  const QJsonObject summary = report.value(QStringLiteral("summary")).toObject();
+  EXPECT_EQ(summary.value(QStringLiteral("expected_runs")).toInt(), 2 * kSeeds);
+  EXPECT_EQ(summary.value(QStringLiteral("runs")).toInt(), runs.size());
+  EXPECT_LT(runs.size(), 2 * kSeeds);
+  // Jobs 1: the finished runs are the first ones, each whole (its simulated time is the
+  // study's duration: a run cut short is never reported).
+  for (int i = 0; i < runs.size(); ++i) {
+    const QJsonObject run = runs[i].toObject();
+    EXPECT_EQ(run.value(QStringLiteral("run")).toInt(), i);
+    EXPECT_NEAR(run.value(QStringLiteral("simulated_time_s")).toDouble(), duration, 0.01);
+  }
+  int pointRuns = 0;
+  for (const QJsonValue& point : report.value(QStringLiteral("points")).toArray()) {
+    pointRuns += point.toObject().value(QStringLiteral("runs")).toInt();
+  }
+  EXPECT_EQ(pointRuns, runs.size());
+}
+
+TEST(StudySignals, CtrlCFinishesTheRunInProgressAndWritesAValidPartialReport) {
+  // 2 s runs; not a terminal: a progress line every 4 runs (200 / 50).
+  const Stopped stopped = stopAStudy({SIGINT}, 2.0, "runs/min");
+  EXPECT_EQ(stopped.exitCode, 130) << stopped.err.toStdString();
+  expectAValidPartialReport(stopped.report, 2.0);
+  // At least the runs the progress line had counted (and the one in progress, if it had begun).
+  EXPECT_GE(stopped.report.value(QStringLiteral("runs")).toArray().size(), 4);
+  EXPECT_THAT(stopped.err.toStdString(), HasSubstr("the report keeps every finished run"));
+}
+
+TEST(StudySignals, ASecondSigtermAbandonsTheRunsInProgress) {
+  // 13 s runs; both signals while the first run is in progress.
+  const Stopped stopped = stopAStudy({SIGTERM, SIGTERM}, 13.0, "on 1 thread");
+  EXPECT_EQ(stopped.exitCode, 130) << stopped.err.toStdString();
+  EXPECT_THAT(stopped.err.toStdString(), HasSubstr("abandoning the runs in progress"));
+  expectAValidPartialReport(stopped.report, 13.0);
+  // The first run, abandoned, is not in it (unless it had finished between the two signals).
+  EXPECT_LE(stopped.report.value(QStringLiteral("runs")).toArray().size(), 1);
+}
+
+}  // namespace
+}  // namespace handover::app
