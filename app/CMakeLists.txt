@@ -70,7 +70,7 @@ include(GNUInstallDirs)
 install(TARGETS handover-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/resources/parameters.json ${CMAKE_SOURCE_DIR}/resources/objects.json
   DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/scenarios
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/scenarios ${CMAKE_SOURCE_DIR}/resources/studies
   DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio)
 install(DIRECTORY ${HANDOVER_TARGET_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio/targets
   FILES_MATCHING PATTERN "*.hvt")

@@ -20,6 +20,7 @@
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "core_demo.hpp"
+#include "figures/figures.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"
 #include "main_window.hpp"
@@ -50,6 +51,8 @@ void printUsage() {
                "       handover-studio --study FILE [--shard I/N] [--jobs N] [--report F]"
                " (see --study --help)\n"
                "       handover-studio --merge OUT.json SHARD.json... (see --study --help)\n"
+               "       handover-studio --figure KIND --recording F.csv --out F.png"
+               " (see --figure --help)\n"
                "       handover-studio --demo [--resources DIR] [--set key=value ...]\n"
                "\n"
                "  --scenario FILE   the window opens on this scenario (a file, or the name of\n"
@@ -207,6 +210,12 @@ int main(int argc, char** argv) {
     }
     return false;
   };
+  if (has("--figure")) {
+    // Figures are drawn offscreen: no display needed, none used.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication application(argc, argv);
+    return handover::ui::runFigureCommand(QApplication::arguments().mid(1), std::cout, std::cerr);
+  }
   if (!has("--headless") && !has("--replay") && !has("--study") && !has("--merge") &&
       !has("--demo") && !has("--help") && !has("-h")) {
     const std::optional<WindowArguments> window = parseWindowArguments(arguments);

@@ -23,6 +23,7 @@ add_library(handover_ui STATIC
   panels/what_if_panel.cpp
   panels/compare_panel.cpp
   panels/batch_panel.cpp
+  figures/figures.cpp
   main_window.cpp
   main_window_studies.cpp
   ui_resources.qrc

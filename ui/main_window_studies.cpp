@@ -150,24 +150,8 @@ bool MainWindow::openRecording(const QString& csvPath) {
   const app::Recording& recording = session_->recording();
   const app::RunMetadata& meta = recording.metadata();
   const int robots = std::clamp(meta.robotCount, 1, app::kMaxRobots);
-  std::vector<std::vector<app::MachineKind>> machines(static_cast<std::size_t>(robots));
-  QStringList titles;
-  for (int r = 0; r < robots; ++r) {
-    QStringList names;
-    if (r < static_cast<int>(meta.robots.size())) {
-      for (const std::string& m : meta.robots[static_cast<std::size_t>(r)].machines) {
-        machines[static_cast<std::size_t>(r)].push_back(app::machineKindFromName(m));
-        names << QString::fromStdString(m);
-      }
-    }
-    titles << QStringLiteral("robot %1 — %2, recorded (%3)")
-                  .arg(r)
-                  .arg(r < static_cast<int>(meta.robots.size())
-                           ? QString::fromStdString(meta.robots[static_cast<std::size_t>(r)].robot)
-                           : QStringLiteral("?"),
-                       names.join(QStringLiteral(" then ")));
-  }
-  plots_->configure(machines, titles);
+  const RecordedColumns columns = recordedColumns(meta);
+  plots_->configure(columns.machines, columns.titles);
   overlay_.reset();
   compare_->setStatus(QStringLiteral("No overlay."));
   limitSurface_->configure(

@@ -4,6 +4,8 @@
 #include "study/study_command.hpp"
 
 #include <unistd.h>
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
@@ -167,7 +169,7 @@ void printStudyUsage(std::ostream& out) {
          "       handover-studio --merge OUT.json SHARD.json... [--csv FILE]\n"
          "\n"
          "  --study FILE     a study: scenarios, a parameter grid and seeds per point (README,\n"
-         "                   \"Studies\")\n"
+         "                   \"Studies\"); a bare name is also looked up in resources/studies/\n"
          "  --shard I/N      run only shard I of N (1 <= I <= N): the runs whose number is\n"
          "                   I-1 modulo N, the same on every machine\n"
          "  --jobs N         runs in parallel (default 1)\n"
@@ -224,6 +226,9 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
       }
     }
     if (studyPath.isEmpty()) usageError(QStringLiteral("--study needs a study file"));
+    // A bare name is also looked up among the shipped studies.
+    const QString shipped = QDir(resources).filePath(QStringLiteral("studies/") + studyPath);
+    if (!QFileInfo::exists(studyPath) && QFileInfo::exists(shipped)) studyPath = shipped;
     study = loadStudy(studyPath, resources);
     if (!reportPath.isEmpty()) report = openOutput(reportPath, QStringLiteral("--report"));
     if (!csvPath.isEmpty()) csv = openOutput(csvPath, QStringLiteral("--csv"));

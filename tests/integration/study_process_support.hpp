@@ -1,18 +1,14 @@
-// Test support for the study commands as separate processes: the program under test, a study
-// file of short runs, and a process whose standard error is read until a text appears.
+// Test support for the study commands as separate processes: the application object QProcess
+// needs, and a process whose standard error is read until a text appears (the study files they
+// run are tests/support/scenario_files.hpp's).
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
-#include <QFile>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QProcess>
 #include <QString>
-#include <memory>
 
 #include "scenario_files.hpp"
 
@@ -25,25 +21,6 @@ inline void ensureCoreApplication() {
   static char name[] = "study_process_test";
   static char* argv[] = {name, nullptr};
   static QCoreApplication application(argc, argv);
-}
-
-// A study of `seeds` seeds × the two points fsm.release_arm_time 0.5 and 3 of the R2H from
-// holding (13 s; the study's duration_s `duration`), written to folder/<file>; returns its path.
-inline QString writeArmTimeStudy(const QString& folder, int seeds, double duration,
-                                 const QString& file = QStringLiteral("study.json")) {
-  writeR2hFromHoldingScenario(folder, 13.0);
-  const QJsonObject study{
-      {QStringLiteral("study"), QStringLiteral("arm time")},
-      {QStringLiteral("scenarios"), QJsonArray{QStringLiteral("short_r2h.json")}},
-      {QStringLiteral("seeds"), seeds},
-      {QStringLiteral("duration_s"), duration},
-      {QStringLiteral("grid"),
-       QJsonObject{{QStringLiteral("fsm.release_arm_time"), QJsonArray{0.5, 3.0}}}}};
-  const QString path = folder + QLatin1Char('/') + file;
-  QFile out(path);
-  EXPECT_TRUE(out.open(QIODevice::WriteOnly));
-  out.write(QJsonDocument(study).toJson());
-  return path;
 }
 
 // Reads the process's standard error into `seen` until it contains `text` or the process ends;

@@ -29,6 +29,9 @@ handover_add_qtest(test_window_parameters SOURCES test_window_parameters.cpp)
 handover_add_qtest(test_window_control SOURCES test_window_control.cpp)
 # Recordings (open, timeline, what-if, compare) and seed batches in the window.
 handover_add_qtest(test_window_recordings SOURCES test_window_recordings.cpp LABELS slow)
+# Figures from a real recording and a real study report, to PNG, PDF and SVG (ui/figures).
+handover_add_qtest(test_figures SOURCES test_figures.cpp)
+target_link_libraries(test_figures PRIVATE handover_study)
 # A whole camera-driven H2R → R2H run through the window.
 handover_add_qtest(test_window_run SOURCES test_window_run.cpp LABELS slow)
 

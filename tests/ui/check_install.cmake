@@ -14,6 +14,7 @@ foreach(path
     share/handover-studio/parameters.json
     share/handover-studio/objects.json
     share/handover-studio/scenarios/h2r_r2h_object_A.json
+    share/handover-studio/studies/h2r_r2h_guard_thresholds.json
     share/handover-studio/targets/object_A.hvt)
   if(NOT EXISTS "${PREFIX}/${path}")
     message(FATAL_ERROR "not installed: ${PREFIX}/${path}")

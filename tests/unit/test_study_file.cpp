@@ -259,6 +259,17 @@ TEST_F(StudyFile, EveryKindOfBadStudyIsNamedWithWhatIsAllowed) {
   EXPECT_THAT(error(huge), HasSubstr("at most 1000000"));
 }
 
+TEST_F(StudyFile, EveryShippedStudyLoads) {
+  const QDir shipped(QDir(kResources).filePath(QStringLiteral("studies")));
+  const QStringList files = shipped.entryList({QStringLiteral("*.json")}, QDir::Files);
+  ASSERT_FALSE(files.isEmpty());
+  for (const QString& file : files) {
+    const StudySpec spec = loadStudy(shipped.filePath(file), kResources);
+    EXPECT_GT(spec.runCount(), 0) << file.toStdString();
+    EXPECT_FALSE(spec.description.empty()) << file.toStdString();
+  }
+}
+
 TEST_F(StudyFile, TheReportDescribesTheStudyAndEachPoint) {
   QJsonObject study = base();
   study[QStringLiteral("description")] = QStringLiteral("what the sweep is for");

@@ -9,6 +9,7 @@
 #include <exception>
 
 #include "recording/recording_format.hpp"
+#include "runtime/machine_kind.hpp"
 
 namespace handover::ui {
 
@@ -207,6 +208,29 @@ void RecordingSession::deliver(std::shared_ptr<WhatIfResult> result) {
   answeredGeneration_ = result->generation;
   whatIf_ = std::move(*result);
   emit whatIfFinished();
+}
+
+RecordedColumns recordedColumns(const app::RunMetadata& meta) {
+  const int robots = std::clamp(meta.robotCount, 1, app::kMaxRobots);
+  RecordedColumns columns;
+  columns.machines.resize(static_cast<std::size_t>(robots));
+  for (int r = 0; r < robots; ++r) {
+    QStringList names;
+    if (r < static_cast<int>(meta.robots.size())) {
+      for (const std::string& m : meta.robots[static_cast<std::size_t>(r)].machines) {
+        columns.machines[static_cast<std::size_t>(r)].push_back(app::machineKindFromName(m));
+        names << QString::fromStdString(m);
+      }
+    }
+    columns.titles << QStringLiteral("robot %1 — %2, recorded (%3)")
+                          .arg(r)
+                          .arg(r < static_cast<int>(meta.robots.size())
+                                   ? QString::fromStdString(
+                                         meta.robots[static_cast<std::size_t>(r)].robot)
+                                   : QStringLiteral("?"),
+                               names.join(QStringLiteral(" then ")));
+  }
+  return columns;
 }
 
 }  // namespace handover::ui

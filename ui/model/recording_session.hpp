@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <array>
 #include <atomic>
 #include <condition_variable>
@@ -118,6 +119,14 @@ class RecordingSession : public QObject {
   std::uint64_t answeredGeneration_ = 0;  // GUI thread
   std::optional<WhatIfResult> whatIf_;
 };
+
+// The plot columns of a recorded run: each robot's machines and a title ("robot 0 — WSG-50,
+// recorded (H2R then R2H)"); what the window and the figures configure the time plots with.
+struct RecordedColumns {
+  std::vector<std::vector<app::MachineKind>> machines;
+  QStringList titles;
+};
+RecordedColumns recordedColumns(const app::RunMetadata& metadata);
 
 // The state spans of one robot in a list of records (as the store builds them).
 std::vector<StateSpan> stateSpansOf(const std::vector<app::TelemetryRecord>& records, int robot);

@@ -163,6 +163,7 @@ void TimePlots::configure(const std::vector<std::vector<app::MachineKind>>& mach
   plotLayout()->setRowStretchFactor(kTitleRow, 0.01);
   plotLayout()->setRowStretchFactor(kBandRow, 0.75);
   plotLayout()->setRowSpacing(2);
+  rowShown_.fill(true);
   cursor_.reset();
   ghost_ = false;
   seenStoreRevision_ = ~0ull;
@@ -170,6 +171,48 @@ void TimePlots::configure(const std::vector<std::vector<app::MachineKind>>& mach
   dirty_ = true;
   updateThresholds();
   applyTimeRange(QCPRange(0.0, window_));
+}
+
+void TimePlots::setVisibleRows(const std::vector<PlotRow>& rows) {
+  for (int r = 0; r < kPlotRowCount; ++r) {
+    const auto row = static_cast<PlotRow>(r);
+    const bool shown = std::find(rows.begin(), rows.end(), row) != rows.end();
+    rowShown_[static_cast<std::size_t>(r)] = shown;
+    // A hidden row: no margins, no minimum size and (almost) no stretch: it takes no space.
+    plotLayout()->setRowStretchFactor(kFirstPlotRow + r, shown ? rowStretch(row) : 1e-6);
+    for (Column& column : columns_) {
+      QCPAxisRect* rect = column.rects[static_cast<std::size_t>(r)];
+      rect->setVisible(shown);
+      rect->setAutoMargins(shown ? QCP::msAll : QCP::msNone);
+      rect->setMargins(QMargins());
+      rect->setMinimumSize(0, 0);
+      if (shown) continue;
+      for (QCPGraph* graph : column.graphs) {
+        if (graph != nullptr && graph->keyAxis()->axisRect() == rect) graph->setVisible(false);
+      }
+    }
+  }
+  // The state band in proportion: a fifth of the rows shown, at most its usual 0.75.
+  double shownStretch = 0.0;
+  for (int r = 0; r < kPlotRowCount; ++r) {
+    if (rowShown_[static_cast<std::size_t>(r)]) shownStretch += rowStretch(static_cast<PlotRow>(r));
+  }
+  plotLayout()->setRowStretchFactor(kBandRow, std::min(0.75, 0.2 * shownStretch));
+  dirty_ = true;
+}
+
+void TimePlots::showThresholdEverywhere(ThresholdKind kind) {
+  for (Column& column : columns_) {
+    const bool has = std::any_of(column.thresholds.begin(), column.thresholds.end(),
+                                 [kind](const Threshold& t) { return t.kind == kind; });
+    if (!has) addThreshold(column, kind);
+  }
+  updateThresholds();
+  dirty_ = true;
+}
+
+bool TimePlots::rowVisible(PlotRow row) const {
+  return row != PlotRow::None && rowShown_[static_cast<std::size_t>(row)];
 }
 
 void TimePlots::buildColumn(int index, const QString& title) {

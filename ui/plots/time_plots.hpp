@@ -51,6 +51,14 @@ class TimePlots : public QCustomPlot {
                  const QStringList& titles);
   int columns() const { return static_cast<int>(columns_.size()); }
 
+  // Shows only these rows (and the state band); the others take no space. For figures (e.g. the
+  // paper's forces-and-torque panels); configure() shows every row again.
+  void setVisibleRows(const std::vector<PlotRow>& rows);
+  bool rowVisible(PlotRow row) const;
+  // Draws a threshold in every column that does not have it yet (figures: ±ψ_ω on any robot's
+  // slip velocity, not only the R2R receiver's, whose guard it is).
+  void showThresholdEverywhere(ThresholdKind kind);
+
   void setWindow(double seconds);  // clamped to [kMinWindow, kMaxWindow]
   double window() const { return window_; }
   // Following: the time axis scrolls with the newest data. Not following (paused): the view
@@ -179,6 +187,7 @@ class TimePlots : public QCustomPlot {
   const EventLog& log_;
   core::ControlParameters parameters_;
   std::vector<Column> columns_;
+  std::array<bool, kPlotRowCount> rowShown_{true, true, true, true};
   QCPMarginGroup* marginGroup_ = nullptr;
   double window_ = 10.0;
   bool following_ = true;

@@ -1,8 +1,7 @@
-// Test support: scenario files derived from the shipped ones, written to a test's temporary
-// folder (for the commands and libraries that read a scenario from a file).
+// Test support (all kinds of test): scenario and study files derived from the shipped ones,
+// written to a test's temporary folder (for the commands and libraries that read a scenario from a
+// file).
 #pragma once
-
-#include <gtest/gtest.h>
 
 #include <QDir>
 #include <QFile>
@@ -22,7 +21,7 @@ inline QString writeR2hFromHoldingScenario(const QString& folder, double duratio
                                            const QString& file = QStringLiteral("short_r2h")) {
   QFile in(QDir(QString::fromUtf8(HANDOVER_RESOURCE_DIR))
                .filePath(QStringLiteral("scenarios/h2r_r2h_object_A.json")));
-  EXPECT_TRUE(in.open(QIODevice::ReadOnly));
+  if (!in.open(QIODevice::ReadOnly)) return {};
   QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
   root[QStringLiteral("task")] = QStringLiteral("r2h");
   root[QStringLiteral("name")] = QStringLiteral("short_r2h_A");
@@ -37,8 +36,28 @@ inline QString writeR2hFromHoldingScenario(const QString& folder, double duratio
   root[QStringLiteral("robots")] = robots;
   const QString path = QDir(folder).filePath(file + QStringLiteral(".json"));
   QFile out(path);
-  EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+  if (!out.open(QIODevice::WriteOnly)) return {};
   out.write(QJsonDocument(root).toJson());
+  return path;
+}
+
+// A study of `seeds` seeds × the two points fsm.release_arm_time 0.5 and 3 of the R2H from
+// holding (13 s; the study's duration_s `duration`), written to folder/<file> beside the
+// scenario; returns its path (empty when it cannot be written).
+inline QString writeArmTimeStudy(const QString& folder, int seeds, double duration,
+                                 const QString& file = QStringLiteral("study.json")) {
+  if (writeR2hFromHoldingScenario(folder, 13.0).isEmpty()) return {};
+  const QJsonObject study{
+      {QStringLiteral("study"), QStringLiteral("arm time")},
+      {QStringLiteral("scenarios"), QJsonArray{QStringLiteral("short_r2h.json")}},
+      {QStringLiteral("seeds"), seeds},
+      {QStringLiteral("duration_s"), duration},
+      {QStringLiteral("grid"),
+       QJsonObject{{QStringLiteral("fsm.release_arm_time"), QJsonArray{0.5, 3.0}}}}};
+  const QString path = folder + QLatin1Char('/') + file;
+  QFile out(path);
+  if (!out.open(QIODevice::WriteOnly)) return {};
+  out.write(QJsonDocument(study).toJson());
   return path;
 }
 
