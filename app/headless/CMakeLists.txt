@@ -12,6 +12,7 @@ add_library(handover_headless STATIC
 )
 target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(handover_headless PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(handover_headless PUBLIC handover_app handover_recording Qt6::Core
-  PRIVATE handover_warnings)
+  PRIVATE handover_warnings OpenMP::OpenMP_CXX)
 handover_use_precompiled_headers(handover_headless)

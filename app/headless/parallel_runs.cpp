@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include <omp.h>
+
 namespace handover::app {
 
 void runIndicesInParallel(int count, int jobs, const std::function<void(int index)>& run,
@@ -17,7 +19,12 @@ void runIndicesInParallel(int count, int jobs, const std::function<void(int inde
   std::atomic<bool> failed{false};
   std::mutex errorLock;
   std::exception_ptr firstError;
+  const int threads = std::clamp(jobs, 1, std::max(count, 1));
   auto worker = [&] {
+    // With several runs at once each run keeps to its thread: the OpenMP threads ViSP's image
+    // simulator starts inside a run would only spin against the other runs (a third of a run's
+    // CPU time on 2 cores, bench_study). The setting is this thread's own.
+    if (threads > 1) omp_set_num_threads(1);
     while (!failed.load() && !(stop && stop())) {
       const int i = next++;
       if (i >= count) return;
@@ -31,7 +38,6 @@ void runIndicesInParallel(int count, int jobs, const std::function<void(int inde
       }
     }
   };
-  const int threads = std::clamp(jobs, 1, std::max(count, 1));
   if (threads == 1) {
     worker();
   } else {

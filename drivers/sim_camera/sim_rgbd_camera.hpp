@@ -1,5 +1,6 @@
-// Simulated eye-in-hand RGB-D camera: colour rendered with ViSP's vpImageSimulator, depth from
-// the same planar faces by ray–plane intersection, Gaussian noise and depth holes.
+// Simulated eye-in-hand RGB-D camera: colour and depth of the box's textured planar faces by
+// ray–plane intersection (ViSP's vpImageSimulator as the colour's reference), Gaussian noise and
+// depth holes.
 #pragma once
 
 #include <visp3/core/vpCameraParameters.h>
@@ -42,6 +43,9 @@ class SimRgbdCamera final : public RgbdCameraPort {
 
   // Renders the object seen with pose cMo (object in camera frame) into `frame`.
   void render(const vpHomogeneousMatrix& cMo, RgbdFrame& frame, bool noise = true);
+  // The colour vpImageSimulator draws for pose cMo (bilinear, no noise): the reference the
+  // renderer is tested against.
+  void renderReference(const vpHomogeneousMatrix& cMo, vpImage<vpRGBa>& colour) const;
   // Index of the face seen at pixel (u, v) for pose cMo, −1 for background (ground truth).
   int faceAt(const vpHomogeneousMatrix& cMo, double u, double v) const;
 
@@ -56,8 +60,10 @@ class SimRgbdCamera final : public RgbdCameraPort {
   TexturedObject object_;
   SimCameraConfig config_;
   vpCameraParameters intrinsics_;
-  std::vector<vpImageSimulator> simulators_;
-  std::vector<float> noiseTable_;  // N(0, 1) samples, cycled with a random offset per frame
+  mutable std::vector<vpImageSimulator> simulators_;  // renderReference only
+  std::vector<float> noiseTable_;    // N(0, 1) samples, cycled with a random offset per frame
+  std::vector<int> colourOffsets_;   // ⌊σ_c·n + ½⌋ per sample: grey levels
+  std::vector<float> depthOffsets_;  // σ_z·n per sample: m
   std::mt19937 rng_;
   vpHomogeneousMatrix wMc_;
   vpHomogeneousMatrix wMo_;

@@ -8,6 +8,6 @@ handover_add_test(NAME bench_control_tick_smoke
   COMMAND bench_control_tick --benchmark_min_time=0.001 --benchmark_repetitions=1)
 
 # Each area's benchmarks in its own fragment (bench_<area>.cmake).
-foreach(area sim fsm vision runtime ui replay)
+foreach(area sim fsm vision runtime ui replay study)
   include(${CMAKE_CURRENT_SOURCE_DIR}/bench_${area}.cmake OPTIONAL)
 endforeach()

@@ -1,5 +1,6 @@
-// Per-frame costs of the visual-servo pipeline at 640×480 (SPEC §4): initial matching, the
-// Eq. 6/7 fit with outlier removal (50 and 200 points), one KLT tracking step, one servo step.
+// Per-frame costs of the visual-servo pipeline at 640×480 (SPEC §4): the simulated camera's
+// frame (with and without its noise), initial matching, the Eq. 6/7 fit with outlier removal (50
+// and 200 points), one KLT tracking step, one servo step.
 #include <benchmark/benchmark.h>
 
 #include <visp3/core/vpImageConvert.h>
@@ -32,6 +33,20 @@ vpHomogeneousMatrix startPose() {  // 0.35 m, orbited 12° about the object y ax
   const vpHomogeneousMatrix orbit(0, 0, 0, 0, 0.21, 0);
   return (orbit * oMc).inverse();
 }
+
+// One simulated RGB-D frame of the textured box at the servo's start pose: colour and depth of
+// the faces seen, then (arg 1) the sensor noise on every pixel.
+void BM_CameraRender(benchmark::State& state) {
+  const drivers::SimObject obj = drivers::simObject("box_textured");
+  drivers::SimRgbdCamera camera(obj.object, vga());
+  drivers::RgbdFrame frame;
+  const bool noise = state.range(0) != 0;
+  for (auto _ : state) {
+    camera.render(startPose(), frame, noise);
+    benchmark::DoNotOptimize(frame.color.bitmap);
+  }
+}
+BENCHMARK(BM_CameraRender)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_InitialMatching(benchmark::State& state) {
   const drivers::SimObject obj = drivers::simObject("box_textured");

@@ -8,7 +8,8 @@ handover_add_gtest(test_vision_servo SOURCES test_servo_reference.cpp test_point
 # HANDOVER_TARGET_DIR of build_paths.hpp).
 foreach(name test_vision_sim test_vision_closed_loop)
   if(name STREQUAL test_vision_sim)
-    set(sources test_target_image.cpp test_matching.cpp test_pipeline_states.cpp)
+    set(sources test_target_image.cpp test_matching.cpp test_pipeline_states.cpp
+      test_camera_render.cpp)
   else()
     set(sources test_closed_loop.cpp)
   endif()

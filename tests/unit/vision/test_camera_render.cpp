@@ -1,0 +1,147 @@
+// The simulated camera's renderer (drivers/sim_camera): its ray-cast colour against ViSP's
+// vpImageSimulator on the same poses (the same pixels drawn up to the outlines, the same colours
+// inside the faces),
+// the depth against the ground-truth face lookup, and the frame's noise: the documented σ per
+// channel and the same draws whatever part of the image the object covers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "drivers/sim_camera/sim_objects.hpp"
+#include "drivers/sim_camera/sim_rgbd_camera.hpp"
+#include "vision_scene.hpp"
+
+namespace handover {
+namespace {
+
+drivers::SimCameraConfig vga() {
+  drivers::SimCameraConfig c;
+  c.width = 640;
+  c.height = 480;
+  return c;
+}
+
+int channelDifference(const vpRGBa& a, const vpRGBa& b) {
+  return std::max({std::abs(a.R - b.R), std::abs(a.G - b.G), std::abs(a.B - b.B)});
+}
+
+bool isBackground(const vpRGBa& c, const vpRGBa& background) {
+  return c.R == background.R && c.G == background.G && c.B == background.B;
+}
+
+TEST(CameraRender, TheColourIsVpImageSimulatorsUpToTheEdges) {
+  const drivers::SimObject obj = drivers::simObject("box_textured");
+  drivers::SimRgbdCamera camera(obj.object, vga());
+  const vpRGBa background = camera.config().background;
+  const vpColVector y(std::vector<double>{0, 1, 0});
+  const vpColVector x(std::vector<double>{1, 0, 0});
+  for (const vpHomogeneousMatrix& cMo :
+       {obj.graspPose, test::orbitPose(0.35, 12.0, y), test::orbitPose(0.3, 35.0, y, 20.0),
+        test::orbitPose(0.4, -25.0, x, -10.0)}) {
+    drivers::RgbdFrame frame;
+    camera.render(cMo, frame, false);
+    vpImage<vpRGBa> reference;
+    camera.renderReference(cMo, reference);
+    int drawnBoth = 0, drawnOne = 0, close = 0, interior = 0;
+    double sumDifference = 0.0;
+    for (unsigned int i = 1; i + 1 < frame.color.getHeight(); ++i) {
+      for (unsigned int j = 1; j + 1 < frame.color.getWidth(); ++j) {
+        const bool mine = !isBackground(frame.color[i][j], background);
+        const bool theirs = !isBackground(reference[i][j], background);
+        if (mine != theirs) {
+          ++drawnOne;
+          continue;
+        }
+        if (!mine) continue;
+        ++drawnBoth;
+        // A pixel with the same face under it and its neighbours: not on an edge.
+        const int face = camera.faceAt(cMo, j, i);
+        if (face < 0 || camera.faceAt(cMo, j - 1.0, i) != face ||
+            camera.faceAt(cMo, j + 1.0, i) != face || camera.faceAt(cMo, j, i - 1.0) != face ||
+            camera.faceAt(cMo, j, i + 1.0) != face) {
+          continue;
+        }
+        ++interior;
+        const int d = channelDifference(frame.color[i][j], reference[i][j]);
+        sumDifference += d;
+        if (d == 0) ++close;
+      }
+    }
+    std::printf("drawn by both %d, by one %d; interior %d: %.2f %% identical, mean %.3f\n",
+                drawnBoth, drawnOne, interior, 100.0 * close / std::max(interior, 1),
+                sumDifference / std::max(interior, 1));
+    ASSERT_GT(drawnBoth, 10000);
+    // Coverage: only pixels along the faces' outlines may differ.
+    EXPECT_LT(drawnOne, drawnBoth / 50);
+    // Inside the faces the colours are vpImageSimulator's own (the same texel mapping and
+    // bilinear weights; a rounding apart at most where a weight meets a half).
+    EXPECT_GT(close, interior * 99 / 100) << close << " of " << interior;
+    EXPECT_LT(sumDifference / interior, 0.05);
+  }
+}
+
+TEST(CameraRender, DepthIsTheZOfTheFaceSeenAtEachPixel) {
+  const drivers::SimObject obj = drivers::simObject("box_textured");
+  drivers::SimRgbdCamera camera(obj.object, vga());
+  const vpHomogeneousMatrix cMo =
+      test::orbitPose(0.3, 30.0, vpColVector(std::vector<double>{0, 1, 0}));
+  drivers::RgbdFrame frame;
+  camera.render(cMo, frame, false);
+  int checked = 0;
+  for (unsigned int i = 0; i < frame.depth.getHeight(); i += 7) {
+    for (unsigned int j = 0; j < frame.depth.getWidth(); j += 7) {
+      const int face = camera.faceAt(cMo, j, i);
+      const float z = frame.depth[i][j];
+      if (face < 0) {
+        EXPECT_EQ(z, 0.0f) << i << "," << j;  // no face: no depth, the background's colour
+        EXPECT_TRUE(isBackground(frame.color[i][j], camera.config().background));
+      } else {
+        EXPECT_GT(z, 0.15f);
+        EXPECT_LT(z, 0.45f);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 300);
+}
+
+TEST(CameraRender, TheNoiseHasItsSigmaOnEveryPixel) {
+  const drivers::SimObject obj = drivers::simObject("box_textured");
+  drivers::SimCameraConfig config = vga();
+  config.colorNoise = 4.0;
+  drivers::SimRgbdCamera camera(obj.object, config);
+  drivers::RgbdFrame clean, noisy;
+  camera.render(obj.graspPose, clean, false);
+  camera.render(obj.graspPose, noisy, true);
+  double sum = 0.0, squares = 0.0;
+  double depthSquares = 0.0;
+  int n = 0, depthSamples = 0;
+  for (unsigned int i = 0; i < clean.color.getHeight(); ++i) {
+    for (unsigned int j = 0; j < clean.color.getWidth(); ++j) {
+      const int c = clean.color[i][j].G;
+      if (c < 20 || c > 235) continue;  // away from the clamp at 0 and 255
+      const double d = noisy.color[i][j].G - c;
+      sum += d;
+      squares += d * d;
+      ++n;
+      if (clean.depth[i][j] > 0.0f) {
+        const double dz = noisy.depth[i][j] - clean.depth[i][j];
+        depthSquares += dz * dz;
+        ++depthSamples;
+      }
+    }
+  }
+  ASSERT_GT(n, 100000);
+  const double mean = sum / n;
+  const double sigma = std::sqrt(squares / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 0.05);
+  // Rounding to grey levels adds 1/12 of a level² to σ² = 16.
+  EXPECT_NEAR(sigma, std::sqrt(16.0 + 1.0 / 12.0), 0.1);
+  ASSERT_GT(depthSamples, 10000);
+  EXPECT_NEAR(std::sqrt(depthSquares / depthSamples), config.depthNoise, 0.05 * config.depthNoise);
+}
+
+}  // namespace
+}  // namespace handover
