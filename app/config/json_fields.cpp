@@ -48,14 +48,18 @@ QString formatNumber(double value) {
   return QString::number(value, 'g', 10);
 }
 
-QJsonObject readJsonObjectFile(const QString& path) {
+QByteArray readFileBytes(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
     throw ConfigError(
         (path + QStringLiteral(": cannot be read (") + file.errorString() + QStringLiteral(")"))
             .toStdString());
   }
-  const QByteArray bytes = file.readAll();
+  return file.readAll();
+}
+
+QJsonObject readJsonObjectFile(const QString& path) {
+  const QByteArray bytes = readFileBytes(path);
   QJsonParseError error{};
   const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
   if (error.error != QJsonParseError::NoError) {

@@ -17,6 +17,8 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Reads a whole file; throws ConfigError naming it when it cannot be read.
+QByteArray readFileBytes(const QString& path);
 // Reads a whole JSON file whose top level is an object. Throws ConfigError for an unreadable file
 // or a syntax error (with the character offset).
 QJsonObject readJsonObjectFile(const QString& path);

@@ -4,7 +4,6 @@
 
 #include <QCryptographicHash>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -19,16 +18,6 @@
 
 namespace handover::app {
 namespace {
-
-QByteArray fileBytes(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) {
-    throw ConfigError(
-        (path + QStringLiteral(": cannot be read (") + file.errorString() + QStringLiteral(")"))
-            .toStdString());
-  }
-  return file.readAll();
-}
 
 // A scenario named by a study: beside the study file, as given, then resources/scenarios/.
 QString resolveStudyScenario(const QString& name, const QString& studyFolder,
@@ -154,15 +143,15 @@ StudySpec loadStudy(const QString& path, const QString& resources) {
   const ParameterSchema schema = ParameterSchema::load(parametersFile);
   const ObjectDatabase objects = ObjectDatabase::load(objectsFile);
   QCryptographicHash hash(QCryptographicHash::Sha256);
-  hash.addData(fileBytes(parametersFile));
-  hash.addData(fileBytes(objectsFile));
+  hash.addData(readFileBytes(parametersFile));
+  hash.addData(readFileBytes(objectsFile));
   return loadStudy(path, schema, objects, resources, QString::fromLatin1(hash.result().toHex()));
 }
 
 StudySpec loadStudy(const QString& path, const ParameterSchema& schema,
                     const ObjectDatabase& objects, const QString& resources,
                     const QString& resourceFingerprint) {
-  const QByteArray bytes = fileBytes(path);
+  const QByteArray bytes = readFileBytes(path);
   const JsonFields study(path, QString(), readJsonObjectFile(path));
   study.rejectUnknownKeys(
       {"study", "description", "scenarios", "seeds", "first_seed", "duration_s", "set", "grid"});
@@ -201,7 +190,7 @@ StudySpec loadStudy(const QString& path, const ParameterSchema& schema,
     }
     StudyScenario scenario{file, loadScenario(file, objects)};
     if (spec.duration) scenario.spec.duration = *spec.duration;
-    hash.addData(fileBytes(file));
+    hash.addData(readFileBytes(file));
     spec.scenarios.push_back(std::move(scenario));
   }
 

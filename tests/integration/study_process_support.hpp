@@ -1,12 +1,14 @@
-// Test support for the study commands as separate processes: the application object QProcess
-// needs, and a process whose standard error is read until a text appears (the study files they
-// run are tests/support/scenario_files.hpp's).
+// Test support for the studies: the application object QProcess needs, a process whose standard
+// error is read until a text appears, a report's runs without their wall times (the study files
+// they run are tests/support/scenario_files.hpp's).
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QProcess>
 #include <QString>
 
@@ -37,6 +39,18 @@ inline bool waitForStandardError(QProcess& process, const QByteArray& text, QByt
     seen += process.readAllStandardError();
   }
   return true;
+}
+
+// A report's run entries without their wall times (the one figure two runs of the same study
+// may differ in).
+inline QJsonArray runsWithoutWallTime(const QJsonObject& report) {
+  QJsonArray runs;
+  for (const QJsonValue& value : report.value(QStringLiteral("runs")).toArray()) {
+    QJsonObject run = value.toObject();
+    run.remove(QStringLiteral("wall_time_s"));
+    runs.append(run);
+  }
+  return runs;
 }
 
 }  // namespace handover::app::testing

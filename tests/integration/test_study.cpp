@@ -21,6 +21,7 @@
 #include "scenario_files.hpp"
 #include "study/study_command.hpp"
 #include "study/study_report.hpp"
+#include "study_process_support.hpp"
 
 namespace handover::app {
 namespace {
@@ -33,17 +34,6 @@ const QString kResources = QString::fromUtf8(HANDOVER_RESOURCE_DIR);
 std::shared_ptr<const core::LimitSurfaceCurves> curves() {
   static const auto shared = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   return shared;
-}
-
-// A run entry without its wall time (the one figure two runs of the same study may differ in).
-QJsonArray runsWithoutWallTime(const QJsonObject& report) {
-  QJsonArray runs;
-  for (const QJsonValue& value : report.value(QStringLiteral("runs")).toArray()) {
-    QJsonObject run = value.toObject();
-    run.remove(QStringLiteral("wall_time_s"));
-    runs.append(run);
-  }
-  return runs;
 }
 
 class Study : public ::testing::Test {
@@ -185,7 +175,7 @@ TEST_F(Study, ShardsMergeIntoTheOneProcessReport) {
   EXPECT_EQ(merged.value(QStringLiteral("summary")), whole_->value(QStringLiteral("summary")));
   EXPECT_EQ(merged.value(QStringLiteral("points")), whole_->value(QStringLiteral("points")));
   EXPECT_EQ(merged.value(QStringLiteral("study")), whole_->value(QStringLiteral("study")));
-  EXPECT_EQ(runsWithoutWallTime(merged), runsWithoutWallTime(*whole_));
+  EXPECT_EQ(testing::runsWithoutWallTime(merged), testing::runsWithoutWallTime(*whole_));
   EXPECT_EQ(merged.value(QStringLiteral("merged_from")).toArray().size(), 3);
   // Through the files, as --merge reads them.
   const QString out = folder_->filePath(QStringLiteral("merged.json"));
@@ -242,7 +232,7 @@ TEST_F(Study, AStopKeepsTheFinishedRunsInAValidReport) {
   EXPECT_EQ(report.value(QStringLiteral("summary")).toObject().value(QStringLiteral("runs")), 1);
   EXPECT_EQ(point(report, 0).value(QStringLiteral("runs")), 1);
   // The finished run is the study's run 0 with the figures of the whole study's.
-  EXPECT_EQ(runsWithoutWallTime(report)[0], runsWithoutWallTime(*whole_)[0]);
+  EXPECT_EQ(testing::runsWithoutWallTime(report)[0], testing::runsWithoutWallTime(*whole_)[0]);
   EXPECT_TRUE(point(report, 1).value(QStringLiteral("success_rate")).isNull());  // no run
   // Abandoned before the first tick: nothing is reported.
   const std::atomic<bool> abandon{true};

@@ -49,16 +49,6 @@ Finished runProgram(const QString& program, const QStringList& arguments,
   return finished;
 }
 
-QJsonArray runsWithoutWallTime(const QJsonObject& report) {
-  QJsonArray runs;
-  for (const QJsonValue& value : report.value(QStringLiteral("runs")).toArray()) {
-    QJsonObject run = value.toObject();
-    run.remove(QStringLiteral("wall_time_s"));
-    runs.append(run);
-  }
-  return runs;
-}
-
 class StudySlurm : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -130,7 +120,7 @@ TEST_F(StudySlurm, AJobArrayOfShardsAndItsMergeGiveTheOneProcessStudy) {
   EXPECT_EQ(merged.value(QStringLiteral("summary")), whole.value(QStringLiteral("summary")));
   EXPECT_EQ(merged.value(QStringLiteral("points")), whole.value(QStringLiteral("points")));
   EXPECT_EQ(merged.value(QStringLiteral("study")), whole.value(QStringLiteral("study")));
-  EXPECT_EQ(runsWithoutWallTime(merged), runsWithoutWallTime(whole));
+  EXPECT_EQ(testing::runsWithoutWallTime(merged), testing::runsWithoutWallTime(whole));
   EXPECT_EQ(whole.value(QStringLiteral("summary")).toObject().value(QStringLiteral("successes")),
             2);  // the grid's effect is in both: point 0 succeeds, point 1 never releases
 }

@@ -95,6 +95,20 @@ void checkPdf(const QString& path) {
   QVERIFY2(bytes.size() > 10000, qPrintable(QString::number(bytes.size())));
 }
 
+// Exports the figure as <folder>/<name>.png and .pdf and checks both (the PNG at twice `size`
+// with the graph's colour in it).
+template <typename Figure>
+void exportAndCheck(Figure& figure, const QTemporaryDir& folder, const QString& name,
+                    const QSize& size, const QColor& colour) {
+  const QString png = folder.filePath(name + QStringLiteral(".png"));
+  const QString pdf = folder.filePath(name + QStringLiteral(".pdf"));
+  QString error;
+  QVERIFY2(figure.exportTo(png, &error), qPrintable(error));
+  QVERIFY2(figure.exportTo(pdf, &error), qPrintable(error));
+  checkPng(png, size, colour);
+  checkPdf(pdf);
+}
+
 }  // namespace
 
 void Figures::initTestCase() {
@@ -142,13 +156,8 @@ void Figures::forcesSpanTheWholeRunAndItsForces() {
   QVERIFY(contains(plots.rowRect(PlotRow::Forces, 0)->axis(QCPAxis::atLeft)->range(), grip));
   const QCPRange torque = recordedRange(recording, SignalId::Torsion, from, to);
   QVERIFY(contains(plots.rowRect(PlotRow::Torque, 0)->axis(QCPAxis::atLeft)->range(), torque));
-  const QString png = dir_->filePath(QStringLiteral("forces.png"));
-  const QString pdf = dir_->filePath(QStringLiteral("forces.pdf"));
-  QString error;
-  QVERIFY2(figure.exportTo(png, &error), qPrintable(error));
-  QVERIFY2(figure.exportTo(pdf, &error), qPrintable(error));
-  checkPng(png, QSize(1000, 600), signalInfo(SignalId::GripForce).color);
-  checkPdf(pdf);
+  exportAndCheck(figure, *dir_, QStringLiteral("forces"), QSize(1000, 600),
+                 signalInfo(SignalId::GripForce).color);
 }
 
 void Figures::handoverZoomsOnTheReleaseCue() {
@@ -170,13 +179,8 @@ void Figures::handoverZoomsOnTheReleaseCue() {
   const QCPRange axis = figure.plots().rowRect(PlotRow::Forces, 0)->axis(QCPAxis::atLeft)->range();
   QVERIFY(contains(axis, grip));
   QVERIFY(axis.upper < 2.0 * std::max(grip.upper, 1.0) + 1.0);  // not the whole run's range
-  const QString png = dir_->filePath(QStringLiteral("handover.png"));
-  const QString pdf = dir_->filePath(QStringLiteral("handover.pdf"));
-  QString error;
-  QVERIFY2(figure.exportTo(png, &error), qPrintable(error));
-  QVERIFY2(figure.exportTo(pdf, &error), qPrintable(error));
-  checkPng(png, QSize(1400, 800), signalInfo(SignalId::GripForce).color);
-  checkPdf(pdf);
+  exportAndCheck(figure, *dir_, QStringLiteral("handover"), QSize(1400, 800),
+                 signalInfo(SignalId::GripForce).color);
 }
 
 void Figures::slipShowsOnlyTheSlipVelocityWithItsThreshold() {
@@ -190,13 +194,8 @@ void Figures::slipShowsOnlyTheSlipVelocityWithItsThreshold() {
   const QCPRange slip =
       recordedRange(figure.recording(), SignalId::SlipVelocity, figure.from(), figure.to());
   QVERIFY(contains(plots.rowRect(PlotRow::Slip, 0)->axis(QCPAxis::atLeft)->range(), slip));
-  const QString png = dir_->filePath(QStringLiteral("slip.png"));
-  const QString pdf = dir_->filePath(QStringLiteral("slip.pdf"));
-  QString error;
-  QVERIFY2(figure.exportTo(png, &error), qPrintable(error));
-  QVERIFY2(figure.exportTo(pdf, &error), qPrintable(error));
-  checkPng(png, QSize(1400, 800), signalInfo(SignalId::SlipVelocity).color);
-  checkPdf(pdf);
+  exportAndCheck(figure, *dir_, QStringLiteral("slip"), QSize(1400, 800),
+                 signalInfo(SignalId::SlipVelocity).color);
 }
 
 void Figures::sweepDrawsTheMetricAtEachGridValue() {
@@ -215,13 +214,7 @@ void Figures::sweepDrawsTheMetricAtEachGridValue() {
   // A metric defined at the first point only (no release at the second).
   SweepFigure latency(studyReport_, QStringLiteral("r2h.release_latency_s"), FigureOptions{});
   QCOMPARE(latency.plot().graph(0)->dataCount(), 1);
-  const QString png = dir_->filePath(QStringLiteral("sweep.png"));
-  const QString pdf = dir_->filePath(QStringLiteral("sweep.pdf"));
-  QString error;
-  QVERIFY2(figure.exportTo(png, &error), qPrintable(error));
-  QVERIFY2(figure.exportTo(pdf, &error), qPrintable(error));
-  checkPng(png, QSize(1400, 800), QColor(31, 119, 180));
-  checkPdf(pdf);
+  exportAndCheck(figure, *dir_, QStringLiteral("sweep"), QSize(1400, 800), QColor(31, 119, 180));
 }
 
 void Figures::badRequestsAreRefusedWithAMessage() {
