@@ -237,6 +237,9 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
     return 2;
   }
 
+  // From here until the report is written a signal stops the study, never the program (the
+  // start line below is what a caller may answer with a signal).
+  const StopSignals stopSignals;
   const int total = shard.size(study.runCount());
   err << "study " << study.name << ": " << study.points.size() << " points × " << study.seeds
       << " seeds = " << study.runCount() << " runs";
@@ -250,8 +253,6 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   ProgressLine line(err, total, terminal);
   StudyResult result;
-  // Until the report is written: a signal then must not end the program before it is.
-  const StopSignals stopSignals;
   {
     try {
       result = runStudy(

@@ -82,7 +82,9 @@ class StudySlurm : public ::testing::Test {
 };
 
 TEST_F(StudySlurm, AJobArrayOfShardsAndItsMergeGiveTheOneProcessStudy) {
-  const QString study = testing::writeArmTimeStudy(folder_.path(), 2, 13.0);
+  // 2 points × 3 seeds of 2 s runs (the handovers themselves are test_study's; here what counts
+  // is that Slurm ran every shard and that the merge is the one-process study).
+  const QString study = testing::writeArmTimeStudy(folder_.path(), 3, 2.0);
   const QString out = folder_.filePath(QStringLiteral("out"));
   const Finished submitted =
       runProgram(QStringLiteral("bash"),
@@ -121,8 +123,7 @@ TEST_F(StudySlurm, AJobArrayOfShardsAndItsMergeGiveTheOneProcessStudy) {
   EXPECT_EQ(merged.value(QStringLiteral("points")), whole.value(QStringLiteral("points")));
   EXPECT_EQ(merged.value(QStringLiteral("study")), whole.value(QStringLiteral("study")));
   EXPECT_EQ(testing::runsWithoutWallTime(merged), testing::runsWithoutWallTime(whole));
-  EXPECT_EQ(whole.value(QStringLiteral("summary")).toObject().value(QStringLiteral("successes")),
-            2);  // the grid's effect is in both: point 0 succeeds, point 1 never releases
+  EXPECT_EQ(merged.value(QStringLiteral("runs")).toArray().size(), 6);
 }
 
 }  // namespace

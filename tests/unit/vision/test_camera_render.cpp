@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 #include "drivers/sim_camera/sim_objects.hpp"
 #include "drivers/sim_camera/sim_rgbd_camera.hpp"
@@ -56,13 +58,16 @@ TEST(CameraRender, TheColourIsVpImageSimulatorsUpToTheEdges) {
         }
         if (!mine) continue;
         ++drawnBoth;
-        // A pixel with the same face under it and its neighbours: not on an edge.
-        const int face = camera.faceAt(cMo, j, i);
-        if (face < 0 || camera.faceAt(cMo, j - 1.0, i) != face ||
-            camera.faceAt(cMo, j + 1.0, i) != face || camera.faceAt(cMo, j, i - 1.0) != face ||
-            camera.faceAt(cMo, j, i + 1.0) != face) {
-          continue;
+        // Away from the outline: the four neighbours drawn by both (the seams between two faces
+        // stay in, a few hundred pixels).
+        bool inside = true;
+        for (const auto& [di, dj] :
+             {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+          const unsigned int ni = i + di, nj = j + dj;
+          inside = inside && !isBackground(frame.color[ni][nj], background) &&
+                   !isBackground(reference[ni][nj], background);
         }
+        if (!inside) continue;
         ++interior;
         const int d = channelDifference(frame.color[i][j], reference[i][j]);
         sumDifference += d;
