@@ -52,6 +52,7 @@ class StopSignals {
     gAbandonRequested = false;
     struct sigaction action {};
     action.sa_handler = onStopSignal;
+    action.sa_flags = SA_RESTART;  // the progress line's writes go on after a signal
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &previousInt_);
     sigaction(SIGTERM, &action, &previousTerm_);
@@ -280,7 +281,8 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   }
   if (csv) written = commit(*csv, studyCsv(json), QStringLiteral("--csv"), err) && written;
   if (!written) return 2;
-  return gStopRequested.load() ? 130 : 0;
+  // 130 when the stop cost runs (a signal after the last run changes nothing).
+  return result.cancelled ? 130 : 0;
 }
 
 int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostream& err) {

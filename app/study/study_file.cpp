@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <cmath>
 #include <set>
 
 #include "config/json_fields.hpp"
@@ -161,10 +162,18 @@ StudySpec loadStudy(const QString& path, const ParameterSchema& schema,
   if (spec.name.empty()) study.fail(QStringLiteral("study"), QStringLiteral("needs a name"));
   spec.description =
       study.has(QStringLiteral("description")) ? study.string(QStringLiteral("description")) : "";
-  spec.seeds = static_cast<int>(study.number(QStringLiteral("seeds"), 1, kMaxStudySeeds));
+  const auto whole = [&](const char* key, double value) {
+    if (value != std::floor(value)) {
+      study.fail(QLatin1String(key),
+                 QStringLiteral("must be a whole number, not %1").arg(formatNumber(value)));
+    }
+    return value;
+  };
+  spec.seeds =
+      static_cast<int>(whole("seeds", study.number(QStringLiteral("seeds"), 1, kMaxStudySeeds)));
   if (study.has(QStringLiteral("first_seed"))) {
-    spec.firstSeed =
-        static_cast<std::uint64_t>(study.number(QStringLiteral("first_seed"), 0, 4294967295.0));
+    spec.firstSeed = static_cast<std::uint64_t>(
+        whole("first_seed", study.number(QStringLiteral("first_seed"), 0, 4294967295.0)));
   }
   if (study.has(QStringLiteral("duration_s"))) {
     spec.duration = study.number(QStringLiteral("duration_s"), 0.1, 3600.0);
@@ -219,11 +228,22 @@ StudySpec loadStudy(const QString& path, const ParameterSchema& schema,
     }
   }
 
+  // Scenarios × points × seeds, refused as soon as the product passes the limit (it would
+  // overflow long before the grid's own limits do: 10 000 values an axis).
+  long long runs = static_cast<long long>(spec.scenarios.size()) * spec.seeds;
   long long gridSize = 1;
-  for (const StudyAxis& axis : spec.axes) gridSize *= axis.size();
-  const long long runs = gridSize * static_cast<long long>(spec.scenarios.size()) * spec.seeds;
-  if (gridSize > kMaxStudyRuns || runs > kMaxStudyRuns) {
-    study.fail(QStringLiteral("grid"),
+  for (const StudyAxis& axis : spec.axes) {
+    if (runs > kMaxStudyRuns / axis.size()) {
+      study.fail(QStringLiteral("grid"),
+                 QStringLiteral("more than %1 runs (scenarios × points × seeds): a study may have "
+                                "at most %1")
+                     .arg(kMaxStudyRuns));
+    }
+    runs *= axis.size();
+    gridSize *= axis.size();
+  }
+  if (runs > kMaxStudyRuns) {
+    study.fail(QStringLiteral("seeds"),
                QStringLiteral("%1 runs (scenarios × points × seeds); a study may have at most %2")
                    .arg(runs)
                    .arg(kMaxStudyRuns));

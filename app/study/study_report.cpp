@@ -250,6 +250,12 @@ QJsonObject mergeStudyReports(const std::vector<QJsonObject>& reports, const QSt
                          .arg(json.value(QStringLiteral("point")).toInt(-1))
                          .arg(studyRuns));
       }
+      const RunResult parsed = runResultFromJson(json);
+      if (!parsed.success && parsed.failure == FailureKind::None) {
+        refuse(file, QStringLiteral("run %1 failed without a failure kind (allowed: drop, "
+                                    "timeout, premature_release, fault)")
+                         .arg(index));
+      }
       const auto [at, inserted] = holder.emplace(index, i);
       if (!inserted) {
         refuse(file, QStringLiteral("run %1 is also in %2 (the same shard twice, or shards of two "
@@ -257,7 +263,7 @@ QJsonObject mergeStudyReports(const std::vector<QJsonObject>& reports, const QSt
                          .arg(index)
                          .arg(fileOf(at->second)));
       }
-      runs.push_back({index, index / seeds, runResultFromJson(json), json});
+      runs.push_back({index, index / seeds, parsed, json});
     }
   }
   std::sort(runs.begin(), runs.end(),

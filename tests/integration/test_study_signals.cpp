@@ -1,5 +1,5 @@
 // `handover-studio --study` as a process stopped by a signal: Ctrl-C lets the run in progress
-// finish and writes a valid partial report; a second SIGTERM abandons the runs in progress. The
+// finish and writes a valid partial report; a second SIGTERM abandons the run in progress. The
 // test waits for the program's own output (a finished run, the stop message), never for time.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -25,16 +25,17 @@ struct Stopped {
   int exitCode = -1;
   QByteArray err;
   QJsonObject report;
+  int signalsSent = 0;  // the program was still running when each was sent
 };
 
-// Starts a study of 200 runs of `duration` seconds, waits until the program has written
+// Starts a study of 2 × `seeds` runs of `duration` seconds, waits until the program has written
 // `startedText`, sends `stopSignals` (one after the other, each after the program said it saw
-// the previous one), and reads the report.
-Stopped stopAStudy(const std::vector<int>& stopSignals, double duration,
+// the previous one; none once it has ended), and reads the report.
+Stopped stopAStudy(const std::vector<int>& stopSignals, int seeds, double duration,
                    const QByteArray& startedText) {
   testing::ensureCoreApplication();
   QTemporaryDir folder;
-  const QString study = testing::writeArmTimeStudy(folder.path(), kSeeds, duration);
+  const QString study = testing::writeArmTimeStudy(folder.path(), seeds, duration);
   const QString report = folder.filePath(QStringLiteral("report.json"));
   QProcess process;
   process.start(QStringLiteral(HANDOVER_STUDIO_BINARY),
@@ -48,8 +49,11 @@ Stopped stopAStudy(const std::vector<int>& stopSignals, double duration,
     // (kill(0, …) would signal this test's own process group.)
     if (process.state() != QProcess::Running || process.processId() <= 0) break;
     ::kill(static_cast<pid_t>(process.processId()), stopSignals[i]);
-    EXPECT_TRUE(testing::waitForStandardError(process, acknowledgements[i], stopped.err, kSafetyMs))
-        << stopped.err.toStdString();
+    ++stopped.signalsSent;
+    // The first is always seen; a later one may come when the program has just finished.
+    const bool seen =
+        testing::waitForStandardError(process, acknowledgements[i], stopped.err, kSafetyMs);
+    if (i == 0) EXPECT_TRUE(seen) << stopped.err.toStdString();
   }
   if (process.state() != QProcess::NotRunning) {
     EXPECT_TRUE(process.waitForFinished(kSafetyMs));
@@ -64,14 +68,14 @@ Stopped stopAStudy(const std::vector<int>& stopSignals, double duration,
   return stopped;
 }
 
-void expectAValidPartialReport(const QJsonObject& report, double duration) {
+void expectAValidPartialReport(const QJsonObject& report, int seeds, double duration) {
   EXPECT_FALSE(report.value(QStringLiteral("complete")).toBool());
   EXPECT_TRUE(report.value(QStringLiteral("cancelled")).toBool());
   const QJsonArray runs = report.value(QStringLiteral("runs")).toArray();
   const QJsonObject summary = report.value(QStringLiteral("summary")).toObject();
-  EXPECT_EQ(summary.value(QStringLiteral("expected_runs")).toInt(), 2 * kSeeds);
+  EXPECT_EQ(summary.value(QStringLiteral("expected_runs")).toInt(), 2 * seeds);
   EXPECT_EQ(summary.value(QStringLiteral("runs")).toInt(), runs.size());
-  EXPECT_LT(runs.size(), 2 * kSeeds);
+  EXPECT_LT(runs.size(), 2 * seeds);
   // Jobs 1: the finished runs are the first ones, each whole (its simulated time is the
   // study's duration: a run cut short is never reported).
   for (int i = 0; i < runs.size(); ++i) {
@@ -88,22 +92,37 @@ void expectAValidPartialReport(const QJsonObject& report, double duration) {
 
 TEST(StudySignals, CtrlCFinishesTheRunInProgressAndWritesAValidPartialReport) {
   // 2 s runs; not a terminal: a progress line every 4 runs (200 / 50).
-  const Stopped stopped = stopAStudy({SIGINT}, 2.0, "runs/min");
+  const Stopped stopped = stopAStudy({SIGINT}, kSeeds, 2.0, "runs/min");
   EXPECT_EQ(stopped.exitCode, 130) << stopped.err.toStdString();
-  expectAValidPartialReport(stopped.report, 2.0);
+  expectAValidPartialReport(stopped.report, kSeeds, 2.0);
   // At least the runs the progress line had counted (and the one in progress, if it had begun).
   EXPECT_GE(stopped.report.value(QStringLiteral("runs")).toArray().size(), 4);
   EXPECT_THAT(stopped.err.toStdString(), HasSubstr("the report keeps every finished run"));
 }
 
-TEST(StudySignals, ASecondSigtermAbandonsTheRunsInProgress) {
-  // 13 s runs; both signals while the first run is in progress.
-  const Stopped stopped = stopAStudy({SIGTERM, SIGTERM}, 13.0, "on 1 thread");
-  EXPECT_EQ(stopped.exitCode, 130) << stopped.err.toStdString();
-  EXPECT_THAT(stopped.err.toStdString(), HasSubstr("abandoning the runs in progress"));
-  expectAValidPartialReport(stopped.report, 13.0);
-  // The first run, abandoned, is not in it (unless it had finished between the two signals).
-  EXPECT_LE(stopped.report.value(QStringLiteral("runs")).toArray().size(), 1);
+TEST(StudySignals, ASecondSigtermAbandonsTheRunInProgress) {
+  // 40 runs of 30 s, one at a time: a progress line after each. Both signals go after the first
+  // line, while the second run is in progress (it has just begun and takes ≈ 1 s in a release
+  // build, ≈ 10 s under ASan): that run is abandoned, the report holds the first one only. A run
+  // that ended between the two signals anyway (the test was descheduled that long) is a valid
+  // outcome of the first signal alone; then the attempt is repeated.
+  constexpr int kFewSeeds = 20;
+  constexpr double kDuration = 30.0;
+  bool abandoned = false;
+  for (int attempt = 0; attempt < 3 && !abandoned; ++attempt) {
+    const Stopped stopped = stopAStudy({SIGTERM, SIGTERM}, kFewSeeds, kDuration, "runs/min");
+    EXPECT_EQ(stopped.exitCode, 130) << stopped.err.toStdString();
+    expectAValidPartialReport(stopped.report, kFewSeeds, kDuration);
+    const int runs =
+        static_cast<int>(stopped.report.value(QStringLiteral("runs")).toArray().size());
+    if (stopped.signalsSent == 2 && runs == 1) {
+      EXPECT_THAT(stopped.err.toStdString(), HasSubstr("abandoning the runs in progress"));
+      abandoned = true;
+    } else {
+      EXPECT_EQ(runs, 2) << "the first signal alone: the run in progress finished";
+    }
+  }
+  EXPECT_TRUE(abandoned) << "no attempt abandoned a run in progress";
 }
 
 }  // namespace

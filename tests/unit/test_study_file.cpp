@@ -257,6 +257,24 @@ TEST_F(StudyFile, EveryKindOfBadStudyIsNamedWithWhatIsAllowed) {
                                                                   {QStringLiteral("to"), 0.9},
                                                                   {QStringLiteral("steps"), 20}}}};
   EXPECT_THAT(error(huge), HasSubstr("at most 1000000"));
+  // A product that would overflow a 64-bit count is refused too (16 axes of 16 values: 2^64).
+  QJsonArray many;
+  const char* keys[] = {
+      "fsm.share_ratio",         "fsm.withdraw_ratio",          "fsm.lift_threshold",
+      "fsm.pull_threshold",      "fsm.virtual_angle_threshold", "fsm.slip_velocity_threshold",
+      "fsm.regrasp_distance",    "fsm.cue_baseline_time",       "motion.cue_distance",
+      "motion.cue_duration",     "motion.move_back_distance",   "motion.move_back_duration",
+      "motion.regrasp_duration", "motion.present_duration",     "motion.settle_time",
+      "motion.share_time"};
+  for (const char* key : keys) {
+    many.append(QJsonObject{{QLatin1String(key), QJsonObject{{QStringLiteral("from"), 0.06},
+                                                             {QStringLiteral("to"), 0.08},
+                                                             {QStringLiteral("steps"), 16}}}});
+  }
+  EXPECT_THAT(error(grid(many)), HasSubstr("more than 1000000 runs"));
+  EXPECT_THAT(error(with("seeds", 2.5)), AllOf(HasSubstr("seeds"), HasSubstr("whole number")));
+  EXPECT_THAT(error(with("first_seed", 1.5)),
+              AllOf(HasSubstr("first_seed"), HasSubstr("whole number")));
 }
 
 TEST_F(StudyFile, EveryShippedStudyLoads) {

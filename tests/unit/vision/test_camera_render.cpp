@@ -1,9 +1,11 @@
 // The simulated camera's renderer (drivers/sim_camera): its ray-cast colour against ViSP's
 // vpImageSimulator on the same poses (the same pixels drawn up to the outlines, the same colours
 // inside the faces),
-// the depth against the ground-truth face lookup, and the frame's noise: the documented σ per
-// channel and the same draws whatever part of the image the object covers.
+// the depth against the plane of the ground-truth face at each pixel, and the frame's noise: the
+// documented σ per channel and in depth.
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
@@ -94,6 +96,24 @@ TEST(CameraRender, DepthIsTheZOfTheFaceSeenAtEachPixel) {
       test::orbitPose(0.3, 30.0, vpColVector(std::vector<double>{0, 1, 0}));
   drivers::RgbdFrame frame;
   camera.render(cMo, frame, false);
+  const vpCameraParameters& K = camera.intrinsics();
+  // Z where the pixel's ray d = ((j − u0)/px, (i − v0)/py, 1) meets the face's plane: with the
+  // plane through corner c0 with normal n (camera frame), z = n·c0 / n·d.
+  const auto planeZ = [&](int face, unsigned int i, unsigned int j) {
+    const drivers::TexturedFace& f = obj.object.faces[static_cast<std::size_t>(face)];
+    Eigen::Vector3d corners[3];
+    for (int c = 0; c < 3; ++c) {
+      const int at = c == 2 ? 3 : c;
+      vpColVector X(4);
+      for (unsigned int a = 0; a < 3; ++a) X[a] = f.corners[static_cast<std::size_t>(at)][a];
+      X[3] = 1.0;
+      const vpColVector Y = cMo * X;
+      corners[c] = Eigen::Vector3d(Y[0], Y[1], Y[2]);
+    }
+    const Eigen::Vector3d n = (corners[1] - corners[0]).cross(corners[2] - corners[0]);
+    const Eigen::Vector3d d((j - K.get_u0()) / K.get_px(), (i - K.get_v0()) / K.get_py(), 1.0);
+    return n.dot(corners[0]) / n.dot(d);
+  };
   int checked = 0;
   for (unsigned int i = 0; i < frame.depth.getHeight(); i += 7) {
     for (unsigned int j = 0; j < frame.depth.getWidth(); j += 7) {
@@ -103,8 +123,7 @@ TEST(CameraRender, DepthIsTheZOfTheFaceSeenAtEachPixel) {
         EXPECT_EQ(z, 0.0f) << i << "," << j;  // no face: no depth, the background's colour
         EXPECT_TRUE(isBackground(frame.color[i][j], camera.config().background));
       } else {
-        EXPECT_GT(z, 0.15f);
-        EXPECT_LT(z, 0.45f);
+        EXPECT_NEAR(z, planeZ(face, i, j), 1e-6) << i << "," << j;
         ++checked;
       }
     }
