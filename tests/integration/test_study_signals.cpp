@@ -53,7 +53,9 @@ Stopped stopAStudy(const std::vector<int>& stopSignals, int seeds, double durati
     // The first is always seen; a later one may come when the program has just finished.
     const bool seen =
         testing::waitForStandardError(process, acknowledgements[i], stopped.err, kSafetyMs);
-    if (i == 0) EXPECT_TRUE(seen) << stopped.err.toStdString();
+    if (i == 0) {
+      EXPECT_TRUE(seen) << stopped.err.toStdString();
+    }
   }
   if (process.state() != QProcess::NotRunning) {
     EXPECT_TRUE(process.waitForFinished(kSafetyMs));
