@@ -12,6 +12,7 @@ add_library(handover_ui STATIC
   model/run_snapshot.cpp
   model/batch_controller.cpp
   plots/time_plots.cpp
+  plots/plot_export.cpp
   plots/limit_surface_plot.cpp
   panels/parameter_editor.cpp
   panels/parameter_panel.cpp

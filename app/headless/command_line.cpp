@@ -1,6 +1,8 @@
 // Usage errors and option values of the commands (see command_line.hpp).
 #include "headless/command_line.hpp"
 
+#include <ostream>
+
 #include "config/json_fields.hpp"
 
 namespace handover::app {
@@ -27,6 +29,25 @@ long long optionInteger(const QStringList& arguments, int& i, const QString& opt
                QStringLiteral(", ") + QString::number(max) + QStringLiteral("]"));
   }
   return value;
+}
+
+std::unique_ptr<QSaveFile> openOutputFile(const QString& path, const QString& option) {
+  auto file = std::make_unique<QSaveFile>(path);
+  if (!file->open(QIODevice::WriteOnly)) {
+    usageError(option + QStringLiteral(": cannot write \"") + path + QStringLiteral("\": ") +
+               file->errorString());
+  }
+  return file;
+}
+
+bool commitOutputFile(QSaveFile& file, const QByteArray& bytes, const QString& option,
+                      std::ostream& err) {
+  if (file.write(bytes) != bytes.size() || !file.commit()) {
+    err << "handover-studio: " << option.toStdString() << ": cannot write \""
+        << file.fileName().toStdString() << "\": " << file.errorString().toStdString() << "\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace handover::app

@@ -267,11 +267,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
                  QStringLiteral("\" does not exist"));
     }
     if (!options.reportPath.isEmpty()) {
-      report = std::make_unique<QSaveFile>(options.reportPath);
-      if (!report->open(QIODevice::WriteOnly)) {
-        usageError(QStringLiteral("--report: cannot write \"") + options.reportPath +
-                   QStringLiteral("\": ") + report->errorString());
-      }
+      report = openOutputFile(options.reportPath, QStringLiteral("--report"));
     }
   } catch (const std::exception& error) {
     err << "handover-studio: " << error.what() << "\n";
@@ -348,11 +344,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
   if (report) {
     const QByteArray text = QJsonDocument(seedBatchReport(batch, result, parameterJson))
                                 .toJson(QJsonDocument::Indented);
-    if (report->write(text) != text.size() || !report->commit()) {
-      err << "handover-studio: --report: cannot write \"" << options.reportPath.toStdString()
-          << "\": " << report->errorString().toStdString() << "\n";
-      return 2;
-    }
+    if (!commitOutputFile(*report, text, QStringLiteral("--report"), err)) return 2;
   }
   return options.failOnFailure && successes < static_cast<int>(runs.size()) ? 1 : 0;
 }

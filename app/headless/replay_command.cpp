@@ -121,11 +121,7 @@ int runReplayCommand(const QStringList& arguments, const QString& defaultResourc
         ParameterSchema::load(QDir(options.resources).filePath(QStringLiteral("parameters.json")));
     std::unique_ptr<QSaveFile> report;
     if (!options.reportPath.isEmpty()) {
-      report = std::make_unique<QSaveFile>(options.reportPath);
-      if (!report->open(QIODevice::WriteOnly)) {
-        usageError(QStringLiteral("--report: cannot write \"") + options.reportPath +
-                   QStringLiteral("\": ") + report->errorString());
-      }
+      report = openOutputFile(options.reportPath, QStringLiteral("--report"));
     }
     const Recording recording = readRecording(options.recordingPath);
     ReplayOptions replay = recordedReplayOptions(recording);
@@ -135,10 +131,8 @@ int runReplayCommand(const QStringList& arguments, const QString& defaultResourc
     if (report) {
       const QJsonObject json = replayReportJson(options.recordingPath, recording.parameters(),
                                                 replay.parameters, result);
-      report->write(QJsonDocument(json).toJson(QJsonDocument::Indented));
-      if (!report->commit()) {
-        err << "handover-studio: --report: writing \"" << options.reportPath.toStdString()
-            << "\" failed: " << report->errorString().toStdString() << "\n";
+      if (!commitOutputFile(*report, QJsonDocument(json).toJson(QJsonDocument::Indented),
+                            QStringLiteral("--report"), err)) {
         return 2;
       }
     }

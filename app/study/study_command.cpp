@@ -8,7 +8,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -117,24 +116,6 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_;
 };
 
-std::unique_ptr<QSaveFile> openOutput(const QString& path, const QString& option) {
-  auto file = std::make_unique<QSaveFile>(path);
-  if (!file->open(QIODevice::WriteOnly)) {
-    usageError(option + QStringLiteral(": cannot write \"") + path + QStringLiteral("\": ") +
-               file->errorString());
-  }
-  return file;
-}
-
-bool commit(QSaveFile& file, const QByteArray& bytes, const QString& option, std::ostream& err) {
-  if (file.write(bytes) != bytes.size() || !file.commit()) {
-    err << "handover-studio: " << option.toStdString() << ": cannot write \""
-        << file.fileName().toStdString() << "\": " << file.errorString().toStdString() << "\n";
-    return false;
-  }
-  return true;
-}
-
 std::string percent(const QJsonValue& value) {
   if (!value.isDouble()) return "—";
   char text[16];
@@ -231,8 +212,8 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
     const QString shipped = QDir(resources).filePath(QStringLiteral("studies/") + studyPath);
     if (!QFileInfo::exists(studyPath) && QFileInfo::exists(shipped)) studyPath = shipped;
     study = loadStudy(studyPath, resources);
-    if (!reportPath.isEmpty()) report = openOutput(reportPath, QStringLiteral("--report"));
-    if (!csvPath.isEmpty()) csv = openOutput(csvPath, QStringLiteral("--csv"));
+    if (!reportPath.isEmpty()) report = openOutputFile(reportPath, QStringLiteral("--report"));
+    if (!csvPath.isEmpty()) csv = openOutputFile(csvPath, QStringLiteral("--csv"));
   } catch (const std::exception& error) {
     err << "handover-studio: " << error.what() << "\n";
     return 2;
@@ -275,11 +256,12 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   out << "\n" << std::flush;
   bool written = true;
   if (report) {
-    written = commit(*report, QJsonDocument(json).toJson(QJsonDocument::Indented),
-                     QStringLiteral("--report"), err) &&
+    written = commitOutputFile(*report, QJsonDocument(json).toJson(QJsonDocument::Indented),
+                               QStringLiteral("--report"), err) &&
               written;
   }
-  if (csv) written = commit(*csv, studyCsv(json), QStringLiteral("--csv"), err) && written;
+  if (csv)
+    written = commitOutputFile(*csv, studyCsv(json), QStringLiteral("--csv"), err) && written;
   if (!written) return 2;
   // 130 when the stop cost runs (a signal after the last run changes nothing).
   return result.cancelled ? 130 : 0;
@@ -317,8 +299,8 @@ int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostrea
     std::vector<QJsonObject> reports;
     for (const QString& file : shards) reports.push_back(readJsonObjectFile(file));
     merged = mergeStudyReports(reports, shards, &missing);
-    output = openOutput(outputPath, QStringLiteral("--merge"));
-    if (!csvPath.isEmpty()) csv = openOutput(csvPath, QStringLiteral("--csv"));
+    output = openOutputFile(outputPath, QStringLiteral("--merge"));
+    if (!csvPath.isEmpty()) csv = openOutputFile(csvPath, QStringLiteral("--csv"));
   } catch (const std::exception& error) {
     err << "handover-studio: " << error.what() << "\n";
     return 2;
@@ -332,9 +314,10 @@ int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostrea
         << " runs of the study are in none of the shards; the report says \"complete\": false\n";
   }
   printPoints(merged, out);
-  bool written = commit(*output, QJsonDocument(merged).toJson(QJsonDocument::Indented),
-                        QStringLiteral("--merge"), err);
-  if (csv) written = commit(*csv, studyCsv(merged), QStringLiteral("--csv"), err) && written;
+  bool written = commitOutputFile(*output, QJsonDocument(merged).toJson(QJsonDocument::Indented),
+                                  QStringLiteral("--merge"), err);
+  if (csv)
+    written = commitOutputFile(*csv, studyCsv(merged), QStringLiteral("--csv"), err) && written;
   return written ? 0 : 2;
 }
 

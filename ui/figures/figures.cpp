@@ -2,10 +2,8 @@
 // the kind's time range), a study's sweep (QCustomPlot graphs with error bars), and the command.
 #include "figures/figures.hpp"
 
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -13,6 +11,8 @@
 #include <set>
 
 #include "config/json_fields.hpp"
+#include "headless/command_line.hpp"
+#include "plots/plot_export.hpp"
 
 namespace handover::ui {
 namespace {
@@ -20,37 +20,6 @@ namespace {
 constexpr double kHandoverMargin = 1.5;  // s either side of the release cue (Figure 8's zoom)
 
 const char* const kKindNames[] = {"forces", "handover", "slip", "sweep"};
-
-bool exportPlot(QCustomPlot& plot, const QString& path, QString* error, const QString& title) {
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  bool ok = false;
-  if (suffix == QLatin1String("png")) {
-    ok = plot.savePng(path, plot.width(), plot.height(), 2.0);
-  } else if (suffix == QLatin1String("pdf")) {
-    ok = plot.savePdf(path, plot.width(), plot.height(), QCP::epNoCosmetic,
-                      QStringLiteral("Handover Studio"), title);
-  } else if (suffix == QLatin1String("svg")) {
-    QSvgGenerator generator;
-    generator.setFileName(path);
-    generator.setSize(plot.size());
-    generator.setViewBox(QRect(QPoint(0, 0), plot.size()));
-    generator.setTitle(title);
-    QCPPainter painter;
-    ok = painter.begin(&generator);
-    if (ok) {
-      plot.toPainter(&painter, plot.width(), plot.height());
-      ok = painter.end();
-    }
-  } else {
-    if (error != nullptr) {
-      *error = QStringLiteral("%1: unknown image format \"%2\"; allowed .png, .pdf, .svg")
-                   .arg(path, suffix);
-    }
-    return false;
-  }
-  if (!ok && error != nullptr) *error = QStringLiteral("%1: cannot be written").arg(path);
-  return ok;
-}
 
 QString valuesLabel(const QJsonObject& values) {
   QStringList parts;
@@ -260,7 +229,7 @@ SweepFigure::SweepFigure(const QJsonObject& report, const QString& metric,
 
 bool SweepFigure::exportTo(const QString& path, QString* error) {
   plot_->replot();
-  return exportPlot(*plot_, path, error, QStringLiteral("Handover Studio study sweep"));
+  return exportPlot(*plot_, path, QStringLiteral("Handover Studio study sweep"), error);
 }
 
 void printFigureUsage(std::ostream& out) {
@@ -289,12 +258,8 @@ int runFigureCommand(const QStringList& arguments, std::ostream& out, std::ostre
     std::optional<FigureKind> kind;
     QString recording, report, metric, output;
     FigureOptions options;
-    const auto value = [&](int& i) {
-      if (i + 1 >= arguments.size() || arguments[i + 1].isEmpty()) {
-        throw FigureError((arguments[i] + QStringLiteral(" needs a value")).toStdString());
-      }
-      return arguments[++i];
-    };
+    // The options' values as the other commands read them (headless/command_line.hpp).
+    const auto value = [&](int& i) { return app::optionText(arguments, i, arguments[i]); };
     const auto seconds = [&](int& i) {
       const QString option = arguments[i];
       bool ok = false;
@@ -342,9 +307,8 @@ int runFigureCommand(const QStringList& arguments, std::ostream& out, std::ostre
         options.width = w;
         options.height = h;
       } else {
-        throw FigureError((QStringLiteral("unknown argument \"") + a +
-                           QStringLiteral("\" for --figure; try --figure --help"))
-                              .toStdString());
+        app::usageError(QStringLiteral("unknown argument \"") + a +
+                        QStringLiteral("\" for --figure; try --figure --help"));
       }
     }
     if (!kind) throw FigureError("--figure needs a kind: forces, handover, slip or sweep");

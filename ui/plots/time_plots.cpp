@@ -2,12 +2,12 @@
 // thresholds, the state band, markers, the cursor, scrolling and export.
 #include "plots/time_plots.hpp"
 
-#include <QFileInfo>
-#include <QSvgGenerator>
 #include <QToolTip>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "plots/plot_export.hpp"
 
 namespace handover::ui {
 namespace {
@@ -809,40 +809,11 @@ void TimePlots::redrawNow() {
 }
 
 bool TimePlots::exportTo(const QString& path, QString* error) {
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix != QLatin1String("png") && suffix != QLatin1String("pdf") &&
-      suffix != QLatin1String("svg")) {
-    if (error != nullptr) {
-      *error = QStringLiteral("%1: unknown image format \"%2\"; allowed .png, .pdf, .svg")
-                   .arg(path, suffix);
-    }
-    return false;
-  }
   const QCP::AntialiasedElements liveNotAntialiased = notAntialiasedElements();
   setNotAntialiasedElements(QCP::aeNone);  // exports are drawn at full quality
   redrawNow();
-  bool ok = false;
-  if (suffix == QLatin1String("png")) {
-    ok = savePng(path, width(), height(), 2.0);
-  } else if (suffix == QLatin1String("pdf")) {
-    ok = savePdf(path, width(), height(), QCP::epNoCosmetic, QStringLiteral("Handover Studio"),
-                 QStringLiteral("Handover Studio plots"));
-  } else {  // svg
-    QSvgGenerator generator;
-    generator.setFileName(path);
-    generator.setSize(size());
-    generator.setViewBox(QRect(QPoint(0, 0), size()));
-    generator.setTitle(QStringLiteral("Handover Studio plots"));
-    QCPPainter painter;
-    ok = painter.begin(&generator);
-    if (ok) {
-      toPainter(&painter, width(), height());
-      ok = painter.end();
-    }
-    ok = ok && QFileInfo::exists(path);
-  }
+  const bool ok = exportPlot(*this, path, QStringLiteral("Handover Studio plots"), error);
   setNotAntialiasedElements(liveNotAntialiased);
-  if (!ok && error != nullptr) *error = QStringLiteral("%1: could not be written").arg(path);
   return ok;
 }
 
