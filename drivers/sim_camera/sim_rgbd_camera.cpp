@@ -11,6 +11,10 @@
 #include <cstring>
 #include <limits>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace handover::drivers {
 
 struct SimRgbdCamera::FacePlane {
@@ -23,6 +27,25 @@ struct SimRgbdCamera::FacePlane {
 };
 
 namespace {
+
+// Sizes of the noise tables (see the header): 256 KiB of colour offsets (a 640-pixel row takes
+// 2.5 KiB of it, from one of 2^16 starts) and 2^16 depth offsets: with the image, within a core's
+// cache.
+constexpr std::size_t kColourNoiseBytes = std::size_t{1} << 18;
+constexpr std::size_t kDepthNoiseSamples = std::size_t{1} << 16;
+
+// N(0, 1) samples shared by every camera of the process (drawn once, with a fixed seed: a
+// camera's own seed picks the rows' starts); a study builds a camera per run.
+const std::vector<float>& standardNormalSamples() {
+  static const std::vector<float> samples = [] {
+    std::mt19937 rng(0x5eed);
+    std::normal_distribution<float> n01(0.0f, 1.0f);
+    std::vector<float> out(std::size_t{1} << 20);
+    for (float& v : out) v = n01(rng);
+    return out;
+  }();
+  return samples;
+}
 
 Eigen::Matrix4d toEigen(const vpHomogeneousMatrix& M) {
   Eigen::Matrix4d m;
@@ -49,6 +72,28 @@ void bilinearTexel(const vpImage<vpRGBa>& texture, double a, double b, vpRGBa& o
   const vpRGBa& c01 = texture[i0][j1];
   const vpRGBa& c10 = texture[i1][j0];
   const vpRGBa& c11 = texture[i1][j1];
+#ifdef __SSE2__
+  // The four channels at once in single precision (a grey level differs from the double
+  // computation only where the value lies within ≈ 1e-5 of a half).
+  const __m128i zero = _mm_setzero_si128();
+  const auto channels = [&](const vpRGBa& c) {
+    std::int32_t bits;
+    std::memcpy(&bits, &c, sizeof bits);
+    const __m128i bytes = _mm_unpacklo_epi8(_mm_cvtsi32_si128(bits), zero);
+    return _mm_cvtepi32_ps(_mm_unpacklo_epi16(bytes, zero));
+  };
+  const __m128 wx = _mm_set1_ps(static_cast<float>(fx));
+  const __m128 wy = _mm_set1_ps(static_cast<float>(fy));
+  const __m128 v00 = channels(c00), v01 = channels(c01), v10 = channels(c10), v11 = channels(c11);
+  const __m128 top = _mm_add_ps(v00, _mm_mul_ps(wx, _mm_sub_ps(v01, v00)));
+  const __m128 bottom = _mm_add_ps(v10, _mm_mul_ps(wx, _mm_sub_ps(v11, v10)));
+  const __m128 mixed =
+      _mm_add_ps(_mm_add_ps(top, _mm_mul_ps(wy, _mm_sub_ps(bottom, top))), _mm_set1_ps(0.5f));
+  const __m128i levels = _mm_cvttps_epi32(mixed);
+  const __m128i packed = _mm_packus_epi16(_mm_packs_epi32(levels, zero), zero);
+  const std::int32_t bits = _mm_cvtsi128_si32(packed) | static_cast<std::int32_t>(0xFF000000u);
+  std::memcpy(static_cast<void*>(&out), &bits, sizeof bits);  // R, G, B, A = 255
+#else
   const auto mix = [&](unsigned char v00, unsigned char v01, unsigned char v10, unsigned char v11) {
     const double top = v00 + fx * (v01 - v00);
     const double bottom = v10 + fx * (v11 - v10);
@@ -59,6 +104,7 @@ void bilinearTexel(const vpImage<vpRGBa>& texture, double a, double b, vpRGBa& o
   out.G = mix(c00.G, c01.G, c10.G, c11.G);
   out.B = mix(c00.B, c01.B, c10.B, c11.B);
   out.A = 255;
+#endif
 }
 
 }  // namespace
@@ -78,14 +124,23 @@ SimRgbdCamera::SimRgbdCamera(TexturedObject object, const SimCameraConfig& confi
     simulators_[k].setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
     simulators_[k].init(object_.faces[k].texture, X);
   }
-  std::normal_distribution<float> n01(0.0f, 1.0f);
-  noiseTable_.resize(1 << 16);  // a power of two: render() cycles it with a mask
-  for (float& v : noiseTable_) v = n01(rng_);
-  colourOffsets_.resize(noiseTable_.size());
-  depthOffsets_.resize(noiseTable_.size());
-  for (std::size_t k = 0; k < noiseTable_.size(); ++k) {
-    colourOffsets_[k] = static_cast<int>(std::floor(config_.colorNoise * noiseTable_[k] + 0.5));
-    depthOffsets_[k] = static_cast<float>(config_.depthNoise) * noiseTable_[k];
+  // The colour and depth offsets from disjoint parts of the shared samples.
+  const std::vector<float>& n01 = standardNormalSamples();
+  const std::size_t rowBytes = std::size_t{4} * config_.width;
+  colourRaise_.resize(kColourNoiseBytes + rowBytes);
+  colourLower_.resize(colourRaise_.size());
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < colourRaise_.size(); ++k) {
+    if (k % 4 == 3) continue;  // the alpha byte of a pixel (rows start on a pixel): no noise
+    const double offset =
+        std::clamp(std::floor(config_.colorNoise * n01[next++ % n01.size()] + 0.5), -255.0, 255.0);
+    colourRaise_[k] = static_cast<std::uint8_t>(std::max(offset, 0.0));
+    colourLower_[k] = static_cast<std::uint8_t>(std::max(-offset, 0.0));
+  }
+  depthOffsets_.resize(kDepthNoiseSamples + config_.width);
+  backgroundRow_.assign(config_.width, config_.background);
+  for (float& offset : depthOffsets_) {
+    offset = static_cast<float>(config_.depthNoise) * n01[next++ % n01.size()];
   }
 }
 
@@ -110,9 +165,7 @@ void SimRgbdCamera::facePlanes(const vpHomogeneousMatrix& cMo, std::vector<FaceP
   }
 }
 
-int SimRgbdCamera::faceAt(const vpHomogeneousMatrix& cMo, double u, double v) const {
-  std::vector<FacePlane> planes;
-  facePlanes(cMo, planes);
+int SimRgbdCamera::faceOnRay(const std::vector<FacePlane>& planes, double u, double v) const {
   const Eigen::Vector3d d((u - intrinsics_.get_u0()) / intrinsics_.get_px(),
                           (v - intrinsics_.get_v0()) / intrinsics_.get_py(), 1.0);
   int best = -1;
@@ -132,26 +185,30 @@ int SimRgbdCamera::faceAt(const vpHomogeneousMatrix& cMo, double u, double v) co
   return best;
 }
 
+int SimRgbdCamera::faceAt(const vpHomogeneousMatrix& cMo, double u, double v) const {
+  std::vector<FacePlane> planes;
+  facePlanes(cMo, planes);
+  return faceOnRay(planes, u, v);
+}
+
+std::vector<int> SimRgbdCamera::faceMap(const vpHomogeneousMatrix& cMo) const {
+  std::vector<FacePlane> planes;
+  facePlanes(cMo, planes);
+  std::vector<int> faces(std::size_t{config_.width} * config_.height);
+  for (unsigned int i = 0; i < config_.height; ++i) {
+    for (unsigned int j = 0; j < config_.width; ++j) {
+      faces[std::size_t{i} * config_.width + j] = faceOnRay(planes, j, i);
+    }
+  }
+  return faces;
+}
+
 void SimRgbdCamera::render(const vpHomogeneousMatrix& cMo, RgbdFrame& frame, bool noise) {
   const unsigned int W = config_.width;
   const unsigned int H = config_.height;
-  // The background without vpRGBa's out-of-line assignment per pixel: one row, copied.
+  // Each row is filled, cast and given its noise in one pass (below), while it is in the cache.
   frame.color.resize(H, W);
-  if (H > 0 && W > 0) {
-    vpRGBa* first = frame.color[0];
-    for (unsigned int j = 0; j < W; ++j) {
-      first[j].R = config_.background.R;
-      first[j].G = config_.background.G;
-      first[j].B = config_.background.B;
-      first[j].A = config_.background.A;
-    }
-    // vpRGBa is four bytes (R, G, B, A) with a user-written assignment: copied as bytes.
-    static_assert(sizeof(vpRGBa) == 4);
-    for (unsigned int i = 1; i < H; ++i) {
-      std::memcpy(static_cast<void*>(frame.color[i]), first, W * sizeof(vpRGBa));
-    }
-  }
-  frame.depth.resize(H, W, 0.0f);
+  frame.depth.resize(H, W);
   frame.intrinsics = intrinsics_;
   frame.status = DeviceStatus::Ok;
 
@@ -243,22 +300,67 @@ void SimRgbdCamera::render(const vpHomogeneousMatrix& cMo, RgbdFrame& frame, boo
       rowEnd = clampTo(std::ceil(vMax) + 2.0, H);
     }
   }
-  for (unsigned int i = rowBegin; i < rowEnd; ++i) {
+  // Per row, the columns each face can cover: along the row, with den = nx·dx + rowDen (< 0 in
+  // front of the camera: n·o < 0 for a front face), a·|u|²·den = P(dx) and b·|v|²·den = Q(dx)
+  // are linear in dx, so 0 ≤ a ≤ 1 and 0 ≤ b ≤ 1 are the five half-lines den ≤ 0, P ≤ 0,
+  // |u|²·den − P ≤ 0, Q ≤ 0, |v|²·den − Q ≤ 0, each c1·dx + c0 ≤ 0. Their interval, two pixels
+  // wider on each side, holds every pixel the ray test below can draw for that face (it decides
+  // each pixel as before): the pixels of a row outside every face's interval are not cast.
+  struct HalfLine {
+    double c1, c0;
+  };
+  const double px = intrinsics_.get_px();
+  std::array<int, 6> spanBegin{}, spanEnd{};  // [begin, end) columns of each face in this row
+  const auto castRow = [&](unsigned int i) {
     const double dy = (i - v0) * ipy;
+    int rowSpanBegin = static_cast<int>(columnEnd), rowSpanEnd = static_cast<int>(columnBegin);
     for (std::size_t f = 0; f < faceCount; ++f) {
       Face& p = faces[f];
       p.rowDen = p.ny * dy + p.nz;
       p.rowDu = p.uy * dy + p.uz;
       p.rowDv = p.vy * dy + p.vz;
+      const double p1 = p.nDotOrigin * p.ux - p.oDotU * p.nx;
+      const double p0 = p.nDotOrigin * p.rowDu - p.oDotU * p.rowDen;
+      const double q1 = p.nDotOrigin * p.vx - p.oDotV * p.nx;
+      const double q0 = p.nDotOrigin * p.rowDv - p.oDotV * p.rowDen;
+      const std::array<HalfLine, 5> halfLines{{{p.nx, p.rowDen},
+                                               {p1, p0},
+                                               {p.uu * p.nx - p1, p.uu * p.rowDen - p0},
+                                               {q1, q0},
+                                               {p.vv * p.nx - q1, p.vv * p.rowDen - q0}}};
+      double lo = -std::numeric_limits<double>::infinity();
+      double hi = std::numeric_limits<double>::infinity();
+      bool empty = false;
+      for (const HalfLine& h : halfLines) {
+        if (h.c1 > 0.0) {
+          hi = std::min(hi, -h.c0 / h.c1);
+        } else if (h.c1 < 0.0) {
+          lo = std::max(lo, -h.c0 / h.c1);
+        } else if (h.c0 > 0.0) {
+          empty = true;
+        }
+      }
+      const double first =
+          std::max(std::floor(u0 + lo * px) - 2.0, static_cast<double>(columnBegin));
+      const double last = std::min(std::ceil(u0 + hi * px) + 3.0, static_cast<double>(columnEnd));
+      if (empty || !(first < last)) {
+        spanBegin[f] = spanEnd[f] = 0;
+        continue;
+      }
+      spanBegin[f] = static_cast<int>(first);
+      spanEnd[f] = static_cast<int>(last);
+      rowSpanBegin = std::min(rowSpanBegin, spanBegin[f]);
+      rowSpanEnd = std::max(rowSpanEnd, spanEnd[f]);
     }
     float* depthRow = frame.depth[i];
     vpRGBa* colourRow = frame.color[i];
-    for (unsigned int j = columnBegin; j < columnEnd; ++j) {
+    for (int j = rowSpanBegin; j < rowSpanEnd; ++j) {
       const double dx = (j - u0) * ipx;
       double bestZ = std::numeric_limits<double>::infinity();
       double bestA = 0.0, bestB = 0.0;
       const Face* best = nullptr;
       for (std::size_t f = 0; f < faceCount; ++f) {
+        if (j < spanBegin[f] || j >= spanEnd[f]) continue;
         const Face& p = faces[f];
         const double den = p.nx * dx + p.rowDen;
         if (std::abs(den) < 1e-12) continue;
@@ -273,41 +375,65 @@ void SimRgbdCamera::render(const vpHomogeneousMatrix& cMo, RgbdFrame& frame, boo
         bestB = b;
         best = &p;
       }
-      if (best == nullptr) continue;  // the background (and no depth) the frame was filled with
+      if (best == nullptr) continue;  // the background (and no depth) the row was filled with
       depthRow[j] = bestZ <= maxRange ? static_cast<float>(bestZ) : 0.0f;
       bilinearTexel(*best->texture, bestA, bestB, colourRow[j]);
     }
-  }
-  if (!noise) return;
-  const std::size_t n = noiseTable_.size();  // a power of two (the constructor's)
-  const std::size_t mask = n - 1;
-  std::size_t k = rng_() % n;
-  const std::size_t stride = 1 + 2 * (rng_() % 1000);  // odd: visits the whole table
+  };
+  // Each row's noise: a run of the tables from a random start (a pixel's first byte for the
+  // colour). v + ⌊σ_c·n + ½⌋ clamped to [0, 255] is (v ⊕ raise) ⊖ lower with saturating byte
+  // arithmetic (one of raise, lower is 0), sixteen bytes at a time; the depth gets σ_z·n where
+  // it has a depth (z > 0), four floats at a time.
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double holes = config_.depthHoleFraction;
-  // Per sample k: the colour offset ⌊σ_c·n_k + ½⌋ and the depth offset σ_z·n_k (the tables of
-  // the constructor). clamp(v + ⌊σ_c·n_k + ½⌋, 0, 255) is clamp(lround(v + σ_c·n_k), 0, 255)
-  // whenever σ_c·n_k is exact in double (σ_c a power of two, as the default 2): the same frames
-  // as rounding each sum, at a third of the cost.
-  const auto jitter = [&](unsigned char v) {
-    k = (k + stride) & mask;  // = (k + stride) % n
-    return static_cast<unsigned char>(std::clamp(v + colourOffsets_[k], 0, 255));
-  };
-  for (unsigned int i = 0; i < H; ++i) {
-    vpRGBa* colourRow = frame.color[i];
+  const std::size_t rowBytes = std::size_t{4} * W;
+  const auto noiseRow = [&](unsigned int i) {
+    auto* bytes = reinterpret_cast<std::uint8_t*>(frame.color[i]);
+    const std::size_t colourStart = 4 * (rng_() % (kColourNoiseBytes / 4));
+    const std::uint8_t* raise = colourRaise_.data() + colourStart;
+    const std::uint8_t* lower = colourLower_.data() + colourStart;
+    std::size_t k = 0;
+#ifdef __SSE2__
+    for (; k + 16 <= rowBytes; k += 16) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + k));
+      const __m128i up = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raise + k));
+      const __m128i down = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lower + k));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bytes + k),
+                       _mm_subs_epu8(_mm_adds_epu8(v, up), down));
+    }
+#endif
+    for (; k < rowBytes; ++k) {
+      const int v = bytes[k] + raise[k] - lower[k];
+      bytes[k] = static_cast<std::uint8_t>(std::clamp(v, 0, 255));
+    }
     float* depthRow = frame.depth[i];
-    for (unsigned int j = 0; j < W; ++j) {
-      vpRGBa& c = colourRow[j];
-      c.R = jitter(c.R);
-      c.G = jitter(c.G);
-      c.B = jitter(c.B);
-      float& z = depthRow[j];
-      if (z > 0.0f) {
-        k = (k + stride) & mask;
-        z += depthOffsets_[k];
-        if (holes > 0.0 && unit(rng_) < holes) z = 0.0f;
+    const float* offsets = depthOffsets_.data() + rng_() % kDepthNoiseSamples;
+    unsigned int j = 0;
+#ifdef __SSE2__
+    const __m128 zero = _mm_setzero_ps();
+    for (; j + 4 <= W; j += 4) {
+      const __m128 z = _mm_loadu_ps(depthRow + j);
+      const __m128 offset = _mm_and_ps(_mm_cmpgt_ps(z, zero), _mm_loadu_ps(offsets + j));
+      _mm_storeu_ps(depthRow + j, _mm_add_ps(z, offset));
+    }
+#endif
+    for (; j < W; ++j) {
+      if (depthRow[j] > 0.0f) depthRow[j] += offsets[j];
+    }
+    if (holes > 0.0) {
+      for (j = 0; j < W; ++j) {
+        if (depthRow[j] > 0.0f && unit(rng_) < holes) depthRow[j] = 0.0f;
       }
     }
+  };
+  // vpRGBa is four bytes (R, G, B, A) with a user-written assignment: the background row is
+  // copied as bytes.
+  static_assert(sizeof(vpRGBa) == 4);
+  for (unsigned int i = 0; i < H; ++i) {
+    std::memcpy(static_cast<void*>(frame.color[i]), backgroundRow_.data(), W * sizeof(vpRGBa));
+    std::fill_n(frame.depth[i], W, 0.0f);
+    if (i >= rowBegin && i < rowEnd) castRow(i);
+    if (noise) noiseRow(i);
   }
 }
 

@@ -48,6 +48,8 @@ class SimRgbdCamera final : public RgbdCameraPort {
   void renderReference(const vpHomogeneousMatrix& cMo, vpImage<vpRGBa>& colour) const;
   // Index of the face seen at pixel (u, v) for pose cMo, −1 for background (ground truth).
   int faceAt(const vpHomogeneousMatrix& cMo, double u, double v) const;
+  // faceAt for every pixel, row by row (index i·width + j).
+  std::vector<int> faceMap(const vpHomogeneousMatrix& cMo) const;
 
   // Port use: the poses the next grab() renders (set by the simulated world or a test).
   void setPoses(const vpHomogeneousMatrix& wMc, const vpHomogeneousMatrix& wMo, double stamp);
@@ -56,14 +58,20 @@ class SimRgbdCamera final : public RgbdCameraPort {
  private:
   struct FacePlane;
   void facePlanes(const vpHomogeneousMatrix& cMo, std::vector<FacePlane>& out) const;
+  int faceOnRay(const std::vector<FacePlane>& planes, double u, double v) const;
 
   TexturedObject object_;
   SimCameraConfig config_;
   vpCameraParameters intrinsics_;
   mutable std::vector<vpImageSimulator> simulators_;  // renderReference only
-  std::vector<float> noiseTable_;    // N(0, 1) samples, cycled with a random offset per frame
-  std::vector<int> colourOffsets_;   // ⌊σ_c·n + ½⌋ per sample: grey levels
-  std::vector<float> depthOffsets_;  // σ_z·n per sample: m
+  // Noise tables from N(0, 1) samples n_k (drawn once per process; each image row takes a run
+  // of them from a random start, so that a row's noise is whole vectors of bytes and floats):
+  // the colour offset ⌊σ_c·n_k + ½⌋ split into its positive and negative parts (0 on the alpha
+  // bytes), the depth offset σ_z·n_k. Each is one image row longer than its starts' range.
+  std::vector<std::uint8_t> colourRaise_;
+  std::vector<std::uint8_t> colourLower_;
+  std::vector<float> depthOffsets_;
+  std::vector<vpRGBa> backgroundRow_;  // one image row of the background colour
   std::mt19937 rng_;
   vpHomogeneousMatrix wMc_;
   vpHomogeneousMatrix wMo_;
