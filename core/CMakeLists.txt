@@ -5,6 +5,7 @@ add_library(handover_core STATIC
   contact/limit_surface.cpp
   estimation/slip_observer.cpp
   estimation/grasp_estimator.cpp
+  estimation/sensor_noise.cpp
   control/grip_controller.cpp
   grasp/grasp_wrench.cpp
   params/control_parameters.cpp

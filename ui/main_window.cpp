@@ -762,10 +762,20 @@ void MainWindow::updateStatus() {
                   .arg(QString::fromUtf8(app::machineKindName(machine)),
                        QString::fromUtf8(machineStateName(machine, robot.fsmState)));
     if (robot.holdReason != 0) {
-      holds << QStringLiteral("robot %1 %2")
-                   .arg(r)
-                   .arg(QString::fromUtf8(
-                       app::holdReasonName(static_cast<app::HoldReason>(robot.holdReason))));
+      QString hold = QStringLiteral("robot %1 %2")
+                         .arg(r)
+                         .arg(QString::fromUtf8(
+                             app::holdReasonName(static_cast<app::HoldReason>(robot.holdReason))));
+      if (robot.holdReason == static_cast<std::uint8_t>(app::HoldReason::ForceNoise)) {
+        // SPEC §6 live: which force the measured noise hides.
+        hold += QStringLiteral(" (σ_g %1 N hides %2)")
+                    .arg(robot.guardNoise, 0, 'f', 2)
+                    .arg(robot.noiseRefusal ==
+                                 static_cast<std::uint8_t>(app::NoiseRefusal::PullThreshold)
+                             ? QStringLiteral("ψ_p")
+                             : QStringLiteral("(ν_w − ν_s)·|f_z,i^w|"));
+      }
+      holds << hold;
     }
   }
   statusRobots_->setText(store_.empty() ? QStringLiteral("ready: press Start (F5)")

@@ -135,6 +135,10 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   result.droppedTransitions = metrics.droppedTransitions();
   result.simulatedTime = task.time();
   result.abandoned = abandoned;
+  for (int r = 0; r < static_cast<int>(scenario.robots.size()); ++r) {
+    std::string note = task.forceNoiseMessage(r);
+    if (!note.empty()) result.notes.push_back(std::move(note));
+  }
   result.wallTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;
@@ -304,6 +308,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     std::snprintf(wall, sizeof wall, "%.1f", run.wallTime);
     err << "run " << (run.seed - batch.firstSeed + 1) << "/" << progress.total << " seed "
         << run.seed << ": " << outcome(run) << " (" << wall << " s wall)\n";
+    for (const std::string& note : run.notes) err << "  " << note << "\n";
     err.flush();
   };
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);

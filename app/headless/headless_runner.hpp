@@ -62,9 +62,10 @@ struct RunResult {
   std::vector<MetricValue> metrics;
   std::vector<TransitionEntry> transitions;
   int droppedTransitions = 0;
-  double simulatedTime = 0.0;  // s
-  double wallTime = 0.0;       // s
-  bool abandoned = false;      // stopped before its end (runScenarioOnce's abandon)
+  double simulatedTime = 0.0;      // s
+  double wallTime = 0.0;           // s
+  bool abandoned = false;          // stopped before its end (runScenarioOnce's abandon)
+  std::vector<std::string> notes;  // what the controller refused and why (force noise holds)
 };
 
 // Runs the scenario to its end (duration or drop) in lockstep and scores it. Once `abandon` (may

@@ -70,6 +70,11 @@ QJsonObject runResultJson(const RunResult& run, bool withTransitions) {
     metrics[QString::fromStdString(metric.key)] = reportNumber(metric.value);
   }
   object[QStringLiteral("metrics")] = metrics;
+  if (!run.notes.empty()) {  // what the controller refused and why (e.g. a force noise hold)
+    QJsonArray notes;
+    for (const std::string& note : run.notes) notes.append(QString::fromStdString(note));
+    object[QStringLiteral("notes")] = notes;
+  }
   if (!withTransitions) return object;
   QJsonArray transitions;
   for (const TransitionEntry& t : run.transitions) {
@@ -105,6 +110,9 @@ RunResult runResultFromJson(const QJsonObject& object) {
   }
   run.simulatedTime = object.value(QStringLiteral("simulated_time_s")).toDouble(kNaN);
   run.wallTime = object.value(QStringLiteral("wall_time_s")).toDouble(kNaN);
+  for (const QJsonValue note : object.value(QStringLiteral("notes")).toArray()) {
+    run.notes.push_back(note.toString().toStdString());
+  }
   return run;
 }
 

@@ -124,6 +124,8 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("true_support", "N", r.trueSupport),
       HANDOVER_ROBOT_COLUMN("machine", "1", r.machine),
       HANDOVER_ROBOT_COLUMN("hold_reason", "1", r.holdReason),
+      HANDOVER_ROBOT_COLUMN("guard_noise", "N", r.guardNoise),
+      HANDOVER_ROBOT_COLUMN("noise_refusal", "1", r.noiseRefusal),
       HANDOVER_ROBOT_COLUMN("input_valid", "1", r.inputValid),
       HANDOVER_ROBOT_COLUMN("vision_valid", "1", r.visionValid),
       HANDOVER_ROBOT_COLUMN("servo_trajectory_ended", "1", r.servoTrajectoryEnded),

@@ -63,6 +63,9 @@ struct RobotTelemetry {
   std::uint8_t machine = 0;       // which state machine runs: 0 none, 1 H2R, 2 R2H,
                                   // 3 R2R giver, 4 R2R receiver
   std::uint8_t holdReason = 0;    // HoldReason while in a safe hold, 0 otherwise
+  double guardNoise = 0.0;        // N, σ_g: the measured noise on f_z^w and f_pull (SPEC §6;
+                                  // 0 until the run's noise window is over)
+  std::uint8_t noiseRefusal = 0;  // NoiseRefusal: the force σ_g hides (a ForceNoise hold)
   // The FsmInputs of this tick that do not follow from the wrenches and the arm orientation
   // (recorded so that app/recording/replay can drive a fresh machine with them).
   bool inputValid = false;              // FsmInputs::valid (fresh, finite samples, no fault)

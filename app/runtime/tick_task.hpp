@@ -20,8 +20,14 @@ enum class HoldReason : std::uint8_t {
   DeviceFault,     // a device reported a fault or disconnection
   DeadlineMisses,  // the loop missed too many deadlines in a row
   NonFiniteInput,  // a sample or estimate was NaN/∞ for too long
+  ForceNoise,      // SPEC §6 live: the measured force noise hides a force a guard must see
 };
 const char* holdReasonName(HoldReason reason);
+
+// Which force the measured noise hides (a ForceNoise hold): ψ_p (Eqs. 16, 17, 19), or R2H's band
+// (ν_w − ν_s)·|f_z,i^w| between Eqs. 14 and 15.
+enum class NoiseRefusal : std::uint8_t { None, PullThreshold, SharingBand };
+const char* noiseRefusalName(NoiseRefusal refusal);
 
 struct RuntimeEvent {
   enum class Kind : std::uint8_t {

@@ -17,6 +17,7 @@
 #include "control/grip_controller.hpp"
 #include "drivers/sim/sim_world.hpp"
 #include "estimation/grasp_estimator.hpp"
+#include "estimation/sensor_noise.hpp"
 #include "fsm/handover_fsm.hpp"
 #include "runtime/machine_kind.hpp"
 #include "runtime/tick_task.hpp"
@@ -58,6 +59,9 @@ class SimHandoverTask : public TickTask {
   const drivers::sim::SimWorld& world() const { return world_; }
   MachineKind machine(int robot) const { return robots_[robot].machine; }
   HoldReason holdReason(int robot) const { return robots_[robot].hold; }
+  // A ForceNoise hold in words (SPEC §6 live: σ_g, the force it hides, k_n·σ_g, what the robot
+  // does); empty while the robot is not refused.
+  std::string forceNoiseMessage(int robot) const;
   // robots[0]'s camera stage (nullptr unless it servos: H2R or R2R receiver) and its thread
   // (Thread mode).
   SimVisionStage* vision() { return vision_.get(); }
@@ -84,9 +88,17 @@ class SimHandoverTask : public TickTask {
     double trueMinimum = 0.0;
     double nextTrueMinimumAt = 0.0;
     double holdingSince = -1.0;
+    core::SensorNoiseEstimator noise;  // SPEC §6: the run's first fresh samples
+    double guardNoise = 0.0;           // σ_g (N), 0 until the noise window is full
+    NoiseRefusal noiseRefusal = NoiseRefusal::None;
+    bool bandChecked = false;  // R2H: (ν_w − ν_s)·|f_z,i^w| checked once Init acquired it
+    double hiddenForce = 0.0;  // N, the force σ_g hides (ψ_p or the band)
+    double noiseLimit = 0.0;   // N, k_n·σ_g when it was refused
   };
 
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;
+  void checkForceNoise(Robot& robot, bool freshSample, const drivers::FingertipSample& sample,
+                       double period) noexcept;
   core::fsm::FsmOutput stepMachine(Robot& robot, const core::fsm::FsmInputs& inputs) noexcept;
   void setHold(int index, HoldReason reason) noexcept;
   bool cameraServoing(const Robot& robot) const noexcept;

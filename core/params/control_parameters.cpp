@@ -51,6 +51,8 @@ constexpr std::array kBindings{
     ParameterBinding{"fsm.release_cue_time", &ControlParameters::releaseCueTime},
     ParameterBinding{"sensor.force_noise", &ControlParameters::forceNoise},
     ParameterBinding{"sensor.guard_filter_time", &ControlParameters::guardFilterTime},
+    ParameterBinding{"sensor.noise_window", &ControlParameters::noiseWindow},
+    ParameterBinding{"sensor.noise_margin", &ControlParameters::noiseMargin},
 };
 
 }  // namespace

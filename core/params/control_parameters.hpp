@@ -66,6 +66,9 @@ struct ControlParameters {
   // sensing
   double forceNoise = 0.2;         // N, fingertip force error (for the ν_w − ν_s check)
   double guardFilterTime = 0.025;  // s, low-pass of f_z^w and f_pull read by the guards
+  double noiseWindow = 0.2;        // s, T_n: a run's first fresh samples, for the noise estimate
+  double noiseMargin = 3.0;        // k_n: ψ_p and (ν_w − ν_s)·|f_z,i^w| must exceed k_n·σ_g
+                                   // (σ_g the guard signals' noise; 0: not checked)
 };
 
 struct ParameterBinding {

@@ -36,13 +36,16 @@ handover_add_gtest(test_seed_batch SOURCES test_seed_batch.cpp LIBS handover_hea
 # Bumps by a hand that does not hold the object, in Wait and while sharing (issue 12).
 handover_add_gtest(test_disturbances SOURCES test_disturbances.cpp LIBS handover_app)
 
+# SPEC §6 live: the measured fingertip noise refuses the handover or keeps the object (issue 12).
+handover_add_gtest(test_force_noise SOURCES test_force_noise.cpp LIBS handover_app)
+
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
 handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)
 
 # The task's camera servo (H2R, R2R receiver) loads the objects' target images (rendered at
 # build time).
 foreach(test_target test_end_to_end test_headless_cli test_record_replay_sim test_task_allocation
-        explore_e2e test_replay_cli test_batch test_task_watchdog test_seed_batch)
+        explore_e2e test_replay_cli test_batch test_task_watchdog test_seed_batch test_force_noise)
   add_dependencies(${test_target} handover_object_targets)
 endforeach()
 

@@ -1,0 +1,48 @@
+// The fingertips' force bias and noise over a run's first samples, and the noise of the guards'
+// signals (SPEC §6).
+#include "estimation/sensor_noise.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace handover::core {
+
+void SensorNoiseEstimator::reset(int windowSamples) {
+  window_ = std::max(windowSamples, 2);
+  for (int f = 0; f < 2; ++f) {
+    sum_[f].setZero();
+    differenceSquares_[f].setZero();
+    previous_[f].setZero();
+  }
+  estimate_ = SensorNoiseEstimate{};
+}
+
+void SensorNoiseEstimator::add(const Wrench& finger0, const Wrench& finger1) noexcept {
+  if (estimate_.ready) return;
+  const std::array<const Eigen::Vector3d*, 2> forces{&finger0.force, &finger1.force};
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Vector3d& x = *forces[f];
+    if (estimate_.samples > 0) differenceSquares_[f] += (x - previous_[f]).cwiseAbs2();
+    sum_[f] += x;
+    previous_[f] = x;
+  }
+  const int n = ++estimate_.samples;
+  double largest = 0.0;
+  for (int f = 0; f < 2; ++f) {
+    estimate_.forceBias[f] = sum_[f] / n;
+    estimate_.forceSigma[f] = Eigen::Vector3d::Zero();
+    if (n > 1) estimate_.forceSigma[f] = (differenceSquares_[f] / (2.0 * (n - 1))).cwiseSqrt();
+    largest = std::max(largest, estimate_.forceSigma[f].maxCoeff());
+  }
+  estimate_.largestForceSigma = largest;
+  estimate_.ready = n >= window_;
+}
+
+double guardSignalNoise(double forceSigma, double filterTime, double period) {
+  const double summed = std::sqrt(2.0) * forceSigma;
+  if (!(filterTime > 0.0) || !(period > 0.0)) return summed;
+  const double alpha = 1.0 - std::exp(-period / filterTime);
+  return summed * std::sqrt(alpha / (2.0 - alpha));
+}
+
+}  // namespace handover::core
