@@ -52,9 +52,15 @@ struct ObserverModel {
     return {x.zeta + (b1 * a22 - a12 * b2) / det, x.omega + (a11 * b2 - a21 * b1) / det};
   }
 
-  // Largest rate of the linearised step, for choosing the substeps.
+  // Largest rate of the linearised step over the step, for choosing the substeps. Eq. 9's rate
+  // σ0/g·|ω| grows with ω, and within one step ω can rise to about its quasi-steady value
+  // (|y| + g)/σ1 (the bristle force σ0·ζ stays near the dry friction g): the rate at that speed,
+  // not at the step's start — with the start's, a step that began near rest while the load left
+  // the limit surface was taken by an unstable RK4 and ω ran to 1e40 and beyond.
   double stiffnessRate(const ObserverState& x) const {
-    return gain * viscous + stiffness / bound * std::abs(x.omega) + std::sqrt(gain * stiffness);
+    const double reach = std::max(std::abs(x.omega),
+                                  (std::abs(torque) + bound) / std::max(viscous, 1e-12));
+    return gain * viscous + stiffness / bound * reach + std::sqrt(gain * stiffness);
   }
 };
 

@@ -1,10 +1,12 @@
 // Slipping-velocity observer, Eqs. 9–11: at rest inside the limit surface, slip outside it,
-// stiff far-CoR loads, accuracy of the integration and the reset on non-finite values.
+// stiff far-CoR loads, accuracy of the integration, noise-sized loads, and the reset on
+// non-finite values.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 
 #include "contact/limit_surface.hpp"
 #include "estimation/slip_observer.hpp"
@@ -105,6 +107,28 @@ TEST(SlipObserver, LoopRateIntegrationAgreesWithAFineReference) {
   }
   EXPECT_NEAR(atLoopRate.slipVelocity(), reference.slipVelocity(),
               0.01 * std::abs(reference.slipVelocity()));
+}
+
+// Noise-sized loads (a fingertip that reads only noise: g near its floor, y jumping in and out
+// of the limit surface every sample) never make ω run away: it stays within its quasi-steady
+// bound (|y| + g)/σ1. With the substeps chosen for the step's start, one step from near rest
+// took ω to 70 rad/s and a few more to 1e189.
+TEST(SlipObserver, NoiseSizedLoadsNeverMakeTheSlipVelocityRunAway) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double boundScale = std::pow(10.0, -3.0 + 2.0 * unit(rng));   // 1e-3 … 0.1 N·m
+    const double torqueScale = std::pow(10.0, -3.0 + 2.0 * unit(rng));  // 1e-3 … 0.1 N·m
+    const double viscous = std::pow(10.0, -4.0 + 3.0 * unit(rng));      // 1e-4 … 0.1
+    SlipObserver observer;
+    const double limit = (torqueScale + boundScale) / viscous;
+    for (int k = 0; k < 500; ++k) {
+      const SlipObserverInput input{boundScale * unit(rng), torqueScale * (2.0 * unit(rng) - 1.0),
+                                    viscous};
+      ASSERT_EQ(observer.step(input, 0.002), SlipObserverStatus::Ok) << trial << " " << k;
+      ASSERT_LE(std::abs(observer.slipVelocity()), 1.5 * limit) << trial << " " << k;
+    }
+  }
 }
 
 TEST(SlipObserver, NonFiniteInputResetsAndReports) {
