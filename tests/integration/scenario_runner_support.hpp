@@ -20,6 +20,7 @@ struct ScenarioRun {
   std::vector<TelemetryRecord> records;  // decimated: every `keepEvery`-th tick
   bool dropped = false;
   double endTime = 0.0;
+  std::vector<std::string> forceNoiseMessages;  // SimHandoverTask::forceNoiseMessage per robot
 };
 
 inline drivers::sim::ScenarioSpec shippedScenario(const std::string& name) {
@@ -29,14 +30,17 @@ inline drivers::sim::ScenarioSpec shippedScenario(const std::string& name) {
       resources.filePath(QStringLiteral("scenarios/") + QString::fromStdString(name)), objects);
 }
 
-// R2H of the shipped object A scenario from the robot already holding the bottle (no camera
-// phase), `duration` seconds: the short live run of the window's tests and benchmarks.
-inline drivers::sim::ScenarioSpec r2hFromHoldingScenario(double duration) {
-  drivers::sim::ScenarioSpec spec = shippedScenario("h2r_r2h_object_A.json");
+// R2H of a shipped H2R → R2H scenario (object A's by default) from the robot already holding
+// the object with `initialGrip` (no camera phase), `duration` seconds: the short live run of the
+// window's tests and benchmarks.
+inline drivers::sim::ScenarioSpec r2hFromHoldingScenario(
+    double duration, const std::string& scenario = "h2r_r2h_object_A.json",
+    double initialGrip = 6.0) {
+  drivers::sim::ScenarioSpec spec = shippedScenario(scenario);
   spec.task = drivers::sim::TaskKind::R2H;
   spec.giver.enabled = false;
   spec.robots[0].startsHolding = true;
-  spec.robots[0].initialGrip = 6.0;
+  spec.robots[0].initialGrip = initialGrip;
   spec.robots[0].startOffset.setZero();
   spec.duration = duration;
   return spec;
@@ -69,6 +73,9 @@ inline ScenarioRun runScenario(const drivers::sim::ScenarioSpec& spec,
   }
   run.dropped = task.world().truth().dropped;
   run.endTime = task.time();
+  for (int r = 0; r < static_cast<int>(spec.robots.size()); ++r) {
+    run.forceNoiseMessages.push_back(task.forceNoiseMessage(r));
+  }
   return run;
 }
 

@@ -25,44 +25,7 @@ void setForceNoise(drivers::sim::ScenarioSpec& spec, double sigma) {
 
 // The R2H of box C from the robot already holding it (no camera phase).
 drivers::sim::ScenarioSpec r2hOfBoxC(double duration) {
-  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_C.json");
-  spec.task = drivers::sim::TaskKind::R2H;
-  spec.giver.enabled = false;
-  spec.robots[0].startsHolding = true;
-  spec.robots[0].initialGrip = 4.0;
-  spec.robots[0].startOffset.setZero();
-  spec.duration = duration;
-  return spec;
-}
-
-struct RunWithMessage {
-  testing::ScenarioRun run;
-  std::string message;  // SimHandoverTask::forceNoiseMessage(0) at the end
-};
-
-RunWithMessage runWithMessage(const drivers::sim::ScenarioSpec& spec,
-                              const core::ControlParameters& parameters) {
-  RunWithMessage out;
-  static const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
-  SimHandoverTask task(spec, parameters, curves);
-  task.setEventSink(
-      [](void* context, const RuntimeEvent& event) {
-        static_cast<testing::ScenarioRun*>(context)->events.push_back(event);
-        return true;
-      },
-      &out.run);
-  TickContext context;
-  context.period = 1.0 / parameters.loopRate;
-  TelemetryRecord record;
-  while (!task.finished()) {
-    task.tick(context, record);
-    if (context.tick % 10 == 0) out.run.records.push_back(record);
-    task.betweenTicks();
-    ++context.tick;
-  }
-  out.run.dropped = task.world().truth().dropped;
-  out.message = task.forceNoiseMessage(0);
-  return out;
+  return testing::r2hFromHoldingScenario(duration, "h2r_r2h_object_C.json", 4.0);
 }
 
 TEST(ForceNoise, NoiseThatHidesThePullThresholdKeepsH2rFromStarting) {
@@ -70,8 +33,8 @@ TEST(ForceNoise, NoiseThatHidesThePullThresholdKeepsH2rFromStarting) {
   setForceNoise(spec, 2.0);
   spec.duration = 1.5;
   const core::ControlParameters parameters = testing::defaultParameters();
-  const RunWithMessage result = runWithMessage(spec, parameters);
-  const testing::ScenarioRun& run = result.run;
+  const testing::ScenarioRun run = testing::runScenario(spec, parameters);
+  const std::string& message = run.forceNoiseMessages.at(0);
   EXPECT_FALSE(run.dropped);
   double heldFrom = -1.0;
   for (const TelemetryRecord& r : run.records) {
@@ -96,16 +59,16 @@ TEST(ForceNoise, NoiseThatHidesThePullThresholdKeepsH2rFromStarting) {
                 (e.kind == RuntimeEvent::Kind::HoldEntered && e.reason == HoldReason::ForceNoise);
   }
   EXPECT_TRUE(holdEvent);
-  EXPECT_NE(result.message.find("psi_p = 0.600 N"), std::string::npos) << result.message;
-  EXPECT_NE(result.message.find("does not start"), std::string::npos) << result.message;
+  EXPECT_NE(message.find("psi_p = 0.600 N"), std::string::npos) << message;
+  EXPECT_NE(message.find("does not start"), std::string::npos) << message;
 
   // With the check off (k_n = 0) the noise is measured and shown, and nothing is refused.
   core::ControlParameters off = parameters;
   off.noiseMargin = 0.0;
   spec.duration = 0.5;
-  const RunWithMessage unchecked = runWithMessage(spec, off);
-  EXPECT_TRUE(unchecked.message.empty());
-  const RobotTelemetry& last = unchecked.run.records.back().robots[0];
+  const testing::ScenarioRun unchecked = testing::runScenario(spec, off);
+  EXPECT_TRUE(unchecked.forceNoiseMessages.at(0).empty());
+  const RobotTelemetry& last = unchecked.records.back().robots[0];
   EXPECT_EQ(last.holdReason, 0u);
   EXPECT_NEAR(last.guardNoise, 0.55, 0.1);
 }
@@ -113,8 +76,8 @@ TEST(ForceNoise, NoiseThatHidesThePullThresholdKeepsH2rFromStarting) {
 TEST(ForceNoise, NoiseThatHidesTheSharingBandMakesR2hKeepTheObject) {
   drivers::sim::ScenarioSpec spec = r2hOfBoxC(14.0);  // shares at 6 and 10 s, pulls at 11.5 s
   setForceNoise(spec, 0.55);
-  const RunWithMessage result = runWithMessage(spec, testing::defaultParameters());
-  const testing::ScenarioRun& run = result.run;
+  const testing::ScenarioRun run = testing::runScenario(spec, testing::defaultParameters());
+  const std::string& message = run.forceNoiseMessages.at(0);
   EXPECT_FALSE(run.dropped);
   bool refused = false;
   for (const TelemetryRecord& r : run.records) {
@@ -139,19 +102,19 @@ TEST(ForceNoise, NoiseThatHidesTheSharingBandMakesR2hKeepTheObject) {
   }
   EXPECT_GT(support, 0.3 * spec.object.mass * 9.81);
   EXPECT_GT(pull, 1.0);
-  EXPECT_NE(result.message.find("(nu_w - nu_s)*|f_z,i^w|"), std::string::npos) << result.message;
-  EXPECT_NE(result.message.find("keeps the object"), std::string::npos) << result.message;
+  EXPECT_NE(message.find("(nu_w - nu_s)*|f_z,i^w|"), std::string::npos) << message;
+  EXPECT_NE(message.find("keeps the object"), std::string::npos) << message;
 }
 
 TEST(ForceNoise, TheShippedNoiseIsMeasuredAndRefusesNothing) {
   // The same R2H of the lightest object (the smallest band) with the shipped 0.2 N: the partner's
   // pull releases it.
   drivers::sim::ScenarioSpec spec = r2hOfBoxC(14.0);
-  const RunWithMessage result = runWithMessage(spec, testing::defaultParameters());
-  EXPECT_TRUE(result.message.empty()) << result.message;
-  EXPECT_FALSE(result.run.dropped);
+  const testing::ScenarioRun run = testing::runScenario(spec, testing::defaultParameters());
+  EXPECT_TRUE(run.forceNoiseMessages.at(0).empty()) << run.forceNoiseMessages.at(0);
+  EXPECT_FALSE(run.dropped);
   bool waited = false, released = false;
-  for (const TelemetryRecord& r : result.run.records) {
+  for (const TelemetryRecord& r : run.records) {
     const RobotTelemetry& robot = r.robots[0];
     EXPECT_NE(robot.holdReason, kForceNoise) << r.time;
     waited = waited || robot.fsmState == static_cast<std::uint8_t>(R2hState::Wait);

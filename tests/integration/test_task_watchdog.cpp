@@ -27,12 +27,7 @@ using Injection = std::function<void(SimHandoverTask&, TickContext&)>;
 
 WatchdogRun runWithFault(const Injection& inject, double length, const Injection& clear = nullptr,
                          double clearAfter = 1e9) {
-  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
-  spec.task = drivers::sim::TaskKind::R2H;
-  spec.giver.enabled = false;
-  spec.robots[0].startsHolding = true;
-  spec.robots[0].initialGrip = 6.0;
-  spec.robots[0].startOffset.setZero();
+  drivers::sim::ScenarioSpec spec = testing::r2hFromHoldingScenario(60.0);
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   SimHandoverTask task(spec, testing::defaultParameters(), curves);
   WatchdogRun run;
