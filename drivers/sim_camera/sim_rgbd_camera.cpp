@@ -28,11 +28,11 @@ struct SimRgbdCamera::FacePlane {
 
 namespace {
 
-// Sizes of the noise tables (see the header): 256 KiB of colour offsets (a 640-pixel row takes
-// 2.5 KiB of it, from one of 2^16 starts) and 2^16 depth offsets: with the image, within a core's
-// cache.
-constexpr std::size_t kColourNoiseBytes = std::size_t{1} << 18;
-constexpr std::size_t kDepthNoiseSamples = std::size_t{1} << 16;
+// Sizes of the noise tables (see the header): 1 MiB of colour offsets (a 640-pixel row takes
+// 2.5 KiB of it, from one of 2^18 starts; a 640 × 480 frame draws 1.2 MiB, so its rows seldom
+// share noise) and 2^18 depth offsets.
+constexpr std::size_t kColourNoiseBytes = std::size_t{1} << 20;
+constexpr std::size_t kDepthNoiseSamples = std::size_t{1} << 18;
 
 // N(0, 1) samples shared by every camera of the process (drawn once, with a fixed seed: a
 // camera's own seed picks the rows' starts); a study builds a camera per run.
@@ -40,7 +40,7 @@ const std::vector<float>& standardNormalSamples() {
   static const std::vector<float> samples = [] {
     std::mt19937 rng(0x5eed);
     std::normal_distribution<float> n01(0.0f, 1.0f);
-    std::vector<float> out(std::size_t{1} << 20);
+    std::vector<float> out(std::size_t{1} << 21);
     for (float& v : out) v = n01(rng);
     return out;
   }();

@@ -185,7 +185,7 @@ TEST_F(ConfigFiles, SchemaErrorsNameFileKeyValueAndRange) {
                 entries.removeLast();
                 r["parameters"] = entries;
               }),
-              AllOf(HasSubstr("sensor.guard_filter_time"), HasSubstr("is missing")));
+              AllOf(HasSubstr("sensor.noise_margin"), HasSubstr("is missing")));
   EXPECT_THAT(schemaError([](QJsonObject& r) { r["version"] = 2; }),
               AllOf(HasSubstr("version"), HasSubstr("not supported")));
   EXPECT_THAT(schemaError([](QJsonObject& r) { r.remove("parameters"); }),

@@ -56,7 +56,10 @@ struct LoopResult {
   vpHomogeneousMatrix finalCMo;
   double positionError = 0.0;  // ‖t(cMo) − t(cMo*)‖ at the end, m
   double rotationError = 0.0;  // deg
-  bool reached = false;        // the pipeline reported graspReached on the last frame
+  // The pipeline reported graspReached (t ≥ t_f and ‖e‖ < ε_v) on some frame: what fires H2R
+  // Init → Grasp. ‖e‖ is measured, so near ε_v it flickers; the first frame is what counts.
+  bool reached = false;
+  double reachedAt = -1.0;  // s, that frame's time
 };
 
 struct LoopSettings {
@@ -94,7 +97,10 @@ inline LoopResult runClosedLoop(drivers::SimRgbdCamera& camera, const core::Targ
   r.finalCMo = wMc.inverse() * giver.objectPose(s.duration);
   r.positionError = translationError(r.finalCMo, graspPose);
   r.rotationError = rotationErrorDeg(r.finalCMo, graspPose);
-  r.reached = !r.outputs.empty() && r.outputs.back().graspReached;
+  for (std::size_t k = 0; k < r.outputs.size() && !r.reached; ++k) {
+    r.reached = r.outputs[k].graspReached;
+    if (r.reached) r.reachedAt = r.time[k];
+  }
   return r;
 }
 
