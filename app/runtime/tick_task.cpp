@@ -1,4 +1,4 @@
-// Names of the safe-hold reasons and of the force a ForceNoise hold found lost in the noise.
+// Names of the safe-hold reasons.
 #include "runtime/tick_task.hpp"
 
 namespace handover::app {
@@ -21,18 +21,6 @@ const char* holdReasonName(HoldReason reason) {
       return "non-finite input";
     case HoldReason::ForceNoise:
       return "force noise";
-  }
-  return "unknown";
-}
-
-const char* noiseRefusalName(NoiseRefusal refusal) {
-  switch (refusal) {
-    case NoiseRefusal::None:
-      return "none";
-    case NoiseRefusal::PullThreshold:
-      return "psi_p";
-    case NoiseRefusal::SharingBand:
-      return "(nu_w - nu_s)*|f_z,i^w|";
   }
   return "unknown";
 }

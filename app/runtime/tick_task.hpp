@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "estimation/sensor_noise.hpp"
 #include "fsm/fsm_types.hpp"
 #include "params/control_parameters.hpp"
 #include "runtime/telemetry.hpp"
@@ -24,10 +25,8 @@ enum class HoldReason : std::uint8_t {
 };
 const char* holdReasonName(HoldReason reason);
 
-// Which force the measured noise hides (a ForceNoise hold): ψ_p (Eqs. 16, 17, 19), or R2H's band
-// (ν_w − ν_s)·|f_z,i^w| between Eqs. 14 and 15.
-enum class NoiseRefusal : std::uint8_t { None, PullThreshold, SharingBand };
-const char* noiseRefusalName(NoiseRefusal refusal);
+// Which force the measured noise hides in a ForceNoise hold (core/estimation/sensor_noise).
+using core::NoiseRefusal;
 
 struct RuntimeEvent {
   enum class Kind : std::uint8_t {

@@ -91,7 +91,7 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
     Robot& robot = robots_[i];
     robot.estimator = std::make_unique<core::GraspEstimator>(
         *curves_, estimatorParameters(parameters, spec, scenario.object.width));
-    robot.noise.reset(static_cast<int>(std::lround(parameters.noiseWindow * parameters.loopRate)));
+    robot.noiseCheck.reset(parameters);
     graspPoints_[i] = spec.graspPoint;
   }
   switch (scenario.task) {
@@ -240,50 +240,17 @@ core::fsm::FsmOutput SimHandoverTask::stepMachine(Robot& robot,
   return hold;
 }
 
-// SPEC §6 checked live: the fingertips' force noise over the run's first fresh samples (T_n),
-// the noise σ_g it leaves on the guards' f_z^w and f_pull, then ψ_p — and for R2H, once Init has
-// acquired f_z,i^w, the band (ν_w − ν_s)·|f_z,i^w| of Eqs. 14–15 — against k_n·σ_g. A force the
-// noise hides refuses the robot (ForceNoise hold): it does not start the handover, or keeps the
-// object.
-void SimHandoverTask::checkForceNoise(Robot& robot, bool freshSample,
-                                      const drivers::FingertipSample& sample,
-                                      double period) noexcept {
-  if (freshSample) robot.noise.add(sample.fingers[0], sample.fingers[1]);
-  const core::SensorNoiseEstimate& noise = robot.noise.estimate();
-  if (!noise.ready) return;
-  robot.guardNoise =
-      core::guardSignalNoise(noise.largestForceSigma, parameters_.guardFilterTime, period);
-  if (parameters_.noiseMargin <= 0.0) return;  // measured and shown, not checked
-  const double limit = parameters_.noiseMargin * robot.guardNoise;
-  if (robot.noiseRefusal == NoiseRefusal::None && !(parameters_.pullThreshold > limit)) {
-    robot.noiseRefusal = NoiseRefusal::PullThreshold;
-    robot.hiddenForce = parameters_.pullThreshold;
-    robot.noiseLimit = limit;
-  }
-  if (robot.machine == MachineKind::R2H && !robot.bandChecked &&
-      robot.r2h.state() != core::fsm::R2hState::Init) {
-    robot.bandChecked = true;
-    const double band = (parameters_.withdrawRatio - parameters_.shareRatio) *
-                        std::abs(robot.r2h.initialVerticalForce());
-    if (robot.noiseRefusal == NoiseRefusal::None && !(band > limit)) {
-      robot.noiseRefusal = NoiseRefusal::SharingBand;
-      robot.hiddenForce = band;
-      robot.noiseLimit = limit;
-    }
-  }
-}
-
 std::string SimHandoverTask::forceNoiseMessage(int index) const {
-  const Robot& robot = robots_[index];
-  if (robot.noiseRefusal == NoiseRefusal::None) return {};
+  const core::ForceNoiseCheck& check = robots_[index].noiseCheck;
+  if (check.refusal() == NoiseRefusal::None) return {};
   char text[400];
-  const bool pull = robot.noiseRefusal == NoiseRefusal::PullThreshold;
+  const bool pull = check.refusal() == NoiseRefusal::PullThreshold;
   std::snprintf(text, sizeof text,
                 "robot %d holds (force noise): its fingertips' noise leaves sigma_g = %.3f N on "
                 "f_z^w and f_pull, which hides %s = %.3f N; a guard needs more than "
                 "k_n*sigma_g = %.3f N (sensor.noise_margin %.2f) — %s",
-                index, robot.guardNoise, noiseRefusalName(robot.noiseRefusal), robot.hiddenForce,
-                robot.noiseLimit, parameters_.noiseMargin,
+                index, check.guardNoise(), core::noiseRefusalName(check.refusal()),
+                check.hiddenForce(), check.limit(), parameters_.noiseMargin,
                 pull ? "the handover does not start" : "it keeps the object");
   return text;
 }
@@ -302,7 +269,14 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   robot.lastSequence = sample.sequence;
   const bool finite = finiteWrench(sample.fingers[0]) && finiteWrench(sample.fingers[1]);
   robot.nonFiniteTicks = finite ? 0 : robot.nonFiniteTicks + 1;
-  checkForceNoise(robot, freshSample && finite, sample, context.period);
+  // SPEC §6 checked live (core::ForceNoiseCheck): the run's first T_n of fresh samples, then
+  // ψ_p — and for R2H, once Init has acquired f_z,i^w, the band of Eqs. 14–15 — against k_n·σ_g.
+  const bool countNoise = freshSample && finite;
+  robot.noiseCheck.step(countNoise ? &sample.fingers[0] : nullptr,
+                        countNoise ? &sample.fingers[1] : nullptr, parameters_, context.period);
+  if (robot.machine == MachineKind::R2H && robot.r2h.state() != core::fsm::R2hState::Init) {
+    robot.noiseCheck.checkSharingBand(robot.r2h.initialVerticalForce(), parameters_);
+  }
   HoldReason reason = HoldReason::None;
   if (emergencyStop_) {
     reason = HoldReason::EmergencyStop;
@@ -317,7 +291,7 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
     reason = HoldReason::DeadlineMisses;
   } else if (robot.nonFiniteTicks > options_.staleTicks) {
     reason = HoldReason::NonFiniteInput;
-  } else if (robot.noiseRefusal != NoiseRefusal::None) {
+  } else if (robot.noiseCheck.refusal() != NoiseRefusal::None) {
     reason = HoldReason::ForceNoise;  // latched: the measured noise stays what it was
   }
   setHold(index, reason);
@@ -511,8 +485,8 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   }
   out.machine = static_cast<std::uint8_t>(robot.machine);
   out.holdReason = static_cast<std::uint8_t>(robot.hold);
-  out.guardNoise = robot.guardNoise;
-  out.noiseRefusal = static_cast<std::uint8_t>(robot.noiseRefusal);
+  out.guardNoise = robot.noiseCheck.guardNoise();
+  out.noiseRefusal = static_cast<std::uint8_t>(robot.noiseCheck.refusal());
   out.gripMode = static_cast<std::uint8_t>(grip.mode);
   out.armMotion = static_cast<std::uint8_t>(decision.arm.kind);
   out.servoEnabled = decision.servoEnabled;

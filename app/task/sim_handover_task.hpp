@@ -88,17 +88,10 @@ class SimHandoverTask : public TickTask {
     double trueMinimum = 0.0;
     double nextTrueMinimumAt = 0.0;
     double holdingSince = -1.0;
-    core::SensorNoiseEstimator noise;  // SPEC §6: the run's first fresh samples
-    double guardNoise = 0.0;           // σ_g (N), 0 until the noise window is full
-    NoiseRefusal noiseRefusal = NoiseRefusal::None;
-    bool bandChecked = false;  // R2H: (ν_w − ν_s)·|f_z,i^w| checked once Init acquired it
-    double hiddenForce = 0.0;  // N, the force σ_g hides (ψ_p or the band)
-    double noiseLimit = 0.0;   // N, k_n·σ_g when it was refused
+    core::ForceNoiseCheck noiseCheck;  // SPEC §6 live: a refusal holds the robot (ForceNoise)
   };
 
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;
-  void checkForceNoise(Robot& robot, bool freshSample, const drivers::FingertipSample& sample,
-                       double period) noexcept;
   core::fsm::FsmOutput stepMachine(Robot& robot, const core::fsm::FsmInputs& inputs) noexcept;
   void setHold(int index, HoldReason reason) noexcept;
   bool cameraServoing(const Robot& robot) const noexcept;

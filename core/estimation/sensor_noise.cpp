@@ -45,4 +45,53 @@ double guardSignalNoise(double forceSigma, double filterTime, double period) {
   return summed * std::sqrt(alpha / (2.0 - alpha));
 }
 
+const char* noiseRefusalName(NoiseRefusal refusal) {
+  switch (refusal) {
+    case NoiseRefusal::None:
+      return "none";
+    case NoiseRefusal::PullThreshold:
+      return "psi_p";
+    case NoiseRefusal::SharingBand:
+      return "(nu_w - nu_s)*|f_z,i^w|";
+  }
+  return "unknown";
+}
+
+void ForceNoiseCheck::reset(const ControlParameters& p) {
+  estimator_.reset(static_cast<int>(std::lround(p.noiseWindow * p.loopRate)));
+  guardNoise_ = 0.0;
+  refusal_ = NoiseRefusal::None;
+  hiddenForce_ = 0.0;
+  limit_ = 0.0;
+  bandChecked_ = false;
+}
+
+void ForceNoiseCheck::refuse(NoiseRefusal refusal, double force, double limit) noexcept {
+  if (refusal_ != NoiseRefusal::None) return;
+  refusal_ = refusal;
+  hiddenForce_ = force;
+  limit_ = limit;
+}
+
+void ForceNoiseCheck::step(const Wrench* finger0, const Wrench* finger1, const ControlParameters& p,
+                           double period) noexcept {
+  if (finger0 != nullptr && finger1 != nullptr) estimator_.add(*finger0, *finger1);
+  const SensorNoiseEstimate& noise = estimator_.estimate();
+  if (!noise.ready) return;
+  guardNoise_ = guardSignalNoise(noise.largestForceSigma, p.guardFilterTime, period);
+  if (p.noiseMargin <= 0.0) return;  // measured and shown, not checked
+  const double limit = p.noiseMargin * guardNoise_;
+  if (!(p.pullThreshold > limit)) refuse(NoiseRefusal::PullThreshold, p.pullThreshold, limit);
+}
+
+void ForceNoiseCheck::checkSharingBand(double initialVerticalForce,
+                                       const ControlParameters& p) noexcept {
+  if (bandChecked_ || !estimator_.estimate().ready) return;
+  bandChecked_ = true;
+  if (p.noiseMargin <= 0.0) return;
+  const double band = (p.withdrawRatio - p.shareRatio) * std::abs(initialVerticalForce);
+  const double limit = p.noiseMargin * guardNoise_;
+  if (!(band > limit)) refuse(NoiseRefusal::SharingBand, band, limit);
+}
+
 }  // namespace handover::core

@@ -1,11 +1,13 @@
 // SPEC §6's constraint checked live: the fingertips' force noise, estimated from a run's first
-// samples (while the bias is taken), and the noise it leaves on the signals the guards compare
-// with ψ_p and (ν_w − ν_s)·|f_z,i^w|.
+// samples (while the bias is taken), the noise it leaves on the signals the guards compare with
+// ψ_p and (ν_w − ν_s)·|f_z,i^w|, and the check of those two forces against it.
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "grasp/grasp_wrench.hpp"
+#include "params/control_parameters.hpp"
 
 namespace handover::core {
 
@@ -42,5 +44,41 @@ class SensorNoiseEstimator {
 // fingertips' forces (√2·σ_f), through the guards' first-order low-pass (time constant τ, ticks
 // of period T: α = 1 − e^(−T/τ), variance gain α/(2 − α); τ ≤ 0: unfiltered).
 double guardSignalNoise(double forceSigma, double filterTime, double period);
+
+// Which force the measured noise hides: ψ_p (Eqs. 16, 17, 19), or R2H's band
+// (ν_w − ν_s)·|f_z,i^w| between Eqs. 14 and 15.
+enum class NoiseRefusal : std::uint8_t { None, PullThreshold, SharingBand };
+const char* noiseRefusalName(NoiseRefusal refusal);
+
+// SPEC §6's constraint checked on the measured noise: over the window (T_n of fresh samples) the
+// noise, then ψ_p — and, once R2H's Init has acquired f_z,i^w, its band — against k_n·σ_g. The
+// first force found hidden stays the verdict (the noise measured stays what it was). k_n ≤ 0:
+// σ_g measured, nothing refused. Fixed storage: every call is allocation-free.
+class ForceNoiseCheck {
+ public:
+  void reset(const ControlParameters& p);  // the window: T_n at the loop rate
+  // One tick: a fresh, finite sample (or none), the tick period.
+  void step(const Wrench* finger0, const Wrench* finger1, const ControlParameters& p,
+            double period) noexcept;
+  // R2H: f_z,i^w has been acquired (checked once, after the window).
+  void checkSharingBand(double initialVerticalForce, const ControlParameters& p) noexcept;
+
+  const SensorNoiseEstimate& noise() const noexcept { return estimator_.estimate(); }
+  double guardNoise() const noexcept { return guardNoise_; }  // σ_g (N), 0 until the window ends
+  NoiseRefusal refusal() const noexcept { return refusal_; }
+  double hiddenForce() const noexcept { return hiddenForce_; }  // N, the force σ_g hides
+  double limit() const noexcept { return limit_; }              // N, k_n·σ_g at the refusal
+  bool sharingBandChecked() const noexcept { return bandChecked_; }
+
+ private:
+  void refuse(NoiseRefusal refusal, double force, double limit) noexcept;
+
+  SensorNoiseEstimator estimator_;
+  double guardNoise_ = 0.0;
+  NoiseRefusal refusal_ = NoiseRefusal::None;
+  double hiddenForce_ = 0.0;
+  double limit_ = 0.0;
+  bool bandChecked_ = false;
+};
 
 }  // namespace handover::core

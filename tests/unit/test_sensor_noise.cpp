@@ -1,7 +1,7 @@
 // SPEC §6 checked live, the core part: the fingertips' force bias and noise over a window of
 // samples (successive differences: a slowly changing load does not count as noise), and the
 // noise σ_g that is left on the guards' f_z^w and f_pull — checked against the grasp estimator's
-// own guard filter.
+// own guard filter —, and the check's verdict.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,6 +89,63 @@ TEST(SensorNoise, GuardSignalNoiseIsTheSpreadOfTheEstimatorsGuardLoad) {
   EXPECT_NEAR(pullSpread, predicted, 0.1 * predicted);
   EXPECT_NEAR(zSpread, predicted, 0.1 * predicted);
   EXPECT_DOUBLE_EQ(guardSignalNoise(kSigma, 0.0, kPeriod), std::sqrt(2.0) * kSigma);  // no filter
+}
+
+// The verdict: nothing before the window ends; ψ_p refused when k_n·σ_g reaches it; otherwise the
+// R2H band, once, when f_z,i^w is known; the first verdict stays; k_n = 0 measures only.
+TEST(SensorNoise, ForceNoiseCheckRefusesTheFirstForceTheNoiseHides) {
+  ControlParameters p;  // ψ_p 0.6 N, ν_w − ν_s = 0.48, k_n 3, T_n 0.2 s at 500 Hz: 100 samples
+  std::mt19937 rng(11);
+  const auto run = [&](ForceNoiseCheck& check, double sigma, int samples,
+                       const ControlParameters& q) {
+    std::normal_distribution<double> noise(0.0, sigma);
+    for (int k = 0; k < samples; ++k) {
+      Wrench f0, f1;
+      for (int a = 0; a < 3; ++a) {
+        f0.force[a] = noise(rng);
+        f1.force[a] = noise(rng);
+      }
+      check.step(&f0, &f1, q, 0.002);
+      check.step(nullptr, nullptr, q, 0.002);  // a tick without a fresh sample counts nothing
+    }
+  };
+  ForceNoiseCheck loud;
+  loud.reset(p);
+  run(loud, 2.0, 99, p);
+  EXPECT_EQ(loud.guardNoise(), 0.0);
+  EXPECT_EQ(loud.refusal(), NoiseRefusal::None);
+  run(loud, 2.0, 1, p);
+  EXPECT_NEAR(loud.guardNoise(), guardSignalNoise(2.0, p.guardFilterTime, 0.002), 0.15);
+  EXPECT_EQ(loud.refusal(), NoiseRefusal::PullThreshold);
+  EXPECT_DOUBLE_EQ(loud.hiddenForce(), p.pullThreshold);
+  EXPECT_DOUBLE_EQ(loud.limit(), p.noiseMargin * loud.guardNoise());
+  loud.checkSharingBand(-0.5, p);
+  EXPECT_EQ(loud.refusal(), NoiseRefusal::PullThreshold);  // the first verdict stays
+
+  // 0.55 N: ψ_p passes (3σ_g ≈ 0.46 N), a 0.8 N weight's band (0.38 N) does not, a 2.8 N one's
+  // does.
+  ForceNoiseCheck light, heavy;
+  light.reset(p);
+  heavy.reset(p);
+  light.checkSharingBand(-0.8, p);  // before the window: not yet checked
+  EXPECT_FALSE(light.sharingBandChecked());
+  run(light, 0.55, 100, p);
+  run(heavy, 0.55, 100, p);
+  EXPECT_EQ(light.refusal(), NoiseRefusal::None);
+  light.checkSharingBand(-0.8, p);
+  heavy.checkSharingBand(-2.8, p);
+  EXPECT_EQ(light.refusal(), NoiseRefusal::SharingBand);
+  EXPECT_NEAR(light.hiddenForce(), 0.48 * 0.8, 1e-12);
+  EXPECT_EQ(heavy.refusal(), NoiseRefusal::None);
+
+  ControlParameters off = p;
+  off.noiseMargin = 0.0;
+  ForceNoiseCheck unchecked;
+  unchecked.reset(off);
+  run(unchecked, 2.0, 100, off);
+  unchecked.checkSharingBand(-0.1, off);
+  EXPECT_GT(unchecked.guardNoise(), 0.4);
+  EXPECT_EQ(unchecked.refusal(), NoiseRefusal::None);
 }
 
 }  // namespace
