@@ -58,8 +58,8 @@ struct ObserverModel {
   // not at the step's start — with the start's, a step that began near rest while the load left
   // the limit surface was taken by an unstable RK4 and ω ran to 1e40 and beyond.
   double stiffnessRate(const ObserverState& x) const {
-    const double reach = std::max(std::abs(x.omega),
-                                  (std::abs(torque) + bound) / std::max(viscous, 1e-12));
+    const double reach =
+        std::max(std::abs(x.omega), (std::abs(torque) + bound) / std::max(viscous, 1e-12));
     return gain * viscous + stiffness / bound * reach + std::sqrt(gain * stiffness);
   }
 };
@@ -96,9 +96,10 @@ SlipObserverStatus SlipObserver::step(const SlipObserverInput& input, double per
   }
   ObserverState x{zeta_, omega_};
   const double rate = model.stiffnessRate(x);
-  const int rk4Substeps = static_cast<int>(std::ceil(rate * period / kRk4StableRate));
-  lastImplicit_ = rk4Substeps > kMaxSubsteps;
-  lastSubsteps_ = std::clamp(rk4Substeps, 1, kMaxSubsteps);
+  // In double: a rate of 1e12 (no viscous term σ1) overflowed the int and took one RK4 step.
+  const double rk4Substeps = std::ceil(rate * period / kRk4StableRate);
+  lastImplicit_ = !(rk4Substeps <= kMaxSubsteps);
+  lastSubsteps_ = lastImplicit_ ? kMaxSubsteps : std::max(static_cast<int>(rk4Substeps), 1);
   const double h = period / lastSubsteps_;
   for (int i = 0; i < lastSubsteps_; ++i) {
     x = lastImplicit_ ? model.rosenbrockEuler(x, h) : model.rungeKutta4(x, h);

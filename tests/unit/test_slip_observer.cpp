@@ -111,8 +111,8 @@ TEST(SlipObserver, LoopRateIntegrationAgreesWithAFineReference) {
 
 // Noise-sized loads (a fingertip that reads only noise: g near its floor, y jumping in and out
 // of the limit surface every sample) never make ω run away: it stays within its quasi-steady
-// bound (|y| + g)/σ1. With the substeps chosen for the step's start, one step from near rest
-// took ω to 70 rad/s and a few more to 1e189.
+// bound (|y| + g)/σ1 (and with σ1 = 0 the bound of its acceleration). With the substeps chosen
+// for the step's start, one step from near rest took ω to 70 rad/s and a few more to 1e189.
 TEST(SlipObserver, NoiseSizedLoadsNeverMakeTheSlipVelocityRunAway) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -127,6 +127,21 @@ TEST(SlipObserver, NoiseSizedLoadsNeverMakeTheSlipVelocityRunAway) {
                                     viscous};
       ASSERT_EQ(observer.step(input, 0.002), SlipObserverStatus::Ok) << trial << " " << k;
       ASSERT_LE(std::abs(observer.slipVelocity()), 1.5 * limit) << trial << " " << k;
+    }
+  }
+  // Without a viscous term (σ1 = 0: no fingertip in contact) nothing bounds ω but Eq. 10's
+  // acceleration l·(|y| − g) per second: over 500 samples at most 500·h·l·(|y| + g). The substep
+  // count of such a stiff step once overflowed an int and took a single RK4 step (1e189 rad/s).
+  for (int trial = 0; trial < 100; ++trial) {
+    const double boundScale = std::pow(10.0, -3.0 + 2.0 * unit(rng));
+    const double torqueScale = std::pow(10.0, -3.0 + 2.0 * unit(rng));
+    SlipObserver observer;
+    const double limit = 500 * 0.002 * 4000.0 * (torqueScale + boundScale);
+    for (int k = 0; k < 500; ++k) {
+      const SlipObserverInput input{boundScale * unit(rng), torqueScale * (2.0 * unit(rng) - 1.0),
+                                    0.0};
+      ASSERT_EQ(observer.step(input, 0.002), SlipObserverStatus::Ok) << trial << " " << k;
+      ASSERT_LE(std::abs(observer.slipVelocity()), limit) << trial << " " << k;
     }
   }
 }
