@@ -222,13 +222,15 @@ sim::HumanGiverSpec readGiver(const JsonFields& f, const ObjectSpec& object, dou
 sim::HumanReceiverSpec readReceiver(const JsonFields& f, const ObjectSpec& object,
                                     double duration) {
   f.rejectUnknownKeys({"hand_point", "grip_force", "stiffness", "touches", "shares", "withdrawals",
-                       "pull", "timing_jitter"});
+                       "pull", "timing_jitter", "load_regulation_time"});
   sim::HumanReceiverSpec r;
   r.enabled = true;
   r.handPoint = pointOnObject(f, QStringLiteral("hand_point"), object, r.handPoint);
   r.gripForce = f.optionalNumber(QStringLiteral("grip_force"), 0.5, 100.0, r.gripForce);
   r.stiffness = f.optionalNumber(QStringLiteral("stiffness"), 10.0, 1e4, r.stiffness);
   r.timingJitter = f.optionalNumber(QStringLiteral("timing_jitter"), 0.0, 5.0, r.timingJitter);
+  r.loadRegulationTime =
+      f.optionalNumber(QStringLiteral("load_regulation_time"), 0.0, 2.0, r.loadRegulationTime);
   if (f.has(QStringLiteral("touches"))) {
     const QJsonArray touches = f.array(QStringLiteral("touches"));
     for (int i = 0; i < touches.size(); ++i) {

@@ -136,8 +136,9 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   result.simulatedTime = task.time();
   result.abandoned = abandoned;
   for (int r = 0; r < static_cast<int>(scenario.robots.size()); ++r) {
-    std::string note = task.forceNoiseMessage(r);
-    if (!note.empty()) result.notes.push_back(std::move(note));
+    for (std::string note : {task.forceNoiseMessage(r), task.unsettledInitMessage(r)}) {
+      if (!note.empty()) result.notes.push_back(std::move(note));
+    }
   }
   result.wallTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

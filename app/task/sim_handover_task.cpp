@@ -2,6 +2,7 @@
 #include "task/sim_handover_task.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -252,6 +253,25 @@ std::string SimHandoverTask::forceNoiseMessage(int index) const {
                 index, check.guardNoise(), core::noiseRefusalName(check.refusal()),
                 check.hiddenForce(), check.limit(), parameters_.noiseMargin,
                 pull ? "the handover does not start" : "it keeps the object");
+  return text;
+}
+
+std::string SimHandoverTask::unsettledInitMessage(int index) const {
+  const Robot& robot = robots_[index];
+  if (robot.machine != MachineKind::R2H || robot.r2h.state() != core::fsm::R2hState::Init ||
+      robot.r2h.initPhaseTime() < kUnsettledReportTime) {
+    return {};
+  }
+  const bool pivoting = robot.r2h.initPhase() == core::fsm::R2hInitPhase::Pivoting;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "robot %d never weighed the object: R2H Init (%s) has waited %.1f s for the load "
+                "to stay quiet (both contacts, |omega| < psi_omega = %.3f rad/s for %.2f s; "
+                "weighing restarted %d times); the fingertips' noise leaves sigma_g = %.3f N — it "
+                "keeps the object",
+                index, pivoting ? "pivoting" : "weighing", robot.r2h.initPhaseTime(),
+                parameters_.slipVelocityThreshold, parameters_.settleTime,
+                robot.r2h.weighingRestarts(), robot.noiseCheck.guardNoise());
   return text;
 }
 

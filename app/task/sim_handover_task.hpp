@@ -62,6 +62,10 @@ class SimHandoverTask : public TickTask {
   // A ForceNoise hold in words (SPEC §6 live: σ_g, the force it hides, k_n·σ_g, what the robot
   // does); empty while the robot is not refused.
   std::string forceNoiseMessage(int robot) const;
+  // An R2H robot still in Init after kUnsettledReportTime of one Init phase (its load never stayed
+  // quiet long enough to weigh it: typically a noisy slip estimate) in words; empty otherwise.
+  std::string unsettledInitMessage(int robot) const;
+  static constexpr double kUnsettledReportTime = 5.0;  // s
   // robots[0]'s camera stage (nullptr unless it servos: H2R or R2R receiver) and its thread
   // (Thread mode).
   SimVisionStage* vision() { return vision_.get(); }

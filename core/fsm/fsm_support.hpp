@@ -48,6 +48,33 @@ class SettleTimer {
   double elapsed_ = 0.0;
 };
 
+// How long an action has lasted, forgiving short dips: time is added while the condition holds and
+// frozen through a gap shorter than maxGap (sensor noise around a threshold); a longer gap starts
+// it again from 0. The gap itself never counts, so an action is never made longer than it was.
+class ActionTimer {
+ public:
+  void reset() {
+    elapsed_ = 0.0;
+    gap_ = 0.0;
+  }
+  // True once the condition has held for `required` seconds (and holds now).
+  bool update(bool condition, double period, double required, double maxGap) {
+    if (condition) {
+      elapsed_ += period;
+      gap_ = 0.0;
+    } else {
+      gap_ += period;
+      if (gap_ > maxGap) elapsed_ = 0.0;
+    }
+    return condition && elapsed_ >= required - 1e-9;
+  }
+  double elapsed() const { return elapsed_; }
+
+ private:
+  double elapsed_ = 0.0;
+  double gap_ = 0.0;
+};
+
 // The load along y_pull the R2R cue guards (Eqs. 17, 19, 20) compare with ±ψ_p, measured from
 // the load the robot already counteracts (ours, not the paper's: its guards are absolute). A grasp,
 // a regrasp slide or a cue's return leaves a preload between two stiff grasps (sliding at 1 N

@@ -36,6 +36,15 @@ bool releaseCueDetected(double verticalForce, double pullForce, double liftThres
   return verticalForce > liftThreshold || pullForce > pullThreshold;  // Eq. 16
 }
 
+bool partnerTakingAction(double verticalForce, double initialVerticalForce, double pullForce,
+                         double shareRatio, double pullThreshold) {
+  if (!allFinite(verticalForce, initialVerticalForce, pullForce) ||
+      !allFinite(shareRatio, pullThreshold)) {
+    return false;
+  }
+  return verticalForce > 0.5 * shareRatio * initialVerticalForce || pullForce > 0.5 * pullThreshold;
+}
+
 bool giverPullCueDetected(double pullForce, double pullThreshold) {
   if (!allFinite(pullForce, pullThreshold)) return false;
   return pullForce > pullThreshold;  // Eq. 17

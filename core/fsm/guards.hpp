@@ -16,6 +16,12 @@ bool loadSharingWithdrawn(double verticalForce, double initialVerticalForce, dou
 bool releaseCueDetected(double verticalForce, double pullForce, double liftThreshold,
                         double pullThreshold);
 
+// The R2H partner's taking action (ours, beside Eq. 16): the robot's load is under half of the load
+// at which sharing starts, f_z^w > ½·ν_s·f_z,i^w (the partner carries most of the weight), or the
+// pull exceeds ψ_p/2. The release needs it to have lasted a while (fsm.release_onset_time).
+bool partnerTakingAction(double verticalForce, double initialVerticalForce, double pullForce,
+                         double shareRatio, double pullThreshold);
+
 // Eq. 17: f_pull,g > ψ_p — the giver feels the receiver's backward-and-forward cue.
 bool giverPullCueDetected(double pullForce, double pullThreshold);
 

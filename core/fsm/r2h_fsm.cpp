@@ -32,6 +32,7 @@ void R2hFsm::reset() {
   initPhase_ = R2hInitPhase::Pivoting;
   phaseTime_ = 0.0;
   restartWeighing();
+  weighingRestarts_ = 0;
   initialVerticalForce_ = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -49,6 +50,7 @@ void R2hFsm::enter(R2hState next, const FsmInputs& in, FsmOutput& out, const cha
   state_ = next;
   sharingTimer_.reset();
   releaseCueTimer_.reset();
+  onsetTimer_.reset();
 }
 
 FsmOutput R2hFsm::step(const FsmInputs& in) noexcept {
@@ -77,6 +79,7 @@ void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
         break;
       }
       if (!quiet) {
+        if (weightSamples_ > 0) ++weighingRestarts_;
         restartWeighing();
         break;
       }
@@ -116,7 +119,15 @@ void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
         const bool armed = sharingTimer_.update(true, in.period, p.releaseArmTime);
         const bool cue =
             releaseCueDetected(in.verticalForce, pull, p.liftThreshold, p.pullThreshold);
-        if (releaseCueTimer_.update(armed && cue, in.period, p.releaseCueTime)) {
+        // And the partner's taking action must have lasted releaseOnsetTime: a bump by another
+        // hand is over within 0.3 s, while a partner who takes the object first takes its weight,
+        // so the action starts well before Eq. 16 holds. Dips shorter than two guard-filter time
+        // constants are the noise of the filtered forces, not the end of the action.
+        const bool taking = partnerTakingAction(in.verticalForce, initialVerticalForce_, pull,
+                                                p.shareRatio, p.pullThreshold);
+        const bool lasted =
+            onsetTimer_.update(taking, in.period, p.releaseOnsetTime, 2.0 * p.guardFilterTime);
+        if (releaseCueTimer_.update(armed && cue && lasted, in.period, p.releaseCueTime)) {
           enter(R2hState::Release, in, out, "Eq. 16",
                 {{"f_z^w", in.verticalForce}, {"f_pull", pull}});
         }

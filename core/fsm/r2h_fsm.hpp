@@ -43,6 +43,10 @@ class R2hFsm {
   bool finished() const { return state_ == R2hState::End; }
   // f_z,i^w captured at the end of Init (N, negative); NaN before.
   double initialVerticalForce() const { return initialVerticalForce_; }
+  // s in the current Init phase, and how often Weighing started again because the load was not
+  // quiet (|ω| ≥ ψ_ω): a noisy slip estimate keeps R2H in Init, which the task reports.
+  double initPhaseTime() const { return phaseTime_; }
+  int weighingRestarts() const { return weighingRestarts_; }
 
  private:
   void evaluate(const FsmInputs& in, FsmOutput& out);
@@ -58,8 +62,10 @@ class R2hFsm {
   detail::SettleTimer settle_;
   detail::SettleTimer sharingTimer_;     // time in Sharing, for releaseArmTime
   detail::SettleTimer releaseCueTimer_;  // Eq. 16 held (while armed), for releaseCueTime
+  detail::ActionTimer onsetTimer_;       // the partner's taking action, for releaseOnsetTime
   double weightSum_ = 0.0;               // Σ f_z^w over the current stable window
   int weightSamples_ = 0;
+  int weighingRestarts_ = 0;
   double initialVerticalForce_;  // f_z,i^w
 };
 

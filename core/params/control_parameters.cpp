@@ -49,6 +49,7 @@ constexpr std::array kBindings{
     ParameterBinding{"motion.pivot_min_duration", &ControlParameters::pivotMinDuration},
     ParameterBinding{"fsm.release_arm_time", &ControlParameters::releaseArmTime},
     ParameterBinding{"fsm.release_cue_time", &ControlParameters::releaseCueTime},
+    ParameterBinding{"fsm.release_onset_time", &ControlParameters::releaseOnsetTime},
     ParameterBinding{"sensor.force_noise", &ControlParameters::forceNoise},
     ParameterBinding{"sensor.guard_filter_time", &ControlParameters::guardFilterTime},
     ParameterBinding{"sensor.noise_window", &ControlParameters::noiseWindow},

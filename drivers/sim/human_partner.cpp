@@ -190,11 +190,13 @@ void HumanReceiver::update(double t, double h, GraspPlant& plant, bool robotHold
     hand.feedforward.setZero();
   };
 
+  bool carrying = false;  // the hand means to carry hand.feedforward.y() of the held object
   if (kind == 0) {
     grasp();
     shareFraction_ = fraction;
     hand.feedforward = Vector2(0.0, fraction * weight * ramp(t, latest, rampTime));
     phase_ = Phase::Sharing;
+    carrying = true;
   } else if (kind == 1 && hand.active) {
     const double left = 1.0 - ramp(t, latest, 0.2);
     hand.feedforward *= left;
@@ -215,6 +217,7 @@ void HumanReceiver::update(double t, double h, GraspPlant& plant, bool robotHold
       const double pulled = ramp(t, latest + half, spec_.pull.rampTime);
       hand.feedforward = Vector2(0.0, carried * weight) + spec_.pull.force * pulled * direction;
       phase_ = Phase::Pulling;
+      carrying = true;
     } else {
       // The robot let go: the receiver takes the whole weight and carries the object away.
       if (phase_ != Phase::Holding) {
@@ -228,6 +231,16 @@ void HumanReceiver::update(double t, double h, GraspPlant& plant, bool robotHold
                                                       : Vector2(Vector2::Zero());
       hand.anchor += h * hand.anchorVelocity;
     }
+  }
+
+  // Load regulation while the robot still holds the object: the hand's spring about the point
+  // where it took hold works against the robot's arm (the object rises as the hand lifts), so on
+  // its own the hand would carry less than it means to. A person feels the load in the hand and
+  // lifts until it is the intended one; the hand's equilibrium point moves with the shortfall of
+  // the upward force of the last step (first order, time constant loadRegulationTime).
+  if (carrying && spec_.loadRegulationTime > 0.0 && hand.stiffness > 0.0) {
+    const double shortfall = hand.feedforward.y() - hand.force.y();
+    hand.anchor.y() += h * shortfall / (hand.stiffness * spec_.loadRegulationTime);
   }
 }
 

@@ -105,6 +105,12 @@ struct HumanReceiverSpec {
   double gripForce = 10.0;
   double friction = 1.0;
   double stiffness = 300.0;
+  // s, time constant with which the receiver brings the upward force its hand carries to the load
+  // it means to carry (its share, the whole weight, an upward pull) while the robot still holds the
+  // object, by moving the hand's equilibrium point, as a person regulates the load felt in the
+  // hand. 0: a pure spring about the point where the hand took hold (it then carries ≈ 9 % less
+  // than it means to against the robot's 3000 N/m arm).
+  double loadRegulationTime = 0.15;
   std::vector<TouchEvent> touches;
   std::vector<ShareEvent> shares;
   std::vector<double> withdrawals;  // s: lets go without pulling

@@ -21,6 +21,7 @@ struct ScenarioRun {
   bool dropped = false;
   double endTime = 0.0;
   std::vector<std::string> forceNoiseMessages;  // SimHandoverTask::forceNoiseMessage per robot
+  std::vector<std::string> unsettledMessages;   // SimHandoverTask::unsettledInitMessage per robot
 };
 
 inline drivers::sim::ScenarioSpec shippedScenario(const std::string& name) {
@@ -75,6 +76,7 @@ inline ScenarioRun runScenario(const drivers::sim::ScenarioSpec& spec,
   run.endTime = task.time();
   for (int r = 0; r < static_cast<int>(spec.robots.size()); ++r) {
     run.forceNoiseMessages.push_back(task.forceNoiseMessage(r));
+    run.unsettledMessages.push_back(task.unsettledInitMessage(r));
   }
   return run;
 }

@@ -1,7 +1,7 @@
 // Issue 12, disturbances: a brief push, bump or lift by a hand that does not hold the object (twice
-// its weight, 0.3 s) in any in-plane direction never makes the R2H robot release the bottle — in
-// Wait with the default parameters (Eq. 16 armed only after T_arm in Sharing), and while the
-// partner shares with T_cue,16 = 0.35 s (off by default: it adds as much to the release latency).
+// its weight, 0.3 s) in any in-plane direction never makes the R2H robot release it — in Wait
+// (Eq. 16 armed only after T_arm in Sharing) and while the partner shares (Eq. 16 also needs the
+// partner's taking action to have lasted T_on), with the default parameters.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,18 +18,17 @@ struct Bump {
 };
 
 const Bump kBumps[] = {
-    {"up", {0.0, 1.0}},
-    {"down", {0.0, -1.0}},
-    {"away", {1.0, 0.0}},
-    {"towards", {-1.0, 0.0}},
+    {"up", {0.0, 1.0}},       {"down", {0.0, -1.0}},         {"away", {1.0, 0.0}},
+    {"towards", {-1.0, 0.0}}, {"up-away", {0.7071, 0.7071}}, {"down-away", {0.7071, -0.7071}},
 };
 
-// The R2H robot holds the full bottle (A, 0.29 kg); another hand bumps it at `time` after the
-// robot presents it, with twice its weight for 0.3 s; with `share`, the partner carries 60 % of
-// the weight from 1 s on and never pulls.
+// The R2H robot holds the object of `scenario` (default the full bottle A, 0.29 kg); another hand
+// bumps it at `time` after the robot presents it, with twice its weight for 0.3 s; with `share`,
+// the partner carries 60 % of the weight from 1 s on and never pulls.
 testing::ScenarioRun bumped(const Bump& bump, double time, bool share,
-                            const core::ControlParameters& parameters) {
-  drivers::sim::ScenarioSpec spec = testing::r2hFromHoldingScenario(5.0);
+                            const core::ControlParameters& parameters,
+                            const char* scenario = "h2r_r2h_object_A.json") {
+  drivers::sim::ScenarioSpec spec = testing::r2hFromHoldingScenario(5.0, scenario);
   drivers::sim::HumanReceiverSpec& receiver = spec.receiver;
   receiver.withdrawals.clear();
   receiver.pull.time = -1.0;
@@ -70,18 +69,34 @@ TEST(Disturbances, ABumpInWaitNeverReleases) {
   }
 }
 
-TEST(Disturbances, ABumpWhileSharingNeverReleasesWithAReleaseCueTime) {
-  core::ControlParameters parameters = testing::defaultParameters();
-  parameters.releaseCueTime = 0.35;
-  for (const Bump& bump : kBumps) {
-    const testing::ScenarioRun run = bumped(bump, 3.0, true, parameters);
-    EXPECT_FALSE(released(run)) << bump.name;
-    EXPECT_FALSE(run.dropped) << bump.name;
-    // The partner did share: the robot was in Sharing when the bump came.
-    bool shared = false;
-    for (const std::string& g : guards(run)) shared = shared || g == "Eq. 14";
-    EXPECT_TRUE(shared) << bump.name;
+TEST(Disturbances, ABumpWhileSharingNeverReleases) {
+  const core::ControlParameters parameters = testing::defaultParameters();
+  struct Case {
+    const char* scenario;
+    bool allDirections;  // else only where Eq. 16 can fire (up, away and both)
+  };
+  // The full bottle in every direction; the lightest object (C, 0.08 kg) where Eq. 16 can fire.
+  for (const auto& [scenario, allDirections] :
+       {Case{"h2r_r2h_object_A.json", true}, Case{"h2r_r2h_object_C.json", false}}) {
+    for (const Bump& bump : kBumps) {
+      if (!allDirections && bump.direction.y() < 0.5 && bump.direction.x() < 0.5) continue;
+      const testing::ScenarioRun run = bumped(bump, 3.0, true, parameters, scenario);
+      EXPECT_FALSE(released(run)) << scenario << " " << bump.name;
+      EXPECT_FALSE(run.dropped) << scenario << " " << bump.name;
+      // The partner did share: the robot was in Sharing when the bump came.
+      bool shared = false;
+      for (const std::string& g : guards(run)) shared = shared || g == "Eq. 14";
+      EXPECT_TRUE(shared) << scenario << " " << bump.name;
+    }
   }
+}
+
+// The check that the test above can fail: the paper's Eq. 16 alone (T_on = 0) releases on the
+// upward bump while the partner shares.
+TEST(Disturbances, WithoutTheOnsetTimeABumpWhileSharingReleases) {
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.releaseOnsetTime = 0.0;
+  EXPECT_TRUE(released(bumped(kBumps[0], 3.0, true, parameters)));
 }
 
 }  // namespace

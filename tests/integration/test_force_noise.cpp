@@ -2,7 +2,8 @@
 // noise over the run's first 0.2 s; a noise that hides ψ_p (2 N per component) keeps the H2R
 // robot from starting the handover, one that hides the R2H band (ν_w − ν_s)·|f_z,i^w| of the
 // light box C (0.55 N) makes the R2H robot keep the object — in both the object is never dropped
-// and the robot says why; the shipped noise (0.2 N) is measured and refuses nothing.
+// and the robot says why; a noise that keeps R2H Init from ever weighing the empty bottle is
+// reported too; the shipped noise (0.2 N) is measured and refuses nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -106,12 +107,32 @@ TEST(ForceNoise, NoiseThatHidesTheSharingBandMakesR2hKeepTheObject) {
   EXPECT_NE(message.find("keeps the object"), std::string::npos) << message;
 }
 
+// The empty bottle (B, 1 N) with 0.65 N of force noise: σ_g ≈ 0.18 N leaves ψ_p usable, but the
+// slip-velocity estimate never stays under ψ_ω for the settle time, so R2H Init never weighs the
+// bottle. It keeps it, and the task says why instead of timing out in silence.
+TEST(ForceNoise, AnR2hInitThatNeverSettlesIsReported) {
+  drivers::sim::ScenarioSpec spec = testing::r2hFromHoldingScenario(8.0, "h2r_r2h_object_B.json");
+  setForceNoise(spec, 0.65);
+  const testing::ScenarioRun run = testing::runScenario(spec, testing::defaultParameters());
+  EXPECT_FALSE(run.dropped);
+  for (const TelemetryRecord& r : run.records) {
+    EXPECT_EQ(r.robots[0].fsmState, static_cast<std::uint8_t>(R2hState::Init)) << r.time;
+    EXPECT_GT(r.robots[0].trueGripForce, 1.0) << r.time;  // it keeps the bottle
+  }
+  EXPECT_TRUE(run.forceNoiseMessages.at(0).empty()) << run.forceNoiseMessages.at(0);
+  const std::string& message = run.unsettledMessages.at(0);
+  EXPECT_NE(message.find("never weighed the object"), std::string::npos) << message;
+  EXPECT_NE(message.find("psi_omega = 0.050"), std::string::npos) << message;
+  EXPECT_NE(message.find("keeps the object"), std::string::npos) << message;
+}
+
 TEST(ForceNoise, TheShippedNoiseIsMeasuredAndRefusesNothing) {
   // The same R2H of the lightest object (the smallest band) with the shipped 0.2 N: the partner's
   // pull releases it.
   drivers::sim::ScenarioSpec spec = r2hOfBoxC(14.0);
   const testing::ScenarioRun run = testing::runScenario(spec, testing::defaultParameters());
   EXPECT_TRUE(run.forceNoiseMessages.at(0).empty()) << run.forceNoiseMessages.at(0);
+  EXPECT_TRUE(run.unsettledMessages.at(0).empty()) << run.unsettledMessages.at(0);
   EXPECT_FALSE(run.dropped);
   bool waited = false, released = false;
   for (const TelemetryRecord& r : run.records) {

@@ -164,8 +164,10 @@ inline bool driveR2h(Driver<R2hFsm>& d, const R2hFsm& m, R2hState target) {
   d.in.verticalForce = -0.8;  // the human carries 60 %
   if (!d.tickUntil([&] { return m.state() == R2hState::Sharing; }, 10)) return false;
   if (target == R2hState::Sharing) return true;
-  d.tickFor(0.5);  // T_arm: Eq. 16 is armed
-  d.in.pullForce = 1.0;
+  d.tickFor(0.5);             // T_arm: Eq. 16 is armed
+  d.in.verticalForce = -0.3;  // the human takes the weight (its taking action lasts T_on) …
+  d.tickFor(0.4);
+  d.in.pullForce = 1.0;  // … and pulls
   if (!d.tickUntil([&] { return m.state() == R2hState::Release; }, 10)) return false;
   if (target == R2hState::Release) return true;
   d.in.gripForce = 0.0;

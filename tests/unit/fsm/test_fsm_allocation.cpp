@@ -62,6 +62,8 @@ TEST(FsmAllocation, StepAllocatesNothingInAnyMachine) {
   r2h.run(0.1);  // Wait
   r2h.in.verticalForce = -0.8;
   r2h.run(0.6);  // Sharing, Eq. 16 armed (T_arm)
+  r2h.in.verticalForce = -0.3;
+  r2h.run(0.4);  // the partner takes the weight (its taking action lasts T_on)
   r2h.in.pullForce = 1.0;
   r2h.run(0.1);  // Sharing → Release
   r2h.in.gripForce = 0.0;

@@ -143,7 +143,9 @@ TEST(FsmFaults, R2hSharingReleasesOnlyOnceTheSampleIsGoodAgain) {
   R2hFsm fsm;
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
-  d.tickFor(0.5);  // T_arm: Eq. 16 is armed
+  d.tickFor(0.5);             // T_arm: Eq. 16 is armed
+  d.in.verticalForce = -0.3;  // the partner takes the weight for T_on (its taking action)
+  d.tickFor(0.4);
   d.in.pullForce = 5.0;
   d.in.verticalForce = kNaN;  // the pull alone would fire Eq. 16: a NaN sample must not
   d.tickFor(0.2);

@@ -11,6 +11,13 @@ namespace {
 using testing::Driver;
 using testing::labelIs;
 
+// The paper's Eq. 16 on its own: no onset time for the partner's taking action (ours).
+ControlParameters paperEq16() {
+  ControlParameters parameters;
+  parameters.releaseOnsetTime = 0.0;
+  return parameters;
+}
+
 TEST(R2hFsm, InitPivotsThenWeighsInDynamicSaAndCapturesTheWeight) {
   R2hFsm fsm;
   Driver<R2hFsm> d(fsm);
@@ -132,7 +139,7 @@ TEST(R2hFsm, SharingThenWithdrawalReturnsToWait) {
 }
 
 TEST(R2hFsm, ReleaseOnThePullPartOfEq16ThenEnd) {
-  R2hFsm fsm;
+  R2hFsm fsm(paperEq16());
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
   d.tickFor(0.5);        // T_arm: Eq. 16 is armed
@@ -162,7 +169,7 @@ TEST(R2hFsm, ReleaseOnThePullPartOfEq16ThenEnd) {
 }
 
 TEST(R2hFsm, ReleaseOnTheLiftPartOfEq16) {
-  R2hFsm fsm;
+  R2hFsm fsm(paperEq16());
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
   d.tickFor(0.5);            // T_arm: Eq. 16 is armed
@@ -217,7 +224,7 @@ TEST(R2hFsm, ABriefLiftFromWaitNeverReleases) {
 // With T_cue,16 > 0 Eq. 16 must hold that long once armed: a 0.3 s bump while the partner shares
 // does not release, a lift that lasts does, T_cue,16 after it began.
 TEST(R2hFsm, ReleaseCueTimeRejectsABumpWhileSharing) {
-  ControlParameters parameters;
+  ControlParameters parameters = paperEq16();
   parameters.releaseCueTime = 0.35;
   R2hFsm fsm(parameters);
   Driver<R2hFsm> d(fsm);
@@ -234,6 +241,72 @@ TEST(R2hFsm, ReleaseCueTimeRejectsABumpWhileSharing) {
   EXPECT_NEAR(d.now() - lift, 0.35, 0.003);
 }
 
+// Issue 12, bumps while sharing (defaults): Eq. 16 also needs the partner's taking action — the
+// robot's load under ½·ν_s·|f_z,i^w| or f_pull over ψ_p/2 — to have lasted T_on = 0.35 s. A bump
+// of another hand that lifts, pulls or does both for 0.3 s is over before; no release.
+TEST(R2hFsm, OnsetTimeRejectsABumpWhileSharing) {
+  struct Bump {
+    double lift;  // N added to f_z^w
+    double pull;  // N of f_pull
+  };
+  for (const Bump bump : {Bump{4.0, 0.0}, Bump{0.0, 4.0}, Bump{2.8, 2.8}}) {
+    R2hFsm fsm;
+    Driver<R2hFsm> d(fsm);
+    ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+    d.in.verticalForce = -0.8;  // the partner carries 60 % of the 2 N
+    d.tickFor(1.0);             // armed
+    d.in.verticalForce = -0.8 + bump.lift;
+    d.in.pullForce = bump.pull;
+    d.tickFor(0.3);
+    d.in.verticalForce = -0.8;
+    d.in.pullForce = 0.0;
+    d.tickFor(0.5);
+    EXPECT_EQ(fsm.state(), R2hState::Sharing) << bump.lift << " " << bump.pull;
+  }
+}
+
+// A partner who takes the weight (the robot's load under ½·ν_s·|f_z,i^w| = 0.5 N) and then pulls:
+// the taking started long before Eq. 16 holds, so the release comes at the Eq. 16 crossing itself.
+TEST(R2hFsm, OnsetTimeDoesNotDelayAPartnerWhoTakesTheWeightThenPulls) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+  d.tickFor(1.0);
+  d.in.verticalForce = -0.45;  // takes the weight: the action starts
+  d.tickFor(0.2);
+  d.in.verticalForce = -0.1;
+  d.in.pullForce = 0.5;  // the pull builds, under ψ_p
+  d.tickFor(0.2);
+  EXPECT_EQ(fsm.state(), R2hState::Sharing);
+  d.in.pullForce = 0.65;
+  const FsmOutput out = d.tick();
+  ASSERT_TRUE(out.transition);
+  EXPECT_TRUE(labelIs(*out.transition, "Sharing", "Release", "Eq. 16"));
+}
+
+// A sudden pull while the robot still carries 40 %: Eq. 16 holds at once, the release waits until
+// the pull has lasted T_on from when it passed ψ_p/2. A dip of one sample (noise) freezes the time;
+// a break longer than two guard-filter time constants (0.05 s) starts it again.
+TEST(R2hFsm, OnsetTimeCountsASuddenPullFromItsStart) {
+  auto releaseAfterPull = [](double breakDuration) {
+    R2hFsm fsm;
+    Driver<R2hFsm> d(fsm);
+    EXPECT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
+    d.in.verticalForce = -0.8;
+    d.tickFor(1.0);
+    d.in.pullForce = 0.4;  // over ψ_p/2
+    d.tickFor(0.2);
+    d.in.pullForce = 0.1;  // a dip or a break
+    d.tickFor(breakDuration);
+    d.in.pullForce = 1.0;
+    const double pulled = d.now();
+    EXPECT_TRUE(d.tickUntil([&] { return fsm.state() == R2hState::Release; }, 300));
+    return d.now() - pulled;
+  };
+  EXPECT_NEAR(releaseAfterPull(0.002), 0.35 - 0.2, 0.003);  // one sample: the 0.2 s count
+  EXPECT_NEAR(releaseAfterPull(0.1), 0.35, 0.003);          // a break: from the new start
+}
+
 TEST(R2hFsm, WithdrawalWinsOverAPullInSharing) {
   R2hFsm fsm;
   Driver<R2hFsm> d(fsm);
@@ -247,7 +320,7 @@ TEST(R2hFsm, WithdrawalWinsOverAPullInSharing) {
 }
 
 TEST(R2hFsm, UndefinedPullDirectionCountsAsNoPull) {
-  R2hFsm fsm;
+  R2hFsm fsm(paperEq16());
   Driver<R2hFsm> d(fsm);
   ASSERT_TRUE(testing::driveR2h(d, fsm, R2hState::Sharing));
   d.in.pullDefined = false;

@@ -70,6 +70,9 @@ void syntheticSensors(RobotTelemetry& robot, double t, double gripReference) {
 QString makeR2hRecording(const QTemporaryDir& dir) {
   RunMetadata metadata = testing::testMetadata(1);
   metadata.parameters = core::ControlParameters{};
+  // The paper's Eq. 16 alone (no onset time for the partner's taking action): the synthetic
+  // partner pulls without taking the weight first, and the release times below are ψ_p's.
+  metadata.parameters.releaseOnsetTime = 0.0;
   metadata.period = kPeriod;
   metadata.robots[0].machines = {kMachineR2h};
   metadata.robots[0].initialGripReference = 4.0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "drivers/sim/sim_world.hpp"
 
@@ -123,6 +124,38 @@ TEST(SimHumanReceiver, TouchesSharesWithdrawsSharesAgainAndPulls) {
   EXPECT_FALSE(world.truth().dropped);
   EXPECT_DOUBLE_EQ(world.truth().robots[0].gripForce, 0.0);
   EXPECT_GT(world.truth().objectPose.position.y(), heightAtRelease + 0.02);
+}
+
+// The receiver carries what it means to while the robot still holds the object: its share, then
+// the whole weight before it pulls out of the gripper. Its hand is a 300 N/m spring against the
+// robot's 3000 N/m arm, so without load regulation it carries ≈ 9 % less (SPEC §8's premature
+// release is judged at 90 %).
+TEST(SimHumanReceiver, CarriesTheLoadItMeansToWhileTheRobotHolds) {
+  auto supportWhile = [](double regulationTime) {
+    ScenarioSpec spec = robotPresents();
+    spec.receiver.touches.clear();
+    spec.receiver.withdrawals.clear();
+    spec.receiver.shares.resize(1);
+    spec.receiver.pull = PullEvent{3.0, false, 2.0, 0.6, 0.1};  // out: takes the weight, pulls
+    spec.receiver.loadRegulationTime = regulationTime;
+    SimWorld world(spec);
+    world.gripper(0).command(gripWith(6.0));
+    const int hand = 0;  // the plant's only hand (no giver in this scenario)
+    runUntil(world, 2.9);
+    EXPECT_EQ(world.receiver()->phase(), HumanReceiver::Phase::Sharing);
+    const double sharing = world.plant().hand(hand).force.y();
+    runUntil(world, 3.55);  // the weight taken (0.3 s), the pull under way
+    EXPECT_EQ(world.receiver()->phase(), HumanReceiver::Phase::Pulling);
+    EXPECT_GT(world.truth().robots[0].gripForce, 3.0);  // the robot still holds
+    return std::pair{sharing, world.plant().hand(hand).force.y()};
+  };
+  const double weight = 0.29 * kGravity;
+  const auto [sharing, pulling] = supportWhile(0.15);
+  EXPECT_NEAR(sharing, 0.6 * weight, 0.02 * weight);
+  EXPECT_NEAR(pulling, weight, 0.03 * weight);
+  const auto [springSharing, springPulling] = supportWhile(0.0);  // a pure spring
+  EXPECT_LT(springSharing, 0.95 * 0.6 * weight);
+  EXPECT_LT(springPulling, 0.95 * weight);
 }
 
 TEST(SimHumanReceiver, TimingJitterIsSeeded) {
