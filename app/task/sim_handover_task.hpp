@@ -62,7 +62,7 @@ class SimHandoverTask : public TickTask {
   // A ForceNoise hold in words (SPEC §6 live: σ_g, the force it hides, k_n·σ_g, what the robot
   // does); empty while the robot is not refused.
   std::string forceNoiseMessage(int robot) const;
-  // An R2H robot still in Init after kUnsettledReportTime of one Init phase (its load never stayed
+  // An R2H robot that spent kUnsettledReportTime or more in one Init phase (its load did not stay
   // quiet long enough to weigh it: typically a noisy slip estimate) in words; empty otherwise.
   std::string unsettledInitMessage(int robot) const;
   static constexpr double kUnsettledReportTime = 5.0;  // s
@@ -93,6 +93,8 @@ class SimHandoverTask : public TickTask {
     double nextTrueMinimumAt = 0.0;
     double holdingSince = -1.0;
     core::ForceNoiseCheck noiseCheck;  // SPEC §6 live: a refusal holds the robot (ForceNoise)
+    double longestInitWait = 0.0;      // s, the longest R2H Init phase so far
+    bool longestInitPivoting = false;  // … and whether it was the pivoting one
   };
 
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;

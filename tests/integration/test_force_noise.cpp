@@ -121,9 +121,8 @@ TEST(ForceNoise, AnR2hInitThatNeverSettlesIsReported) {
   }
   EXPECT_TRUE(run.forceNoiseMessages.at(0).empty()) << run.forceNoiseMessages.at(0);
   const std::string& message = run.unsettledMessages.at(0);
-  EXPECT_NE(message.find("never weighed the object"), std::string::npos) << message;
+  EXPECT_NE(message.find("never weighed the object and keeps it"), std::string::npos) << message;
   EXPECT_NE(message.find("psi_omega = 0.050"), std::string::npos) << message;
-  EXPECT_NE(message.find("keeps the object"), std::string::npos) << message;
 }
 
 TEST(ForceNoise, TheShippedNoiseIsMeasuredAndRefusesNothing) {
