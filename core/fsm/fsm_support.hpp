@@ -32,39 +32,24 @@ ArmDirective armServo();
 inline constexpr double kMaxComplySpeed = 0.005;  // m/s
 ArmDirective armComply(const Eigen::Vector3d& direction, double speed);
 
-// How long a condition has held without interruption.
+// How long a condition has held without interruption (or with gaps of at most maxGap).
 class SettleTimer {
- public:
-  void reset() { elapsed_ = 0.0; }
-  // Adds the period while the condition holds, restarts from 0 otherwise; true once the
-  // condition has held for `required` seconds.
-  bool update(bool condition, double period, double required) {
-    elapsed_ = condition ? elapsed_ + period : 0.0;
-    return condition && elapsed_ >= required - 1e-9;
-  }
-  double elapsed() const { return elapsed_; }
-
- private:
-  double elapsed_ = 0.0;
-};
-
-// How long an action has lasted, forgiving short dips: time is added while the condition holds and
-// frozen through a gap shorter than maxGap (sensor noise around a threshold); a longer gap starts
-// it again from 0. The gap itself never counts, so an action is never made longer than it was.
-class ActionTimer {
  public:
   void reset() {
     elapsed_ = 0.0;
     gap_ = 0.0;
   }
-  // True once the condition has held for `required` seconds (and holds now).
-  bool update(bool condition, double period, double required, double maxGap) {
+  // Adds the period while the condition holds; once it fails for longer than maxGap, restarts
+  // from 0 (maxGap 0: at the first failing tick). A gap up to maxGap — sensor noise around a
+  // threshold — freezes the time and never counts, so a condition never seems to last longer than
+  // it did. True once the condition has held for `required` seconds (and holds now).
+  bool update(bool condition, double period, double required, double maxGap = 0.0) {
     if (condition) {
       elapsed_ += period;
       gap_ = 0.0;
     } else {
       gap_ += period;
-      if (gap_ > maxGap) elapsed_ = 0.0;
+      if (maxGap <= 0.0 || gap_ > maxGap) elapsed_ = 0.0;
     }
     return condition && elapsed_ >= required - 1e-9;
   }

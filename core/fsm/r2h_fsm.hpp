@@ -62,7 +62,7 @@ class R2hFsm {
   detail::SettleTimer settle_;
   detail::SettleTimer sharingTimer_;     // time in Sharing, for releaseArmTime
   detail::SettleTimer releaseCueTimer_;  // Eq. 16 held (while armed), for releaseCueTime
-  detail::ActionTimer onsetTimer_;       // the partner's taking action, for releaseOnsetTime
+  detail::SettleTimer onsetTimer_;       // the partner's taking action, for releaseOnsetTime
   double weightSum_ = 0.0;               // Σ f_z^w over the current stable window
   int weightSamples_ = 0;
   int weighingRestarts_ = 0;
