@@ -293,11 +293,19 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
     m.object = f.string(QStringLiteral("object"));
     m.robotCount = static_cast<int>(f.number(QStringLiteral("robot_count"), 1, kMaxRobots));
     m.period = f.number(QStringLiteral("period"), 1e-6, 10.0);
+    // A key the sidecar lacks was added after the recording was made: its default is used (and
+    // listed); a key that is there must be a number.
     const JsonFields parameters = f.child(QStringLiteral("parameters"));
+    const core::ControlParameters defaults;
     for (const core::ParameterBinding& binding : core::parameterBindings()) {
-      m.parameters.*binding.member = parameters.number(
-          QString::fromUtf8(binding.key.data(), static_cast<int>(binding.key.size())), -kAnyNumber,
-          kAnyNumber);
+      const QString key =
+          QString::fromUtf8(binding.key.data(), static_cast<int>(binding.key.size()));
+      if (parameters.has(key)) {
+        m.parameters.*binding.member = parameters.number(key, -kAnyNumber, kAnyNumber);
+      } else {
+        m.parameters.*binding.member = defaults.*binding.member;
+        m.defaultedParameters.emplace_back(binding.key);
+      }
     }
     const QJsonArray robots = f.array(QStringLiteral("robots"));
     if (robots.size() != m.robotCount) {

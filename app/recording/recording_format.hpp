@@ -77,6 +77,9 @@ struct RunMetadata {
   double period = 0.002;  // s, the nominal loop period the controller integrated with
   core::ControlParameters parameters;  // incl. the state machines' motions (motion.* keys)
   std::vector<RobotRunInfo> robots;    // robotCount entries
+  // Read back only: parameter keys the sidecar does not have (a recording made before the
+  // parameter existed); `parameters` holds their defaults and a replay says so.
+  std::vector<std::string> defaultedParameters;
 };
 
 // One recorded event with owned strings (RuntimeEvent holds string literals).

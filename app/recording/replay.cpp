@@ -258,6 +258,11 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
   result.notes.push_back(
       "open loop: the recorded plant and partner do not react to the replayed commands; after "
       "the first transition that moves, the replayed signals are still the recorded ones");
+  for (const std::string& key : metadata.defaultedParameters) {
+    result.notes.push_back("parameter " + key +
+                           " is not in this recording (made before it existed): replayed with "
+                           "its default");
+  }
   for (const core::ParameterBinding& b : core::parameterBindings()) {
     const double before = recording.parameters().*b.member;
     const double after = options.parameters.*b.member;

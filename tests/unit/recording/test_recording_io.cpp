@@ -406,15 +406,14 @@ TEST(RecordingReader, MissingOrGarbledSidecarFails) {
 
   QJsonObject json = QJsonDocument::fromJson(good).object();
   QJsonObject parameters = json.value("parameters").toObject();
-  parameters.remove("fsm.pull_threshold");
+  parameters.insert("fsm.pull_threshold", "0.6 N");
   json.insert("parameters", parameters);
   writeFile(sidecar, QJsonDocument(json).toJson());
   try {
     readRecording(csv);
     FAIL() << "no error";
   } catch (const RecordingError& error) {
-    EXPECT_NE(std::string(error.what()).find("parameters.fsm.pull_threshold: missing"),
-              std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("parameters.fsm.pull_threshold"), std::string::npos)
         << error.what();
   }
 
@@ -426,6 +425,26 @@ TEST(RecordingReader, MissingOrGarbledSidecarFails) {
   QFile::remove(csv);
   writeFile(sidecar, good);
   EXPECT_THROW(readRecording(csv), RecordingError);
+}
+
+// A recording made before a parameter existed (its sidecar lacks the key) still opens: the
+// parameter takes its default and is listed, so a replay can say so.
+TEST(RecordingReader, AParameterTheSidecarLacksTakesItsDefaultAndIsListed) {
+  QTemporaryDir dir;
+  const QString csv = writeSample(dir, 1, 3);
+  const QString sidecar = sidecarPathFor(csv);
+  QJsonObject json = QJsonDocument::fromJson(readFile(sidecar)).object();
+  QJsonObject parameters = json.value("parameters").toObject();
+  ASSERT_TRUE(parameters.contains("fsm.release_onset_time"));
+  parameters.insert("fsm.release_onset_time", 0.9);  // keys that are there are read …
+  parameters.remove("sensor.noise_margin");          // … and one added after the recording
+  json.insert("parameters", parameters);
+  writeFile(sidecar, QJsonDocument(json).toJson());
+  const Recording recording = readRecording(csv);
+  EXPECT_EQ(recording.parameters().releaseOnsetTime, 0.9);
+  EXPECT_EQ(recording.parameters().noiseMargin, core::ControlParameters{}.noiseMargin);
+  EXPECT_EQ(recording.metadata().defaultedParameters,
+            std::vector<std::string>{"sensor.noise_margin"});
 }
 
 TEST(RecordingWriter, RowsAreFlushedEveryQuarterSecondSoACrashLeavesAReadablePrefix) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <algorithm>
 #include <atomic>
@@ -169,6 +171,25 @@ TEST_F(R2hReplay, SameParametersReproduceEveryTransitionAndEverySignal) {
   const std::string report = formatReplayReport(result);
   EXPECT_NE(report.find("open loop"), std::string::npos);
   EXPECT_NE(report.find("Sharing -> Release"), std::string::npos);
+}
+
+// A recording made before a parameter existed replays with that parameter's default and says so.
+TEST_F(R2hReplay, AParameterTheRecordingLacksIsNamedInTheReport) {
+  QTemporaryDir copy;
+  const QString csv = copy.filePath("r2h.csv");
+  const QString original = dir_->filePath("r2h.csv");
+  testing::writeFile(csv, testing::readFile(original));
+  QJsonObject json = QJsonDocument::fromJson(testing::readFile(sidecarPathFor(original))).object();
+  QJsonObject parameters = json.value("parameters").toObject();
+  parameters.remove("fsm.release_onset_time");
+  json.insert("parameters", parameters);
+  testing::writeFile(sidecarPathFor(csv), QJsonDocument(json).toJson());
+  const Recording older = readRecording(csv);
+  const ReplayResult result = replayRecording(older, recordedReplayOptions(older));
+  const std::string report = formatReplayReport(result);
+  EXPECT_NE(report.find("parameter fsm.release_onset_time is not in this recording"),
+            std::string::npos)
+      << report;
 }
 
 TEST_F(R2hReplay, LowerPullThresholdMovesTheReleaseEarlier) {
