@@ -258,14 +258,15 @@ std::string SimHandoverTask::forceNoiseMessage(int index) const {
 
 std::string SimHandoverTask::unsettledInitMessage(int index) const {
   const Robot& robot = robots_[index];
-  if (robot.machine != MachineKind::R2H || robot.longestInitWait < kUnsettledReportTime) return {};
+  const double waited = robot.r2h.longestInitPhaseTime();
+  if (robot.machine != MachineKind::R2H || waited < kUnsettledReportTime) return {};
   const bool still = robot.r2h.state() == core::fsm::R2hState::Init;
   char text[480];
   std::snprintf(text, sizeof text,
                 "robot %d waited %.1f s in R2H Init (%s) for the load to stay quiet (both "
                 "contacts, |omega| < psi_omega = %.3f rad/s for %.2f s; weighing restarted %d "
                 "times); the fingertips' noise leaves sigma_g = %.3f N — %s",
-                index, robot.longestInitWait, robot.longestInitPivoting ? "pivoting" : "weighing",
+                index, waited, robot.r2h.longestInitPhaseWasPivoting() ? "pivoting" : "weighing",
                 parameters_.slipVelocityThreshold, parameters_.settleTime,
                 robot.r2h.weighingRestarts(), robot.noiseCheck.guardNoise(),
                 still ? "it never weighed the object and keeps it"
@@ -370,11 +371,6 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
         sim::worldFromPlane() * Eigen::Vector3d(towardCog.x(), towardCog.y(), 0.0);
   }
   core::fsm::FsmOutput decision = stepMachine(robot, in);
-  if (robot.machine == MachineKind::R2H && robot.r2h.state() == core::fsm::R2hState::Init &&
-      robot.r2h.initPhaseTime() > robot.longestInitWait) {
-    robot.longestInitWait = robot.r2h.initPhaseTime();
-    robot.longestInitPivoting = robot.r2h.initPhase() == core::fsm::R2hInitPhase::Pivoting;
-  }
   if (decision.transition) {
     RuntimeEvent event;
     event.kind = RuntimeEvent::Kind::Transition;

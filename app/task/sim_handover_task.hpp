@@ -93,8 +93,6 @@ class SimHandoverTask : public TickTask {
     double nextTrueMinimumAt = 0.0;
     double holdingSince = -1.0;
     core::ForceNoiseCheck noiseCheck;  // SPEC §6 live: a refusal holds the robot (ForceNoise)
-    double longestInitWait = 0.0;      // s, the longest R2H Init phase so far
-    bool longestInitPivoting = false;  // … and whether it was the pivoting one
   };
 
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;

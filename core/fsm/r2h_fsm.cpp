@@ -33,6 +33,8 @@ void R2hFsm::reset() {
   phaseTime_ = 0.0;
   restartWeighing();
   weighingRestarts_ = 0;
+  longestInitPhaseTime_ = 0.0;
+  longestInitPhasePivoting_ = false;
   initialVerticalForce_ = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -67,6 +69,10 @@ void R2hFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
   switch (state_) {
     case R2hState::Init: {
       phaseTime_ += in.period;
+      if (phaseTime_ > longestInitPhaseTime_) {
+        longestInitPhaseTime_ = phaseTime_;
+        longestInitPhasePivoting_ = initPhase_ == R2hInitPhase::Pivoting;
+      }
       // Stable load: both fingers hold the object and it does not rotate in them.
       const bool quiet = in.contacts >= 2 && slipQuiet(in.slipVelocity, p.slipVelocityThreshold);
       if (initPhase_ == R2hInitPhase::Pivoting) {

@@ -43,9 +43,11 @@ class R2hFsm {
   bool finished() const { return state_ == R2hState::End; }
   // f_z,i^w captured at the end of Init (N, negative); NaN before.
   double initialVerticalForce() const { return initialVerticalForce_; }
-  // s in the current Init phase, and how often Weighing started again because the load was not
-  // quiet (|ω| ≥ ψ_ω): a noisy slip estimate keeps R2H in Init, which the task reports.
-  double initPhaseTime() const { return phaseTime_; }
+  // The longest Init phase since reset (s) and whether it was Pivoting, and how often Weighing
+  // started again because the load was not quiet (|ω| ≥ ψ_ω): a noisy slip estimate keeps R2H in
+  // Init, which the task reports.
+  double longestInitPhaseTime() const { return longestInitPhaseTime_; }
+  bool longestInitPhaseWasPivoting() const { return longestInitPhasePivoting_; }
   int weighingRestarts() const { return weighingRestarts_; }
 
  private:
@@ -66,6 +68,8 @@ class R2hFsm {
   double weightSum_ = 0.0;               // Σ f_z^w over the current stable window
   int weightSamples_ = 0;
   int weighingRestarts_ = 0;
+  double longestInitPhaseTime_ = 0.0;
+  bool longestInitPhasePivoting_ = false;
   double initialVerticalForce_;  // f_z,i^w
 };
 

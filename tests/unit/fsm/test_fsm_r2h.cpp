@@ -78,6 +78,35 @@ TEST(R2hFsm, InitWithoutAWeightAboveTheNoiseNeverWaits) {
   EXPECT_TRUE(d.events.empty());
 }
 
+// What the task reports when Init never settles: the longest Init phase and which one it was,
+// and how often a weighing had to start again.
+TEST(R2hFsm, KeepsTheLongestInitPhaseAndTheWeighingRestarts) {
+  R2hFsm fsm;
+  Driver<R2hFsm> d(fsm);
+  d.in.contacts = 2;
+  d.in.verticalForce = -2.0;
+  d.in.slipVelocity = 0.2;  // never quiet: pivoting never ends
+  d.tickFor(2.0);
+  EXPECT_EQ(fsm.initPhase(), R2hInitPhase::Pivoting);
+  EXPECT_NEAR(fsm.longestInitPhaseTime(), 2.0, 0.003);
+  EXPECT_TRUE(fsm.longestInitPhaseWasPivoting());
+  d.in.slipVelocity = 0.0;
+  ASSERT_TRUE(d.tickUntil([&] { return fsm.initPhase() == R2hInitPhase::Weighing; }, 100));
+  d.tickFor(0.05);
+  d.in.slipVelocity = 0.2;  // the weighing restarts, twice
+  d.tick();
+  d.in.slipVelocity = 0.0;
+  d.tickFor(0.05);
+  d.in.slipVelocity = 0.2;
+  d.tick();
+  EXPECT_EQ(fsm.weighingRestarts(), 2);
+  EXPECT_TRUE(fsm.longestInitPhaseWasPivoting());  // the 2 s of pivoting stay the longest
+  EXPECT_GT(fsm.longestInitPhaseTime(), 2.0);
+  fsm.reset();
+  EXPECT_EQ(fsm.longestInitPhaseTime(), 0.0);
+  EXPECT_EQ(fsm.weighingRestarts(), 0);
+}
+
 TEST(R2hFsm, DisturbancesAndPullsWithoutSharingNeverRelease) {
   R2hFsm fsm;
   Driver<R2hFsm> d(fsm);
