@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "scenario_runner_support.hpp"
@@ -16,6 +17,11 @@ struct Bump {
   const char* name;
   drivers::sim::Vector2 direction;  // world plane: x horizontal (the pull direction), y up
 };
+
+// gtest names a direction by its name (not by its bytes) in the test list.
+void PrintTo(const Bump& bump, std::ostream* out) {
+  *out << bump.name;
+}
 
 const Bump kBumps[] = {
     {"up", {0.0, 1.0}},       {"down", {0.0, -1.0}},         {"away", {1.0, 0.0}},
@@ -57,41 +63,46 @@ bool released(const testing::ScenarioRun& run) {
   return false;
 }
 
-TEST(Disturbances, ABumpInWaitNeverReleases) {
+// One test per direction (both objects): the full bottle and the lightest object (C, 0.08 kg).
+class BumpDirection : public ::testing::TestWithParam<Bump> {};
+
+TEST_P(BumpDirection, InWaitNeverReleases) {
+  const Bump& bump = GetParam();
   const core::ControlParameters parameters = testing::defaultParameters();
-  for (const Bump& bump : kBumps) {
-    const testing::ScenarioRun run = bumped(bump, 2.0, false, parameters);
-    EXPECT_FALSE(released(run)) << bump.name;
-    EXPECT_FALSE(run.dropped) << bump.name;
+  for (const char* scenario : {"h2r_r2h_object_A.json", "h2r_r2h_object_C.json"}) {
+    const testing::ScenarioRun run = bumped(bump, 2.0, false, parameters, scenario);
+    EXPECT_FALSE(released(run)) << scenario;
+    EXPECT_FALSE(run.dropped) << scenario;
     std::string sequence;
     for (const std::string& g : guards(run)) sequence += g + " ";
-    std::printf("bump %-8s in Wait: %s\n", bump.name, sequence.c_str());
+    std::printf("bump %-9s in Wait, %s: %s\n", bump.name, scenario, sequence.c_str());
   }
 }
 
-TEST(Disturbances, ABumpWhileSharingNeverReleases) {
+TEST_P(BumpDirection, WhileSharingNeverReleases) {
+  const Bump& bump = GetParam();
   const core::ControlParameters parameters = testing::defaultParameters();
-  struct Case {
-    const char* scenario;
-    bool allDirections;  // else only where Eq. 16 can fire (up, away and both)
-  };
-  // The full bottle in every direction; the lightest object (C, 0.08 kg) where Eq. 16 can fire.
-  for (const auto& [scenario, allDirections] :
-       {Case{"h2r_r2h_object_A.json", true}, Case{"h2r_r2h_object_C.json", false}}) {
-    for (const Bump& bump : kBumps) {
-      if (!allDirections && bump.direction.y() < 0.5 && bump.direction.x() < 0.5) continue;
-      const testing::ScenarioRun run = bumped(bump, 3.0, true, parameters, scenario);
-      EXPECT_FALSE(released(run)) << scenario << " " << bump.name;
-      EXPECT_FALSE(run.dropped) << scenario << " " << bump.name;
-      // The partner did share: the robot was in Sharing when the bump came.
-      bool shared = false;
-      for (const std::string& g : guards(run)) shared = shared || g == "Eq. 14";
-      EXPECT_TRUE(shared) << scenario << " " << bump.name;
-    }
+  for (const char* scenario : {"h2r_r2h_object_A.json", "h2r_r2h_object_C.json"}) {
+    const testing::ScenarioRun run = bumped(bump, 3.0, true, parameters, scenario);
+    EXPECT_FALSE(released(run)) << scenario;
+    EXPECT_FALSE(run.dropped) << scenario;
+    // The partner did share: the robot was in Sharing when the bump came.
+    bool shared = false;
+    for (const std::string& g : guards(run)) shared = shared || g == "Eq. 14";
+    EXPECT_TRUE(shared) << scenario;
   }
 }
 
-// The check that the test above can fail: the paper's Eq. 16 alone (T_on = 0) releases on the
+INSTANTIATE_TEST_SUITE_P(Disturbances, BumpDirection, ::testing::ValuesIn(kBumps),
+                         [](const ::testing::TestParamInfo<Bump>& info) {
+                           std::string name = info.param.name;
+                           for (char& c : name) {
+                             if (c == '-') c = '_';
+                           }
+                           return name;
+                         });
+
+// The check that the tests above can fail: the paper's Eq. 16 alone (T_on = 0) releases on the
 // upward bump while the partner shares.
 TEST(Disturbances, WithoutTheOnsetTimeABumpWhileSharingReleases) {
   core::ControlParameters parameters = testing::defaultParameters();
