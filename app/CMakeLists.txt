@@ -22,11 +22,15 @@ target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim
   handover_sim_camera Qt6::Core Threads::Threads PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_app)
-# Where the task finds the objects' target images by default (SimTaskOptions::targetDirectory).
-# On the one file that reads it: an absolute path of this build in every file's definitions would
-# keep another clone from sharing the ccache entries of the whole library.
-set_source_files_properties(task/sim_handover_task.cpp PROPERTIES
-  COMPILE_DEFINITIONS "HANDOVER_TARGET_DIR=\"${HANDOVER_TARGET_DIR}\"")
+# The build's folders (resources, target images; app/build_folders.hpp): the one generated source
+# that holds this checkout's absolute paths, in a library of its own, so that every other
+# translation unit of another clone hits the ccache.
+configure_file(build_folders.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_folders.cpp"
+  @ONLY)
+add_library(handover_build_folders STATIC "${CMAKE_CURRENT_BINARY_DIR}/generated/build_folders.cpp")
+target_include_directories(handover_build_folders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handover_build_folders PRIVATE handover_warnings)
+target_link_libraries(handover_app PUBLIC handover_build_folders)
 
 # The target images of every object of resources/objects.json, seen by the simulated eye-in-hand
 # camera (app/vision/eye_in_hand.hpp) at its default grasp and at each grasp robots[0] of a
@@ -57,8 +61,7 @@ add_subdirectory(study)
 add_subdirectory(runtime)
 
 add_executable(handover-studio main.cpp)
-target_compile_definitions(handover-studio PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}"
-  HANDOVER_TARGET_DIR="${HANDOVER_TARGET_DIR}" HANDOVER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(handover-studio PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 add_dependencies(handover-studio handover_object_targets)
 target_link_libraries(handover-studio PRIVATE handover_headless handover_study handover_app handover_ui
   handover_warnings)

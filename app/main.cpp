@@ -17,6 +17,7 @@
 
 #include <unistd.h>
 
+#include "build_folders.hpp"
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "core_demo.hpp"
@@ -26,12 +27,6 @@
 #include "main_window.hpp"
 #include "study/study_command.hpp"
 
-#ifndef HANDOVER_RESOURCE_DIR
-#error "HANDOVER_RESOURCE_DIR must be defined by the build"
-#endif
-#ifndef HANDOVER_TARGET_DIR
-#error "HANDOVER_TARGET_DIR must be defined by the build"
-#endif
 
 namespace {
 
@@ -62,8 +57,9 @@ void printUsage() {
                "  --demo            print the grip force the control core computes for each\n"
                "                    Table 1 object under a few loads\n"
                "  --resources DIR   folder with parameters.json, objects.json and scenarios/\n"
-               "                    (default: " HANDOVER_RESOURCE_DIR
-               ")\n"
+               "                    (default: "
+            << handover::app::buildResourceDir()
+            << ")\n"
                "  --set key=value   override a parameter of resources/parameters.json\n"
                "  --help            this text\n";
 }
@@ -200,9 +196,9 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
 
 int main(int argc, char** argv) {
   const QString share = installedShare(argv[0]);
-  QString resources = share.isEmpty() ? QStringLiteral(HANDOVER_RESOURCE_DIR) : share;
+  QString resources = share.isEmpty() ? QString::fromUtf8(handover::app::buildResourceDir()) : share;
   const QString targets =
-      share.isEmpty() ? QStringLiteral(HANDOVER_TARGET_DIR) : share + QStringLiteral("/targets");
+      share.isEmpty() ? QString::fromUtf8(handover::app::buildTargetDir()) : share + QStringLiteral("/targets");
   std::vector<std::string> arguments(argv + 1, argv + argc);
   const auto has = [&](const char* option) {
     for (const std::string& a : arguments) {

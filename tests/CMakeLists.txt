@@ -129,11 +129,17 @@ endfunction()
 # The build's folders for the tests (tests/support/build_paths.hpp): one generated source in a
 # small library, so that only it holds this checkout's absolute paths (in -D definitions or a
 # generated header they made every test translation unit of another clone miss the ccache).
-configure_file(support/build_paths.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp"
+# The program's path is a generator expression: configure_file fills in the folders, then
+# file(GENERATE) the path of handover-studio.
+set(HANDOVER_UI_ARTIFACTS "${CMAKE_CURRENT_BINARY_DIR}/ui/artifacts")
+set(HANDOVER_STUDIO_BINARY_GENEX "$<TARGET_FILE:handover-studio>")
+configure_file(support/build_paths.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp.in"
   @ONLY)
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp"
+  INPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp.in")
 add_library(handover_build_paths STATIC "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp")
 target_include_directories(handover_build_paths PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
-target_link_libraries(handover_build_paths PRIVATE handover_warnings)
+target_link_libraries(handover_build_paths PUBLIC handover_build_folders PRIVATE handover_warnings)
 
 # Counting global operator new for the "allocates nothing" tests.
 add_library(handover_allocation_counter STATIC support/allocation_counter.cpp)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "build_folders.hpp"
 #include "fsm/estimate_inputs.hpp"
 #include "vision/object_targets.hpp"
 #include "vision/target_image.hpp"
@@ -52,7 +53,7 @@ std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenari
                                                 const core::ControlParameters& parameters,
                                                 const SimTaskOptions& options) {
   const std::string directory =
-      options.targetDirectory.empty() ? std::string(HANDOVER_TARGET_DIR) : options.targetDirectory;
+      options.targetDirectory.empty() ? std::string(buildTargetDir()) : options.targetDirectory;
   const std::string targetPath = targetImagePathFor(scenario, directory);
   SimVisionOptions vision = options.vision;
   vision.pipeline.trajectoryDuration = parameters.servoTrajectoryTime;  // t_f, Eq. 5

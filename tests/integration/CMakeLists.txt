@@ -66,15 +66,10 @@ handover_add_gtest(test_study ONE_PROCESS SOURCES test_study.cpp LIBS handover_s
 # `handover-studio --study` as a process: Ctrl-C keeps a valid partial report, a second SIGTERM
 # abandons the runs in progress.
 handover_add_gtest(test_study_signals SOURCES test_study_signals.cpp LIBS handover_app Qt6::Core)
-target_compile_definitions(test_study_signals PRIVATE
-  HANDOVER_STUDIO_BINARY="$<TARGET_FILE:handover-studio>")
 add_dependencies(test_study_signals handover-studio)
 
 # A study on a real single-node Slurm cluster started by the test: scripts/study-slurm's job array
 # of shards and its merge job equal the study run in one process.
 handover_add_gtest(test_study_slurm SOURCES test_study_slurm.cpp LIBS handover_study
   LABELS slow slurm TIMEOUT 900)
-target_compile_definitions(test_study_slurm PRIVATE
-  HANDOVER_STUDIO_BINARY="$<TARGET_FILE:handover-studio>"
-  HANDOVER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_study_slurm handover-studio)

@@ -11,6 +11,7 @@
 #include <csignal>
 
 #include "config/json_fields.hpp"
+#include "build_paths.hpp"  // HANDOVER_STUDIO_BINARY
 #include "study_process_support.hpp"
 
 namespace handover::app {
@@ -38,7 +39,7 @@ Stopped stopAStudy(const std::vector<int>& stopSignals, int seeds, double durati
   const QString study = testing::writeArmTimeStudy(folder.path(), seeds, duration);
   const QString report = folder.filePath(QStringLiteral("report.json"));
   QProcess process;
-  process.start(QStringLiteral(HANDOVER_STUDIO_BINARY),
+  process.start(QString::fromUtf8(HANDOVER_STUDIO_BINARY),
                 {QStringLiteral("--study"), study, QStringLiteral("--report"), report});
   EXPECT_TRUE(process.waitForStarted());
   Stopped stopped;

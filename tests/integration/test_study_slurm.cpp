@@ -14,7 +14,7 @@
 #include <QTemporaryDir>
 #include <memory>
 
-#include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR
+#include "build_paths.hpp"  // HANDOVER_SOURCE_DIR, HANDOVER_STUDIO_BINARY
 #include "config/json_fields.hpp"
 #include "study/study_report.hpp"
 #include "study_process_support.hpp"
@@ -24,7 +24,7 @@ namespace {
 
 constexpr int kSafetyMs = 900000;  // a safety net: sbatch --wait returns when the merge has ended
 
-const QString kSource = QStringLiteral(HANDOVER_SOURCE_DIR);
+const QString kSource = QString::fromUtf8(HANDOVER_SOURCE_DIR);
 
 struct Finished {
   int exitCode = -1;
@@ -90,7 +90,7 @@ TEST_F(StudySlurm, AJobArrayOfShardsAndItsMergeGiveTheOneProcessStudy) {
       runProgram(QStringLiteral("bash"),
                  {kSource + QStringLiteral("/scripts/study-slurm"), study, QStringLiteral("3"),
                   QStringLiteral("--out"), out, QStringLiteral("--binary"),
-                  QStringLiteral(HANDOVER_STUDIO_BINARY), QStringLiteral("--wait")},
+                  QString::fromUtf8(HANDOVER_STUDIO_BINARY), QStringLiteral("--wait")},
                  environment_);
   const auto logs = [&] {
     QString text;

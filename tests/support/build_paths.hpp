@@ -1,16 +1,23 @@
-// The folders of this build that the tests read: the shipped resources and the target images
-// rendered at build time. The paths live in one generated file (build_paths.cpp, from
-// build_paths.cpp.in) compiled into handover_build_paths, not in this header or in -D
-// definitions: every translation unit holding this checkout's absolute paths would miss the
-// ccache entries of another clone.
+// The folders and programs of this build that the tests use: the shipped resources and the target
+// images rendered at build time (app/build_folders.hpp), the source folder, the program under test
+// and the folder for the window tests' screenshots. The paths live in generated sources
+// (build_paths.cpp from build_paths.cpp.in, app/build_folders.cpp), not in this header or in -D
+// definitions: every translation unit holding this checkout's absolute paths would miss the ccache
+// entries of another clone.
 #pragma once
+
+#include "build_folders.hpp"
 
 namespace handover::testing {
 
-const char* buildResourceDir() noexcept;  // <source>/resources
-const char* buildTargetDir() noexcept;    // <build>/resources/targets
+const char* buildSourceDir() noexcept;      // <source>
+const char* buildStudioBinary() noexcept;   // <build>/app/handover-studio
+const char* buildUiArtifactsDir() noexcept; // <build>/tests/ui/artifacts
 
 }  // namespace handover::testing
 
-#define HANDOVER_RESOURCE_DIR (::handover::testing::buildResourceDir())
-#define HANDOVER_TARGET_DIR (::handover::testing::buildTargetDir())
+#define HANDOVER_RESOURCE_DIR (::handover::app::buildResourceDir())
+#define HANDOVER_TARGET_DIR (::handover::app::buildTargetDir())
+#define HANDOVER_SOURCE_DIR (::handover::testing::buildSourceDir())
+#define HANDOVER_STUDIO_BINARY (::handover::testing::buildStudioBinary())
+#define HANDOVER_UI_ARTIFACTS (::handover::testing::buildUiArtifactsDir())

@@ -2,14 +2,20 @@
 # offscreen), each Qt Test program one ctest. Screenshots they take go to
 # <build>/tests/ui/artifacts.
 set(HANDOVER_TEST_KIND gui)
-set(HANDOVER_UI_ARTIFACTS "${CMAKE_CURRENT_BINARY_DIR}/artifacts")
-file(MAKE_DIRECTORY "${HANDOVER_UI_ARTIFACTS}")
+file(MAKE_DIRECTORY "${HANDOVER_UI_ARTIFACTS}")  # tests/CMakeLists.txt names it (build_paths)
+
+# Qt6::Test gives every program that links it QT_TESTCASE_BUILDDIR and QT_TESTCASE_SOURCEDIR, the
+# absolute folders of this checkout, as definitions: each Qt Test file then missed the ccache in
+# another clone (≈ 160 s of compiling on a warm cache). They serve QFINDTESTDATA, which these
+# tests do not use (they find files through build_paths.hpp); drop them.
+get_target_property(_qt_test_definitions Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+list(FILTER _qt_test_definitions EXCLUDE REGEX "^QT_TESTCASE_(BUILD|SOURCE)DIR=")
+set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${_qt_test_definitions}")
 
 handover_add_gtest(test_ui_model SOURCES test_ui_model.cpp LIBS handover_ui)
 
 # handover_add_qtest(NAME SOURCES... [LABELS trait...]): a Qt Test program registered with ctest.
-# The build's folders come from build_paths.hpp; the artefact folder and the program under test
-# are definitions of these few files only.
+# The build's folders, the artefact folder and the program under test come from build_paths.hpp.
 function(handover_add_qtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -17,8 +23,6 @@ function(handover_add_qtest name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE handover_ui Qt6::Test handover_build_paths
     handover_warnings)
-  target_compile_definitions(${name} PRIVATE HANDOVER_UI_ARTIFACTS="${HANDOVER_UI_ARTIFACTS}"
-    HANDOVER_STUDIO_BINARY="$<TARGET_FILE:handover-studio>")
   add_dependencies(${name} handover_object_targets handover-studio)
   set(HANDOVER_TEST_TARGET ${name})
   handover_add_test(NAME ${name} COMMAND ${name} LABELS ${ARG_LABELS} TIMEOUT 900)

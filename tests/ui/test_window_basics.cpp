@@ -192,7 +192,7 @@ void WindowBasics::withoutADisplayItSaysSoInOneLineAndExitsWith2() {
     if (unreachable) environment.insert(QStringLiteral("DISPLAY"), QStringLiteral(":93517"));
     environment.insert(QStringLiteral("HOME"), QDir::tempPath());
     process.setProcessEnvironment(environment);
-    process.start(QStringLiteral(HANDOVER_STUDIO_BINARY), {});
+    process.start(QString::fromUtf8(HANDOVER_STUDIO_BINARY), {});
     QVERIFY(process.waitForFinished(120000));
     QCOMPARE(process.exitStatus(), QProcess::NormalExit);
     QCOMPARE(process.exitCode(), 2);

@@ -195,7 +195,7 @@ void WindowRecordings::openedRecordingShowsTheRunAsRecorded() {
   w.timePlots()->redrawNow();
   QVERIFY(w.timePlots()->markerCount(0) >= 9);
   const QString shot =
-      QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("recording_open.png"));
+      QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("recording_open.png"));
   QVERIFY(w.grab().save(shot));
 
   // Back to the simulated world: the scenario's columns, the timeline gone, live retention.
@@ -303,7 +303,7 @@ void WindowRecordings::liftThresholdSliderGhostEqualsTheHeadlessReplay() {
   QCOMPARE(w.whatIfPanel()->table()->rowCount(), static_cast<int>(transitions.size()));
   QVERIFY(w.whatIfPanel()->summaryText().contains(QStringLiteral("fsm.lift_threshold")));
   const QString shot =
-      QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("recording_what_if.png"));
+      QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("recording_what_if.png"));
   QVERIFY(w.grab().save(shot));
 
   // Back to the recorded value: no ghost.

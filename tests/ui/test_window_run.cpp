@@ -75,7 +75,7 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
                                                QStringLiteral("Wait"), QStringLiteral("Sharing")),
                            ui::testing::kRunTimeoutMs);
   w.frame();
-  const QString shot = QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS))
+  const QString shot = QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS))
                            .filePath(QStringLiteral("main_window_mid_run.png"));
   QVERIFY(w.grab().save(shot));
 
@@ -159,7 +159,7 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
   w.frame();
   QVERIFY(w.timePlots()->markerCount(0) >= 3);  // the R2H transitions around the release
   const QString shotEnd =
-      QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("main_window_end.png"));
+      QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("main_window_end.png"));
   QVERIFY(w.grab().save(shotEnd));
   // The other bottom tabs as a user brings them up, each a screenshot of the whole window.
   for (const char* dock : {"parameterDock", "healthDock", "cursorDock"}) {
@@ -168,7 +168,7 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
     widget->raise();
     QApplication::processEvents();
     QVERIFY(w.grab().save(
-        QDir(QStringLiteral(HANDOVER_UI_ARTIFACTS))
+        QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS))
             .filePath(QStringLiteral("main_window_%1.png").arg(QString::fromLatin1(dock)))));
   }
 }
