@@ -27,7 +27,6 @@
 #include "main_window.hpp"
 #include "study/study_command.hpp"
 
-
 namespace {
 
 constexpr const char* kNoDisplay =
@@ -196,9 +195,10 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
 
 int main(int argc, char** argv) {
   const QString share = installedShare(argv[0]);
-  QString resources = share.isEmpty() ? QString::fromUtf8(handover::app::buildResourceDir()) : share;
-  const QString targets =
-      share.isEmpty() ? QString::fromUtf8(handover::app::buildTargetDir()) : share + QStringLiteral("/targets");
+  QString resources =
+      share.isEmpty() ? QString::fromUtf8(handover::app::buildResourceDir()) : share;
+  const QString targets = share.isEmpty() ? QString::fromUtf8(handover::app::buildTargetDir())
+                                          : share + QStringLiteral("/targets");
   std::vector<std::string> arguments(argv + 1, argv + argc);
   const auto has = [&](const char* option) {
     for (const std::string& a : arguments) {

@@ -10,9 +10,9 @@
 
 namespace handover::testing {
 
-const char* buildSourceDir() noexcept;      // <source>
-const char* buildStudioBinary() noexcept;   // <build>/app/handover-studio
-const char* buildUiArtifactsDir() noexcept; // <build>/tests/ui/artifacts
+const char* buildSourceDir() noexcept;       // <source>
+const char* buildStudioBinary() noexcept;    // <build>/app/handover-studio
+const char* buildUiArtifactsDir() noexcept;  // <build>/tests/ui/artifacts
 
 }  // namespace handover::testing
 
