@@ -12,8 +12,9 @@ option(HANDOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(HANDOVER_BUILD_TESTS "Build the tests" ON)
 option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
-# ccache and the faster linker (cmake/build_speed.cmake).
+# ccache and the faster linker (cmake/build_speed.cmake); batches of sources (cmake/unity_build.cmake).
 include(cmake/build_speed.cmake)
+include(cmake/unity_build.cmake)
 
 # --- dependencies (all from Debian 12 packages; scripts/common.sh installs them) ---------------
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test)
@@ -89,3 +90,7 @@ if(HANDOVER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Unity build (HANDOVER_UNITY_BUILD): every target is declared by now.
+handover_targets_below("${CMAKE_SOURCE_DIR}" handover_all_targets)
+handover_unity_build(${handover_all_targets})

@@ -51,7 +51,7 @@ namespace {
 constexpr int kFrameIntervalMs = 16;  // the view's 60 Hz
 constexpr const char* kDefaultScenario = "h2r_r2h_object_A.json";
 
-const app::RunSpeed kSpeeds[] = {app::RunSpeed::RealTime, app::RunSpeed::Double,
+const app::RunSpeed kRunSpeeds[] = {app::RunSpeed::RealTime, app::RunSpeed::Double,
                                  app::RunSpeed::Quintuple, app::RunSpeed::AsFastAsPossible};
 
 QString speedLabel(app::RunSpeed speed) {
@@ -353,13 +353,13 @@ void MainWindow::buildToolBar() {
   bar->addAction(recordAction_);
   speedBox_ = new QComboBox(bar);
   speedBox_->setObjectName(QStringLiteral("speed"));
-  for (const app::RunSpeed speed : kSpeeds) speedBox_->addItem(speedLabel(speed));
+  for (const app::RunSpeed speed : kRunSpeeds) speedBox_->addItem(speedLabel(speed));
   speedBox_->setToolTip(QStringLiteral(
       "Real time: the worker at its 500 Hz deadlines, the camera in its own thread. 2×, 5× and "
       "as fast as possible tick in lockstep (the camera between ticks, reproducible per seed); "
       "the plots still redraw at 60 Hz. Lockstep speeds can change during a run."));
   connect(speedBox_, qOverload<int>(&QComboBox::activated), this,
-          [this](int index) { setSpeed(kSpeeds[index]); });
+          [this](int index) { setSpeed(kRunSpeeds[index]); });
   bar->addWidget(new QLabel(QStringLiteral("  Speed "), bar));
   bar->addWidget(speedBox_);
 
@@ -727,13 +727,13 @@ void MainWindow::updateRunControls() {
   task_->setEnabled(!running);
   object_->setEnabled(!running);
   speedBox_->setCurrentIndex(
-      static_cast<int>(std::find(std::begin(kSpeeds), std::end(kSpeeds),
+      static_cast<int>(std::find(std::begin(kRunSpeeds), std::end(kRunSpeeds),
                                  controller_->running() ? controller_->speed() : speed_) -
-                       std::begin(kSpeeds)));
+                       std::begin(kRunSpeeds)));
   // While a run goes, only the lockstep speeds can change (among themselves).
   const bool realTimeRun = running && controller_->speed() == app::RunSpeed::RealTime;
   for (int i = 0; i < speedBox_->count(); ++i) {
-    const bool realTimeItem = kSpeeds[i] == app::RunSpeed::RealTime;
+    const bool realTimeItem = kRunSpeeds[i] == app::RunSpeed::RealTime;
     const bool enabled = !running || (!realTimeRun && !realTimeItem);
     setItemEnabled(speedBox_, i, enabled,
                    enabled ? QString()
@@ -889,7 +889,7 @@ void MainWindow::loadSettings() {
   restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
   const int speed = s.value(QStringLiteral("run/speed"), 0).toInt();
-  if (speed >= 0 && speed < 4) speed_ = kSpeeds[speed];
+  if (speed >= 0 && speed < 4) speed_ = kRunSpeeds[speed];
   controller_->setSpeed(speed_);
   windowBox_->setValue(s.value(QStringLiteral("view/window"), plots_->window()).toDouble());
   recordFolder_ = options_.recordFolder;
@@ -916,8 +916,8 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("window/geometry"), saveGeometry());
   s.setValue(QStringLiteral("window/state"), saveState());
   s.setValue(QStringLiteral("run/speed"),
-             static_cast<int>(std::find(std::begin(kSpeeds), std::end(kSpeeds), speed_) -
-                              std::begin(kSpeeds)));
+             static_cast<int>(std::find(std::begin(kRunSpeeds), std::end(kRunSpeeds), speed_) -
+                              std::begin(kRunSpeeds)));
   s.setValue(QStringLiteral("run/record"), recording_);
   s.setValue(QStringLiteral("run/recordFolder"), recordFolder_);
   s.setValue(QStringLiteral("view/window"), plots_->window());

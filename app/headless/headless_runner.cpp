@@ -27,7 +27,6 @@
 namespace handover::app {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMaxSeeds = 100000;
 constexpr int kMaxJobs = 2;
 

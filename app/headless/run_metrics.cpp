@@ -14,8 +14,6 @@
 namespace handover::app {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 using core::GripMode;
 using core::fsm::H2rState;
 using core::fsm::R2rGiverState;

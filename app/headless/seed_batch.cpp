@@ -20,7 +20,6 @@
 namespace handover::app {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBatchTimingJitter = 0.2;  // s, receiver events, when the scenario has none
 constexpr double kWilsonZ = 1.96;           // 95 %
 

@@ -125,6 +125,10 @@ RecordedEvent parseEvent(const JsonFields& f, const QString& file) {
 
 }  // namespace
 
+void throwRecordingError(const QString& file, const std::string& what) {
+  throw RecordingError(file.toStdString() + ": " + what);
+}
+
 const char* softwareVersion() {
   return HANDOVER_VERSION;
 }

@@ -41,6 +41,9 @@ class RecordingError : public ConfigError {
   using ConfigError::ConfigError;
 };
 
+// Throws RecordingError "<file>: <what>".
+[[noreturn]] void throwRecordingError(const QString& file, const std::string& what);
+
 // The state machine names of core::fsm (kMachineName) as recorded in the sidecar.
 inline constexpr const char* kMachineH2r = "H2R";
 inline constexpr const char* kMachineR2h = "R2H";

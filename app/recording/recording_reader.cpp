@@ -11,19 +11,15 @@
 namespace handover::app {
 namespace {
 
-[[noreturn]] void fail(const QString& file, const std::string& what) {
-  throw RecordingError(file.toStdString() + ": " + what);
-}
-
 [[noreturn]] void failLine(const QString& file, int line, const std::string& what) {
-  fail(file, "line " + std::to_string(line) + ": " + what);
+  throwRecordingError(file, "line " + std::to_string(line) + ": " + what);
 }
 
 QByteArray readAll(const QString& path, const char* what) {
   QFile file(path);
-  if (!file.exists()) fail(path, std::string(what) + " not found");
+  if (!file.exists()) throwRecordingError(path, std::string(what) + " not found");
   if (!file.open(QIODevice::ReadOnly)) {
-    fail(path, std::string(what) + " cannot be read (" + file.errorString().toStdString() + ")");
+    throwRecordingError(path, std::string(what) + " cannot be read (" + file.errorString().toStdString() + ")");
   }
   return file.readAll();
 }
@@ -31,16 +27,16 @@ QByteArray readAll(const QString& path, const char* what) {
 Sidecar loadSidecar(const QString& path, const QString& csvPath) {
   QFile file(path);
   if (!file.exists()) {
-    fail(path, "recording sidecar not found (expected beside " + csvPath.toStdString() + ")");
+    throwRecordingError(path, "recording sidecar not found (expected beside " + csvPath.toStdString() + ")");
   }
   const QByteArray bytes = readAll(path, "recording sidecar");
   QJsonParseError error{};
   const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
   if (error.error != QJsonParseError::NoError) {
-    fail(path, "recording sidecar is not valid JSON at character " + std::to_string(error.offset) +
+    throwRecordingError(path, "recording sidecar is not valid JSON at character " + std::to_string(error.offset) +
                    ": " + error.errorString().toStdString());
   }
-  if (!document.isObject()) fail(path, "recording sidecar: the top level must be a JSON object");
+  if (!document.isObject()) throwRecordingError(path, "recording sidecar: the top level must be a JSON object");
   return parseSidecar(document.object(), path);
 }
 
@@ -90,9 +86,9 @@ Recording readRecording(const QString& csvPath) {
   const char* lineBegin = nullptr;
   const char* lineEnd = nullptr;
   bool terminated = false;
-  if (data == end) fail(csvPath, "line 1: empty file (no header)");
+  if (data == end) throwRecordingError(csvPath, "line 1: empty file (no header)");
   nextLine(lineBegin, lineEnd, terminated);
-  if (!terminated) fail(csvPath, "line 1: the header is cut off (no line end)");
+  if (!terminated) throwRecordingError(csvPath, "line 1: the header is cut off (no line end)");
   {
     std::size_t index = 0;
     const char* cell = lineBegin;

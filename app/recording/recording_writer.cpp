@@ -16,27 +16,23 @@ namespace {
 // flushes (a row cut by a crash can still happen when the buffer overflows; the reader copes).
 constexpr std::size_t kCsvBufferSize = 2 << 20;
 
-[[noreturn]] void fail(const QString& file, const std::string& what) {
-  throw RecordingError(file.toStdString() + ": " + what);
-}
-
 }  // namespace
 
 RecordingWriter::RecordingWriter(const QString& csvPath, RunMetadata metadata,
                                  RecordingWriterOptions options)
     : csvPath_(csvPath), metadata_(std::move(metadata)), options_(options) {
   if (metadata_.robotCount < 1 || metadata_.robotCount > kMaxRobots) {
-    fail(csvPath_, "robot count " + std::to_string(metadata_.robotCount) + " is not in [1, " +
+    throwRecordingError(csvPath_, "robot count " + std::to_string(metadata_.robotCount) + " is not in [1, " +
                        std::to_string(kMaxRobots) + "]");
   }
   if (static_cast<int>(metadata_.robots.size()) != metadata_.robotCount) {
-    fail(csvPath_, "run metadata lists " + std::to_string(metadata_.robots.size()) +
+    throwRecordingError(csvPath_, "run metadata lists " + std::to_string(metadata_.robots.size()) +
                        " robots for a robot count of " + std::to_string(metadata_.robotCount));
   }
   columns_ = telemetryColumns(metadata_.robotCount);
   csv_ = std::fopen(QFile::encodeName(csvPath_).constData(), "wb");
   if (csv_ == nullptr)
-    fail(csvPath_, std::string("cannot be created (") + std::strerror(errno) + ")");
+    throwRecordingError(csvPath_, std::string("cannot be created (") + std::strerror(errno) + ")");
   csvBuffer_ = std::make_unique<char[]>(kCsvBufferSize);
   std::setvbuf(csv_, csvBuffer_.get(), _IOFBF, kCsvBufferSize);
   line_.reserve(4096);
@@ -50,7 +46,7 @@ RecordingWriter::RecordingWriter(const QString& csvPath, RunMetadata metadata,
   try {
     writeCsv(text);
     if (std::fflush(csv_) != 0)
-      fail(csvPath_, std::string("write failed: ") + std::strerror(errno));
+      throwRecordingError(csvPath_, std::string("write failed: ") + std::strerror(errno));
     writeSidecar();
   } catch (...) {
     std::fclose(csv_);
@@ -65,12 +61,12 @@ RecordingWriter::~RecordingWriter() {
 
 void RecordingWriter::writeCsv(const std::string& text) {
   if (std::fwrite(text.data(), 1, text.size(), csv_) != text.size()) {
-    fail(csvPath_, std::string("write failed: ") + std::strerror(errno));
+    throwRecordingError(csvPath_, std::string("write failed: ") + std::strerror(errno));
   }
 }
 
 void RecordingWriter::append(const TelemetryRecord& record) {
-  if (summary_.complete) fail(csvPath_, "append after finish()");
+  if (summary_.complete) throwRecordingError(csvPath_, "append after finish()");
   line_.clear();
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     if (i > 0) line_ += ',';
@@ -94,14 +90,14 @@ void RecordingWriter::appendEvent(const RuntimeEvent& event) {
 }
 
 void RecordingWriter::appendEvent(const RecordedEvent& event) {
-  if (summary_.complete) fail(csvPath_, "event after finish()");
+  if (summary_.complete) throwRecordingError(csvPath_, "event after finish()");
   events_.push_back(event);
   eventsSinceSidecar_ = true;
 }
 
 void RecordingWriter::flush() {
   if (csv_ == nullptr) return;
-  if (std::fflush(csv_) != 0) fail(csvPath_, std::string("write failed: ") + std::strerror(errno));
+  if (std::fflush(csv_) != 0) throwRecordingError(csvPath_, std::string("write failed: ") + std::strerror(errno));
   if (eventsSinceSidecar_) writeSidecar();
 }
 
@@ -113,7 +109,7 @@ void RecordingWriter::finish(bool endedNormally, std::uint64_t droppedRows,
   summary_.endedNormally = endedNormally;
   const int closed = std::fclose(csv_);
   csv_ = nullptr;
-  if (closed != 0) fail(csvPath_, std::string("close failed: ") + std::strerror(errno));
+  if (closed != 0) throwRecordingError(csvPath_, std::string("close failed: ") + std::strerror(errno));
   summary_.complete = true;
   writeSidecar();
 }
@@ -124,11 +120,11 @@ void RecordingWriter::writeSidecar() {
       sidecarJson(metadata_, events_, summary_, QFileInfo(csvPath_).fileName());
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) {
-    fail(path, "cannot be created (" + file.errorString().toStdString() + ")");
+    throwRecordingError(path, "cannot be created (" + file.errorString().toStdString() + ")");
   }
   const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
   if (file.write(bytes) != bytes.size() || !file.commit()) {
-    fail(path, "write failed (" + file.errorString().toStdString() + ")");
+    throwRecordingError(path, "write failed (" + file.errorString().toStdString() + ")");
   }
   eventsSinceSidecar_ = false;
 }

@@ -16,8 +16,6 @@
 namespace handover::app {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 Eigen::Matrix3d worldFromGrasp(const RobotTelemetry& robot) {
   Eigen::Quaterniond q(robot.armOrientation[0], robot.armOrientation[1], robot.armOrientation[2],
                        robot.armOrientation[3]);

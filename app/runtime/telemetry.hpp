@@ -11,6 +11,9 @@
 
 namespace handover::app {
 
+// "No value": the NaN that telemetry, metrics and reports use for a figure that does not exist.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 constexpr int kMaxRobots = 2;
 
 struct RobotTelemetry {

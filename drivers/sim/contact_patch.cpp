@@ -4,20 +4,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "drivers/sim/planar.hpp"
+
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
 
 namespace handover::drivers::sim {
 namespace {
-
-// ⊥a = (−a_y, a_x): velocity of point a under a unit rotation.
-Vector2 perpendicular(const Vector2& a) {
-  return {-a.y(), a.x()};
-}
-double cross(const Vector2& a, const Vector2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // One element's viscous stress law, φ(u) = −c·g·tanh(β·A·|u| / (c·g))·û (g its Coulomb force,
 // c the saturation), as its secant s: φ = −s·u. At slow slip s = β·A; c ≤ 0 is the linear law.
@@ -294,7 +288,7 @@ PadLoad ContactPatch::coulombLoad(double normalForce, const Vector2& velocity,
     if (speed <= 0.0) continue;
     const Vector2 force = -properties_.friction * normalForce * loadShares_[j] * u / speed;
     load.force += force;
-    load.torsion += cross(offset, force);
+    load.torsion += cross2(offset, force);
   }
   return load;
 }

@@ -26,6 +26,7 @@ inline Eigen::Matrix2d rotation2(double angle) {
   r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
   return r;
 }
+// ⊥a = (−a_y, a_x): velocity of point a under a unit rotation.
 inline Vector2 perpendicular(const Vector2& a) {
   return {-a.y(), a.x()};
 }

@@ -13,7 +13,7 @@ namespace handover::ui {
 namespace {
 
 constexpr int kSliderSteps = 10000;
-constexpr double kSpeeds[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0};
+constexpr double kReplaySpeeds[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0};
 
 }  // namespace
 
@@ -37,7 +37,7 @@ TimelineBar::TimelineBar(QWidget* parent) : QWidget(parent) {
   time_->setToolTip(QStringLiteral("the playhead and the recording's end (task time)"));
   speed_ = new QComboBox(this);
   speed_->setObjectName(QStringLiteral("timelineSpeed"));
-  for (const double s : kSpeeds) speed_->addItem(QStringLiteral("%1×").arg(s), s);
+  for (const double s : kReplaySpeeds) speed_->addItem(QStringLiteral("%1×").arg(s), s);
   speed_->setCurrentIndex(3);
   speed_->setToolTip(QStringLiteral("Playback speed (0.1×–50× of the recorded time)"));
   auto* close = new QToolButton(this);

@@ -3,19 +3,14 @@
 
 #include <cmath>
 
+#include "plots/plot_style.hpp"
+
 namespace handover::ui {
 namespace {
 
 const QColor kInside(0, 158, 115);
 const QColor kOutside(213, 60, 0);
 constexpr int kTrailStride = 4;  // every 4th sample of the last 2 s (≈ 250 points at 500 Hz)
-
-QFont smallFont(double size, bool bold = false) {
-  QFont font;
-  font.setPointSizeF(size);
-  font.setBold(bold);
-  return font;
-}
 
 // "robot 1 · " when there are several robots.
 QString robotPrefix(int robot, int robots) {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "plots/plot_export.hpp"
+#include "plots/plot_style.hpp"
 
 namespace handover::ui {
 namespace {
@@ -67,12 +68,6 @@ QColor stateColour(app::MachineKind machine, int state) {
 
 bool runs(const std::vector<app::MachineKind>& machines, app::MachineKind kind) {
   return std::find(machines.begin(), machines.end(), kind) != machines.end();
-}
-
-QFont smallFont(double pointSize) {
-  QFont font;
-  font.setPointSizeF(pointSize);
-  return font;
 }
 
 }  // namespace
