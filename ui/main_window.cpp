@@ -52,7 +52,7 @@ constexpr int kFrameIntervalMs = 16;  // the view's 60 Hz
 constexpr const char* kDefaultScenario = "h2r_r2h_object_A.json";
 
 const app::RunSpeed kRunSpeeds[] = {app::RunSpeed::RealTime, app::RunSpeed::Double,
-                                 app::RunSpeed::Quintuple, app::RunSpeed::AsFastAsPossible};
+                                    app::RunSpeed::Quintuple, app::RunSpeed::AsFastAsPossible};
 
 QString speedLabel(app::RunSpeed speed) {
   switch (speed) {

@@ -19,7 +19,8 @@ QByteArray readAll(const QString& path, const char* what) {
   QFile file(path);
   if (!file.exists()) throwRecordingError(path, std::string(what) + " not found");
   if (!file.open(QIODevice::ReadOnly)) {
-    throwRecordingError(path, std::string(what) + " cannot be read (" + file.errorString().toStdString() + ")");
+    throwRecordingError(
+        path, std::string(what) + " cannot be read (" + file.errorString().toStdString() + ")");
   }
   return file.readAll();
 }
@@ -27,16 +28,19 @@ QByteArray readAll(const QString& path, const char* what) {
 Sidecar loadSidecar(const QString& path, const QString& csvPath) {
   QFile file(path);
   if (!file.exists()) {
-    throwRecordingError(path, "recording sidecar not found (expected beside " + csvPath.toStdString() + ")");
+    throwRecordingError(
+        path, "recording sidecar not found (expected beside " + csvPath.toStdString() + ")");
   }
   const QByteArray bytes = readAll(path, "recording sidecar");
   QJsonParseError error{};
   const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
   if (error.error != QJsonParseError::NoError) {
-    throwRecordingError(path, "recording sidecar is not valid JSON at character " + std::to_string(error.offset) +
-                   ": " + error.errorString().toStdString());
+    throwRecordingError(path, "recording sidecar is not valid JSON at character " +
+                                  std::to_string(error.offset) + ": " +
+                                  error.errorString().toStdString());
   }
-  if (!document.isObject()) throwRecordingError(path, "recording sidecar: the top level must be a JSON object");
+  if (!document.isObject())
+    throwRecordingError(path, "recording sidecar: the top level must be a JSON object");
   return parseSidecar(document.object(), path);
 }
 

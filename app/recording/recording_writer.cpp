@@ -22,12 +22,13 @@ RecordingWriter::RecordingWriter(const QString& csvPath, RunMetadata metadata,
                                  RecordingWriterOptions options)
     : csvPath_(csvPath), metadata_(std::move(metadata)), options_(options) {
   if (metadata_.robotCount < 1 || metadata_.robotCount > kMaxRobots) {
-    throwRecordingError(csvPath_, "robot count " + std::to_string(metadata_.robotCount) + " is not in [1, " +
-                       std::to_string(kMaxRobots) + "]");
+    throwRecordingError(csvPath_, "robot count " + std::to_string(metadata_.robotCount) +
+                                      " is not in [1, " + std::to_string(kMaxRobots) + "]");
   }
   if (static_cast<int>(metadata_.robots.size()) != metadata_.robotCount) {
     throwRecordingError(csvPath_, "run metadata lists " + std::to_string(metadata_.robots.size()) +
-                       " robots for a robot count of " + std::to_string(metadata_.robotCount));
+                                      " robots for a robot count of " +
+                                      std::to_string(metadata_.robotCount));
   }
   columns_ = telemetryColumns(metadata_.robotCount);
   csv_ = std::fopen(QFile::encodeName(csvPath_).constData(), "wb");
@@ -97,7 +98,8 @@ void RecordingWriter::appendEvent(const RecordedEvent& event) {
 
 void RecordingWriter::flush() {
   if (csv_ == nullptr) return;
-  if (std::fflush(csv_) != 0) throwRecordingError(csvPath_, std::string("write failed: ") + std::strerror(errno));
+  if (std::fflush(csv_) != 0)
+    throwRecordingError(csvPath_, std::string("write failed: ") + std::strerror(errno));
   if (eventsSinceSidecar_) writeSidecar();
 }
 
@@ -109,7 +111,8 @@ void RecordingWriter::finish(bool endedNormally, std::uint64_t droppedRows,
   summary_.endedNormally = endedNormally;
   const int closed = std::fclose(csv_);
   csv_ = nullptr;
-  if (closed != 0) throwRecordingError(csvPath_, std::string("close failed: ") + std::strerror(errno));
+  if (closed != 0)
+    throwRecordingError(csvPath_, std::string("close failed: ") + std::strerror(errno));
   summary_.complete = true;
   writeSidecar();
 }

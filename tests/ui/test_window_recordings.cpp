@@ -302,8 +302,8 @@ void WindowRecordings::liftThresholdSliderGhostEqualsTheHeadlessReplay() {
   QVERIFY(w.timePlots()->ghostMarkerCount(0) > 0);
   QCOMPARE(w.whatIfPanel()->table()->rowCount(), static_cast<int>(transitions.size()));
   QVERIFY(w.whatIfPanel()->summaryText().contains(QStringLiteral("fsm.lift_threshold")));
-  const QString shot =
-      QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("recording_what_if.png"));
+  const QString shot = QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS))
+                           .filePath(QStringLiteral("recording_what_if.png"));
   QVERIFY(w.grab().save(shot));
 
   // Back to the recorded value: no ghost.

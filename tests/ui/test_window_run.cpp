@@ -158,8 +158,8 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
   QCOMPARE(w.cursorReadout()->stateText(0), QStringLiteral("R2H Release"));
   w.frame();
   QVERIFY(w.timePlots()->markerCount(0) >= 3);  // the R2H transitions around the release
-  const QString shotEnd =
-      QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS)).filePath(QStringLiteral("main_window_end.png"));
+  const QString shotEnd = QDir(QString::fromUtf8(HANDOVER_UI_ARTIFACTS))
+                              .filePath(QStringLiteral("main_window_end.png"));
   QVERIFY(w.grab().save(shotEnd));
   // The other bottom tabs as a user brings them up, each a screenshot of the whole window.
   for (const char* dock : {"parameterDock", "healthDock", "cursorDock"}) {
