@@ -35,7 +35,8 @@ function(handover_unity_build)
       cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY "${source_dir}" NORMALIZE
         OUTPUT_VARIABLE absolute)
       cmake_path(IS_PREFIX CMAKE_SOURCE_DIR "${absolute}" NORMALIZE inside)
-      if(NOT inside)
+      cmake_path(IS_PREFIX CMAKE_BINARY_DIR "${absolute}" NORMALIZE generated)
+      if(NOT inside OR generated)
         continue()  # generated sources (moc, configured files) are compiled on their own
       endif()
       get_source_file_property(definitions "${absolute}" TARGET_DIRECTORY ${target}
