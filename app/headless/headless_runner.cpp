@@ -311,7 +311,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     for (const std::string& note : run.notes) err << "  " << note << "\n";
     err.flush();
   };
-  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
   SeedBatchResult result;
   try {
     result = runSeedBatchWithObservers(batch, curves, observers, printProgress);

@@ -232,6 +232,8 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   }
   err << ", on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
 
+  // Shared by the runs whose k is the default; a point with another contact.pressure_exponent
+  // builds its own (SimHandoverTask).
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
   ProgressLine line(err, total, terminal);
   StudyResult result;

@@ -87,6 +87,11 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
       curves_(std::move(curves)),
       options_(options),
       world_(scenario) {
+  // The table is shared between runs to save building it; a run whose parameters name another
+  // pressure exponent k (SPEC §1; a --set, a study's grid point) builds its own.
+  if (!curves_ || curves_->constants().exponent != parameters.pressureExponent) {
+    curves_ = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
+  }
   robotCount_ = std::min<int>(static_cast<int>(scenario.robots.size()), kMaxRobots);
   for (int i = 0; i < robotCount_; ++i) {
     const sim::RobotSpec& spec = scenario.robots[i];

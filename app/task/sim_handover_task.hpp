@@ -58,6 +58,8 @@ class SimHandoverTask : public TickTask {
   drivers::sim::SimWorld& world() { return world_; }
   const drivers::sim::SimWorld& world() const { return world_; }
   MachineKind machine(int robot) const { return robots_[robot].machine; }
+  // The robot's estimator (its parameters, its limit-surface table), as the run uses it.
+  const core::GraspEstimator& estimator(int robot) const { return *robots_[robot].estimator; }
   HoldReason holdReason(int robot) const { return robots_[robot].hold; }
   // A ForceNoise hold in words (SPEC §6 live: σ_g, the force it hides, k_n·σ_g, what the robot
   // does); empty while the robot is not refused.

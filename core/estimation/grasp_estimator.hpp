@@ -61,6 +61,7 @@ class GraspEstimator {
 
   void setParameters(const GraspEstimatorParameters& parameters);
   const GraspEstimatorParameters& parameters() const { return parameters_; }
+  const LimitSurfaceCurves& curves() const { return *curves_; }  // the LS table f_nLS comes from
   void reset();
 
   const GraspEstimate& step(const Wrench& finger0, const Wrench& finger1,
