@@ -9,3 +9,4 @@ handover_use_precompiled_headers(handover_drivers)
 
 add_subdirectory(sim)
 add_subdirectory(sim_camera)
+add_subdirectory(wsg)

@@ -133,6 +133,7 @@ endfunction()
 # file(GENERATE) the path of handover-studio.
 set(HANDOVER_UI_ARTIFACTS "${CMAKE_CURRENT_BINARY_DIR}/ui/artifacts")
 set(HANDOVER_STUDIO_BINARY_GENEX "$<TARGET_FILE:handover-studio>")
+set(HANDOVER_WSG_PEER_BINARY_GENEX "$<TARGET_FILE:wsg-peer>")
 configure_file(support/build_paths.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp.in"
   @ONLY)
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp"
@@ -149,6 +150,7 @@ target_link_libraries(handover_allocation_counter PRIVATE handover_warnings)
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(ui)
+add_subdirectory(hardware)
 if(HANDOVER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -6,5 +6,7 @@ namespace handover::testing {
 
 // Number of calls to operator new (any form) since the program started.
 long allocationCount();
+// The same, counting only the calling thread's (beside driver threads that may allocate).
+long allocationCountOnThisThread();
 
 }  // namespace handover::testing

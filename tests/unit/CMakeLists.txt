@@ -19,6 +19,7 @@ add_subdirectory(vision)
 add_subdirectory(sim)
 add_subdirectory(recording)
 add_subdirectory(runtime)
+add_subdirectory(wsg)
 
 # Study files: grid expansion, runs, shards, fingerprint, messages (app/study).
 handover_add_gtest(test_study_file SOURCES test_study_file.cpp LIBS handover_study)

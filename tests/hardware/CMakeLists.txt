@@ -1,0 +1,12 @@
+# The hardware drivers against stand-in device processes on loopback (wsg-peer): real sockets,
+# real child processes, the drivers' own threads. Labelled integration; the driver-thread tests
+# also realtime (they run on the wall clock).
+set(HANDOVER_TEST_KIND integration)
+
+# The stand-in WSG gripper (also usable by hand: build/<preset>/tests/hardware/wsg-peer --help).
+add_executable(wsg-peer wsg_peer.cpp)
+target_link_libraries(wsg-peer PRIVATE handover_warnings)
+
+handover_add_gtest(test_wsg_driver SOURCES test_wsg_driver.cpp
+  LIBS handover_wsg handover_allocation_counter LABELS realtime)
+add_dependencies(test_wsg_driver wsg-peer)

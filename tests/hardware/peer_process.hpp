@@ -1,0 +1,87 @@
+// Test support: starts a stand-in device program (wsg-peer) as a child process, reads the port
+// it listens on from its first line, and ends it (SIGTERM, then SIGKILL) when destroyed.
+#pragma once
+
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace handover::testing {
+
+class PeerProcess {
+ public:
+  // Starts `program` with `arguments`; waits (at most `safetySeconds`, a net for a hung start)
+  // for "listening on 127.0.0.1:PORT".
+  PeerProcess(const std::string& program, const std::vector<std::string>& arguments,
+              double safetySeconds = 20.0) {
+    int out[2];
+    if (::pipe(out) != 0) return;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, out[0]);
+    std::vector<std::string> words{program};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (std::string& word : words) argv.push_back(word.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), environ) != 0) {
+      pid_ = -1;
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(out[1]);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(safetySeconds);
+    std::string line;
+    while (pid_ > 0 && line.find('\n') == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+      pollfd waiting{out[0], POLLIN, 0};
+      if (::poll(&waiting, 1, 100) <= 0) continue;
+      char chunk[128];
+      const ssize_t n = ::read(out[0], chunk, sizeof chunk);
+      if (n <= 0) break;
+      line.append(chunk, static_cast<std::size_t>(n));
+    }
+    ::close(out[0]);
+    const std::string marker = "127.0.0.1:";
+    const auto at = line.find(marker);
+    if (at != std::string::npos) port_ = std::stoi(line.substr(at + marker.size()));
+  }
+  ~PeerProcess() { terminate(); }
+  PeerProcess(const PeerProcess&) = delete;
+  PeerProcess& operator=(const PeerProcess&) = delete;
+
+  // 0 when the peer did not start.
+  std::uint16_t port() const { return static_cast<std::uint16_t>(port_); }
+
+  void terminate() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    for (int i = 0; i < 100; ++i) {
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return;
+      }
+      ::usleep(20000);
+    }
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int port_ = 0;
+};
+
+}  // namespace handover::testing
