@@ -21,11 +21,9 @@ cmd.register(READ)
 cmd.register(SET_SPEED)
 
 local speedMode = false
-local lastSpeedAt = 0
-
-local function now_ms()
-  return os.clock() * 1000
-end
+-- Idle milliseconds since the last speed command, counted in 1 ms sleeps (no clock API needed;
+-- a late count only makes the hold later by the time the script spent handling commands).
+local idleMs = 0
 
 local function state_reply(id, status)
   cmd.send(id, etob(status), ntob(gripper.state()), ntob(mc.position()), ntob(mc.speed()),
@@ -60,7 +58,7 @@ local function handle(id, payload)
       mc.speed(speed)
       speedMode = true
     end
-    lastSpeedAt = now_ms()
+    idleMs = 0
     state_reply(id, E_SUCCESS)
   end
 end
@@ -73,10 +71,11 @@ while true do
         printf("wsg_fast_mode: %s\n", tostring(problem))
         hold()
       end
-    elseif speedMode and now_ms() - lastSpeedAt > HOST_TIMEOUT_MS then
+    elseif speedMode and idleMs > HOST_TIMEOUT_MS then
       hold()  -- the host fell silent: keep the grip, stop moving
     else
       sleep(1)
+      idleMs = idleMs + 1
     end
   else
     hold()

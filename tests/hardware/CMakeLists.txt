@@ -1,5 +1,5 @@
-# The hardware drivers against stand-in device processes on loopback (wsg-peer): real sockets,
-# real child processes, the drivers' own threads. Labelled integration; the driver-thread tests
+# The hardware drivers against stand-in device processes (wsg-peer on loopback, suntouch-peer on a
+# pseudo-terminal): real sockets and serial lines, real child processes, the drivers' own threads. Labelled integration; the driver-thread tests
 # also realtime (they run on the wall clock).
 set(HANDOVER_TEST_KIND integration)
 
@@ -10,3 +10,11 @@ target_link_libraries(wsg-peer PRIVATE handover_warnings)
 handover_add_gtest(test_wsg_driver SOURCES test_wsg_driver.cpp
   LIBS handover_wsg handover_allocation_counter LABELS realtime)
 add_dependencies(test_wsg_driver wsg-peer)
+
+# The stand-in SUNTouch fingertip on a pseudo-terminal.
+add_executable(suntouch-peer suntouch_peer.cpp)
+target_link_libraries(suntouch-peer PRIVATE handover_warnings)
+
+handover_add_gtest(test_suntouch_driver SOURCES test_suntouch_driver.cpp
+  LIBS handover_suntouch handover_allocation_counter LABELS realtime)
+add_dependencies(test_suntouch_driver suntouch-peer)

@@ -1,5 +1,6 @@
-// Test support: starts a stand-in device program (wsg-peer) as a child process, reads the port
-// it listens on from its first line, and ends it (SIGTERM, then SIGKILL) when destroyed.
+// Test support: starts a stand-in device program (wsg-peer, suntouch-peer) as a child process,
+// reads where to reach it from its first line (a loopback port, a terminal's path), and ends it
+// (SIGTERM, then SIGKILL) when destroyed.
 #pragma once
 
 #include <poll.h>
@@ -20,7 +21,7 @@ namespace handover::testing {
 class PeerProcess {
  public:
   // Starts `program` with `arguments`; waits (at most `safetySeconds`, a net for a hung start)
-  // for "listening on 127.0.0.1:PORT".
+  // for its first line: "… listening on 127.0.0.1:PORT" or "… device /dev/pts/N".
   PeerProcess(const std::string& program, const std::vector<std::string>& arguments,
               double safetySeconds = 20.0) {
     int out[2];
@@ -55,6 +56,12 @@ class PeerProcess {
     const std::string marker = "127.0.0.1:";
     const auto at = line.find(marker);
     if (at != std::string::npos) port_ = std::stoi(line.substr(at + marker.size()));
+    const std::string deviceMarker = " device ";
+    const auto device = line.find(deviceMarker);
+    if (device != std::string::npos) {
+      device_ = line.substr(device + deviceMarker.size());
+      device_.erase(device_.find_last_not_of("\r\n") + 1);
+    }
   }
   ~PeerProcess() { terminate(); }
   PeerProcess(const PeerProcess&) = delete;
@@ -62,6 +69,8 @@ class PeerProcess {
 
   // 0 when the peer did not start.
   std::uint16_t port() const { return static_cast<std::uint16_t>(port_); }
+  // The terminal a serial peer serves, "" when it did not start.
+  const std::string& device() const { return device_; }
 
   void terminate() {
     if (pid_ <= 0) return;
@@ -82,6 +91,7 @@ class PeerProcess {
  private:
   pid_t pid_ = -1;
   int port_ = 0;
+  std::string device_;
 };
 
 }  // namespace handover::testing

@@ -14,6 +14,7 @@ const char* buildSourceDir() noexcept;       // <source>
 const char* buildStudioBinary() noexcept;    // <build>/app/handover-studio
 const char* buildUiArtifactsDir() noexcept;  // <build>/tests/ui/artifacts
 const char* buildWsgPeerBinary() noexcept;   // <build>/tests/hardware/wsg-peer
+const char* buildSunTouchPeerBinary() noexcept;  // <build>/tests/hardware/suntouch-peer
 
 }  // namespace handover::testing
 
