@@ -1,4 +1,4 @@
-// Replaying a recording open loop: per robot a RobotController fed with the recorded sensor
+// Replaying a recording open loop: per robot a RecordedRowController fed with the recorded sensor
 // signals, arm motions completed after the time the recorded arm took for the same motion, and
 // the comparison of replayed with recorded transitions.
 #include "recording/replay.hpp"
@@ -132,9 +132,9 @@ const char* comparisonStatusName(TransitionComparison::Status status) {
   return "unknown";
 }
 
-RobotController::RobotController(const core::LimitSurfaceCurves& curves,
-                                 const core::ControlParameters& parameters,
-                                 const RobotRunInfo& robot)
+RecordedRowController::RecordedRowController(const core::LimitSurfaceCurves& curves,
+                                             const core::ControlParameters& parameters,
+                                             const RobotRunInfo& robot)
     : parameters_(parameters),
       estimator_(curves, core::graspEstimatorParameters(parameters, robot.mu, robot.delta,
                                                         robot.viscousPerArea, robot.sigma1,
@@ -143,7 +143,7 @@ RobotController::RobotController(const core::LimitSurfaceCurves& curves,
   grip_.reset(robot.initialGripReference);
 }
 
-void RobotController::selectMachine(MachineKind kind) {
+void RecordedRowController::selectMachine(MachineKind kind) {
   if (kind == kind_) return;
   kind_ = kind;
   switch (kind) {
@@ -165,7 +165,7 @@ void RobotController::selectMachine(MachineKind kind) {
   }
 }
 
-bool RobotController::finished() const {
+bool RecordedRowController::finished() const {
   return std::visit(
       [](const auto& m) {
         if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
@@ -177,7 +177,8 @@ bool RobotController::finished() const {
       machine_);
 }
 
-core::fsm::FsmOutput RobotController::step(RobotTelemetry& robot, double time, double period) {
+core::fsm::FsmOutput RecordedRowController::step(RobotTelemetry& robot, double time,
+                                                 double period) {
   // The finger offset is the gripper's measured opening of the row, as the task feeds it (the
   // sidecar's object width only where the recording has no finite opening).
   if (std::isfinite(robot.gripperWidth)) {
@@ -284,7 +285,7 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
 
   const core::LimitSurfaceCurves curves(options.parameters.pressureExponent);
   const double period = metadata.period;
-  std::vector<std::unique_ptr<RobotController>> controllers;
+  std::vector<std::unique_ptr<RecordedRowController>> controllers;
   std::vector<ReplayArm> arms;
   for (int i = 0; i < metadata.robotCount; ++i) {
     const RobotRunInfo& info = metadata.robots[static_cast<std::size_t>(i)];
@@ -292,7 +293,8 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
       throw RecordingError(recording.sidecarPath.toStdString() + ": robots[" + std::to_string(i) +
                            "].machines is empty: nothing to replay");
     }
-    controllers.push_back(std::make_unique<RobotController>(curves, options.parameters, info));
+    controllers.push_back(
+        std::make_unique<RecordedRowController>(curves, options.parameters, info));
     controllers.back()->selectMachine(machineKindFromName(info.machines.front()));
     arms.emplace_back(recordedMotions(recording.records, i), period);
   }

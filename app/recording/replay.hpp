@@ -30,10 +30,10 @@ namespace handover::app {
 // One robot's controller without devices: GraspEstimator → state machine → GripController, the
 // order of one worker tick (DESIGN.md steps 2–4). The replay and the tests that make synthetic
 // recordings both run it, so a replay with the recorded parameters reproduces the recording.
-class RobotController {
+class RecordedRowController {
  public:
-  RobotController(const core::LimitSurfaceCurves& curves, const core::ControlParameters& parameters,
-                  const RobotRunInfo& robot);
+  RecordedRowController(const core::LimitSurfaceCurves& curves,
+                        const core::ControlParameters& parameters, const RobotRunInfo& robot);
 
   // Starts `kind` from its initial state when it is not the running machine (estimator and grip
   // controller keep their state: "h2r+r2h" goes on holding the object).

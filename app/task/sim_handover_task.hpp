@@ -1,12 +1,12 @@
-// The handover task on the simulated world: each tick reads the robots' ports, runs the grasp
-// estimator, the active state machine and the grip controller for every robot, sends the
-// commands, and steps the world in lockstep. The two R2R robots are independent controllers that
-// only meet through the plant. The servo phase of robots[0] (H2R, and R2R receiver) is driven by
-// its eye-in-hand camera (app/vision: the newest VisionOutput read each tick, the camera poses
-// published each tick). What still comes from the world's truth (issue 14): the R2R receiver's
-// regrasp direction and its grasp point after a regrasp.
-// Also the safe hold (sensor silent, device fault, deadline misses, operator hold, e-stop) and
-// the telemetry record of every tick.
+// The handover task on the simulated world: one RobotController per robot on the world's device
+// ports (app/control/robot_controller.hpp — the same controller a hardware rig runs), the world
+// stepped in lockstep after them, and the world's truth added to each tick's telemetry for
+// scoring (the controllers never read it). The two R2R robots are independent controllers that
+// only meet through the plant. The servo of robots[0] (H2R, and R2R receiver) runs on its
+// eye-in-hand camera (app/vision: the newest VisionOutput read each tick and turned into the arm's
+// twist here, the camera poses published each tick). One scripting hook of the simulated world
+// lives here, not in a controller: the simulated human receiver starts its timeline when the
+// R2H robot has presented the object (a person would see it).
 #pragma once
 
 #include <array>
@@ -14,11 +14,8 @@
 #include <string>
 
 #include "contact/limit_surface.hpp"
-#include "control/grip_controller.hpp"
+#include "control/robot_controller.hpp"
 #include "drivers/sim/sim_world.hpp"
-#include "estimation/grasp_estimator.hpp"
-#include "estimation/sensor_noise.hpp"
-#include "fsm/handover_fsm.hpp"
 #include "runtime/machine_kind.hpp"
 #include "runtime/tick_task.hpp"
 #include "vision/sim_vision_stage.hpp"
@@ -57,10 +54,13 @@ class SimHandoverTask : public TickTask {
 
   drivers::sim::SimWorld& world() { return world_; }
   const drivers::sim::SimWorld& world() const { return world_; }
-  MachineKind machine(int robot) const { return robots_[robot].machine; }
+  MachineKind machine(int robot) const { return controllers_[robot]->machine(); }
+  const RobotController& controller(int robot) const { return *controllers_[robot]; }
   // The robot's estimator (its parameters, its limit-surface table), as the run uses it.
-  const core::GraspEstimator& estimator(int robot) const { return *robots_[robot].estimator; }
-  HoldReason holdReason(int robot) const { return robots_[robot].hold; }
+  const core::GraspEstimator& estimator(int robot) const {
+    return controllers_[robot]->estimator();
+  }
+  HoldReason holdReason(int robot) const { return controllers_[robot]->holdReason(); }
   // A ForceNoise hold in words (SPEC §6 live: σ_g, the force it hides, k_n·σ_g, what the robot
   // does); empty while the robot is not refused.
   std::string forceNoiseMessage(int robot) const;
@@ -78,29 +78,13 @@ class SimHandoverTask : public TickTask {
   std::uint32_t visionStaleTicks() const noexcept { return visionStaleTicks_; }
 
  private:
-  struct Robot {
-    MachineKind machine = MachineKind::None;
-    std::unique_ptr<core::GraspEstimator> estimator;
-    core::GripController grip;
-    core::fsm::H2rFsm h2r;
-    core::fsm::R2hFsm r2h;
-    core::fsm::R2rGiverFsm giver;
-    core::fsm::R2rReceiverFsm receiver;
-    std::uint32_t lastSequence = 0;
-    int staleTicks = 0;
-    int nonFiniteTicks = 0;
-    HoldReason hold = HoldReason::None;
-    std::uint32_t sentMotionId = 0;
+  // What the world keeps per robot for scoring: the plant's true minimum grip, refreshed slowly.
+  struct RobotTruth {
     double trueMinimum = 0.0;
     double nextTrueMinimumAt = 0.0;
-    double holdingSince = -1.0;
-    core::ForceNoiseCheck noiseCheck;  // SPEC §6 live: a refusal holds the robot (ForceNoise)
   };
 
   void stepRobot(int index, const TickContext& context, RobotTelemetry& out) noexcept;
-  core::fsm::FsmOutput stepMachine(Robot& robot, const core::fsm::FsmInputs& inputs) noexcept;
-  void setHold(int index, HoldReason reason) noexcept;
-  bool cameraServoing(const Robot& robot) const noexcept;
   void fillTruth(TelemetryRecord& record) noexcept;
   void publishCameraPoses() noexcept;
 
@@ -109,13 +93,13 @@ class SimHandoverTask : public TickTask {
   std::shared_ptr<const core::LimitSurfaceCurves> curves_;
   SimTaskOptions options_;
   drivers::sim::SimWorld world_;
-  std::array<Robot, kMaxRobots> robots_;
+  std::array<std::unique_ptr<RobotController>, kMaxRobots> controllers_;
+  std::array<RobotTruth, kMaxRobots> truth_{};
   int robotCount_ = 0;
   bool stopped_ = false;
   bool operatorHold_ = false;
   bool emergencyStop_ = false;
   std::uint32_t parameterVersion_ = 0;
-  std::array<drivers::sim::Vector2, kMaxRobots> graspPoints_{};  // current grasp, object frame
   int visionRobot_ = -1;           // the robot servoing by camera (robots[0]), −1: none
   double visionStaleLimit_ = 0.0;  // s, age beyond which an output is not used
   std::uint32_t visionStaleTicks_ = 0;

@@ -24,3 +24,8 @@ add_subdirectory(suntouch)
 
 # Study files: grid expansion, runs, shards, fingerprint, messages (app/study).
 handover_add_gtest(test_study_file SOURCES test_study_file.cpp LIBS handover_study)
+
+# The controller sees only the device ports: nothing it includes comes from drivers/sim* or app/task.
+handover_add_test(NAME ControllerSeesOnlyPorts
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_controller_sees_only_ports.cmake)

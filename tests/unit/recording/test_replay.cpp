@@ -68,7 +68,7 @@ void syntheticSensors(RobotTelemetry& robot, double t, double gripReference) {
   robot.retreatDirection[0] = -1.0;
 }
 
-// Runs the closed loop (synthetic plant + RobotController) and records it.
+// Runs the closed loop (synthetic plant + RecordedRowController) and records it.
 QString makeR2hRecording(const QTemporaryDir& dir) {
   RunMetadata metadata = testing::testMetadata(1);
   metadata.parameters = core::ControlParameters{};
@@ -81,7 +81,7 @@ QString makeR2hRecording(const QTemporaryDir& dir) {
   const QString csv = dir.filePath("r2h.csv");
   RecordingWriter writer(csv, metadata);
   const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
-  RobotController controller(curves, metadata.parameters, metadata.robots[0]);
+  RecordedRowController controller(curves, metadata.parameters, metadata.robots[0]);
   controller.selectMachine(MachineKind::R2H);
   double reference = metadata.robots[0].initialGripReference;
   const int rows = static_cast<int>(kDuration / kPeriod);
@@ -294,7 +294,7 @@ QString makeH2rRecording(const QTemporaryDir& dir) {
   const QString csv = dir.filePath("h2r.csv");
   RecordingWriter writer(csv, metadata);
   const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
-  RobotController controller(curves, metadata.parameters, metadata.robots[0]);
+  RecordedRowController controller(curves, metadata.parameters, metadata.robots[0]);
   controller.selectMachine(MachineKind::H2R);
   double reference = 0.0;
   std::uint32_t running = 0;
