@@ -2,6 +2,8 @@
 // of the tick path and reported at the end of the run.
 #include "headless/recording_observer.hpp"
 
+#include "task/sim_handover_task.hpp"
+
 #include <QDir>
 #include <QFileInfo>
 #include <exception>
@@ -20,6 +22,7 @@ RunMetadata recordingMetadata(const drivers::sim::ScenarioSpec& scenario,
   m.robotCount = std::min<int>(static_cast<int>(scenario.robots.size()), kMaxRobots);
   m.period = 1.0 / parameters.loopRate;
   m.parameters = parameters;
+  m.carryPause = SimTaskOptions{}.carryPause;
   for (int i = 0; i < m.robotCount; ++i) {
     const drivers::sim::RobotSpec& spec = scenario.robots[static_cast<std::size_t>(i)];
     RobotRunInfo robot;
@@ -46,8 +49,14 @@ RunMetadata recordingMetadata(const drivers::sim::ScenarioSpec& scenario,
     robot.plantDelta = spec.pad.radiusScale;
     robot.plantViscousPerArea = spec.pad.viscousPerArea;
     robot.plantViscousSaturation = spec.pad.viscousSaturation;
-    robot.fingerOffset = scenario.object.width;
-    robot.initialGripReference = spec.startsHolding ? spec.initialGrip : 0.0;
+    const RobotControllerConfig controller = simControllerConfig(scenario, i);
+    robot.fingerOffset = controller.objectWidth;
+    robot.initialGripReference = controller.initialGrip;
+    robot.gripperMaxForce = controller.gripperMaxForce;
+    for (int k = 0; k < 3; ++k) {
+      robot.centreOfGravityInGrasp[static_cast<std::size_t>(k)] =
+          controller.centreOfGravityInGrasp[k];
+    }
     m.robots.push_back(robot);
   }
   return m;

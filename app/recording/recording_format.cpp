@@ -241,6 +241,12 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
                       {QStringLiteral("sigma1"), robot.sigma1},
                       {QStringLiteral("finger_offset"), robot.fingerOffset},
                       {QStringLiteral("initial_grip_reference"), robot.initialGripReference}};
+    if (std::isfinite(robot.gripperMaxForce)) {
+      entry.insert(QStringLiteral("gripper_max_force"), robot.gripperMaxForce);
+    }
+    entry.insert(QStringLiteral("centre_of_gravity_in_grasp"),
+                 QJsonArray{robot.centreOfGravityInGrasp[0], robot.centreOfGravityInGrasp[1],
+                            robot.centreOfGravityInGrasp[2]});
     if (std::isfinite(robot.plantMu)) {
       // What the world's pad really was (the controller's belief is above).
       entry.insert(
@@ -267,6 +273,7 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
       {QStringLiteral("object"), text(metadata.object)},
       {QStringLiteral("robot_count"), metadata.robotCount},
       {QStringLiteral("period"), metadata.period},
+      {QStringLiteral("carry_pause"), metadata.carryPause},
       {QStringLiteral("parameters"), parameters},
       {QStringLiteral("robots"), robots},
       {QStringLiteral("events"), eventArray},
@@ -297,6 +304,7 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
     m.object = f.string(QStringLiteral("object"));
     m.robotCount = static_cast<int>(f.number(QStringLiteral("robot_count"), 1, kMaxRobots));
     m.period = f.number(QStringLiteral("period"), 1e-6, 10.0);
+    m.carryPause = f.optionalNumber(QStringLiteral("carry_pause"), 0.0, 3600.0, 2.0);
     // A key the sidecar lacks was added after the recording was made: its default is used (and
     // listed); a key that is there must be a number.
     const JsonFields parameters = f.child(QStringLiteral("parameters"));
@@ -347,6 +355,17 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
       info.fingerOffset = r.number(QStringLiteral("finger_offset"), 0.0, kAnyNumber);
       info.initialGripReference =
           r.number(QStringLiteral("initial_grip_reference"), 0.0, kAnyNumber);
+      info.gripperMaxForce = r.optionalNumber(QStringLiteral("gripper_max_force"), 0.0, kAnyNumber,
+                                              info.gripperMaxForce);
+      if (r.has(QStringLiteral("centre_of_gravity_in_grasp"))) {
+        const QString key = QStringLiteral("centre_of_gravity_in_grasp");
+        const QJsonArray cog = r.array(key);
+        if (cog.size() != 3) r.fail(key, QStringLiteral("needs 3 numbers (x, y, z in m)"));
+        for (int k = 0; k < 3; ++k) {
+          info.centreOfGravityInGrasp[static_cast<std::size_t>(k)] =
+              r.arrayNumber(cog, key, k, -kAnyNumber, kAnyNumber);
+        }
+      }
       m.robots.push_back(std::move(info));
     }
     const QJsonArray events = f.array(QStringLiteral("events"));

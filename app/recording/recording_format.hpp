@@ -18,6 +18,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -68,16 +69,23 @@ struct RobotRunInfo {
   double plantViscousPerArea = std::numeric_limits<double>::quiet_NaN();
   double plantViscousSaturation = std::numeric_limits<double>::quiet_NaN();
   double initialGripReference = 0.0;  // N, GripController::reset() value at the start
+  // The device's force limit the controller clamped its reference to (infinite: none, or a
+  // sidecar from before it was recorded).
+  double gripperMaxForce = std::numeric_limits<double>::infinity();
+  // The object's centre of gravity seen from the grasp, grasp frame (m): the R2R receiver's
+  // regrasp goes toward it (zero: not recorded, or not an R2R receiver).
+  std::array<double, 3> centreOfGravityInGrasp{};
 };
 
 // The run's metadata the writer puts into the sidecar (the software version is added by it).
 struct RunMetadata {
   std::string scenarioName;
   std::string scenarioFile;
-  std::string task;       // "h2r", "r2h", "h2r+r2h", "r2r" (drivers::sim::taskKindName)
-  std::string object;     // object id, e.g. "A"
-  int robotCount = 1;     // 1..kMaxRobots
-  double period = 0.002;  // s, the nominal loop period the controller integrated with
+  std::string task;         // "h2r", "r2h", "h2r+r2h", "r2r" (drivers::sim::taskKindName)
+  std::string object;       // object id, e.g. "A"
+  int robotCount = 1;       // 1..kMaxRobots
+  double period = 0.002;    // s, the nominal loop period the controller integrated with
+  double carryPause = 2.0;  // s, H2R Holding before an "h2r+r2h" robot presents the object
   core::ControlParameters parameters;  // incl. the state machines' motions (motion.* keys)
   std::vector<RobotRunInfo> robots;    // robotCount entries
   // Read back only: parameter keys the sidecar does not have (a recording made before the

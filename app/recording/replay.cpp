@@ -1,4 +1,4 @@
-// Replaying a recording open loop: per robot a RecordedRowController fed with the recorded sensor
+// Replaying a recording open loop: per robot a RobotController fed with the recorded sensor
 // signals, arm motions completed after the time the recorded arm took for the same motion, and
 // the comparison of replayed with recorded transitions.
 #include "recording/replay.hpp"
@@ -132,120 +132,101 @@ const char* comparisonStatusName(TransitionComparison::Status status) {
   return "unknown";
 }
 
-RecordedRowController::RecordedRowController(const core::LimitSurfaceCurves& curves,
-                                             const core::ControlParameters& parameters,
-                                             const RobotRunInfo& robot)
-    : parameters_(parameters),
-      estimator_(curves, core::graspEstimatorParameters(parameters, robot.mu, robot.delta,
-                                                        robot.viscousPerArea, robot.sigma1,
-                                                        robot.fingerOffset)),
-      grip_(core::gripControllerParameters(parameters)) {
-  grip_.reset(robot.initialGripReference);
+RobotControllerConfig recordedControllerConfig(const RunMetadata& metadata, int robot) {
+  const RobotRunInfo& info = metadata.robots[static_cast<std::size_t>(robot)];
+  RobotControllerConfig config;
+  config.machine =
+      info.machines.empty() ? MachineKind::None : machineKindFromName(info.machines.front());
+  config.presentAfterReceiving = info.machines.size() > 1 && info.machines[0] == kMachineH2r &&
+                                 info.machines[1] == kMachineR2h;
+  config.carryPause = metadata.carryPause;
+  config.mu = info.mu;
+  config.delta = info.delta;
+  config.viscousPerArea = info.viscousPerArea;
+  config.sigma1 = info.sigma1;
+  config.objectWidth = info.fingerOffset;
+  config.gripperMaxForce = info.gripperMaxForce;
+  config.initialGrip = info.initialGripReference;
+  config.centreOfGravityInGrasp =
+      Eigen::Vector3d(info.centreOfGravityInGrasp[0], info.centreOfGravityInGrasp[1],
+                      info.centreOfGravityInGrasp[2]);
+  return config;
 }
 
-void RecordedRowController::selectMachine(MachineKind kind) {
-  if (kind == kind_) return;
-  kind_ = kind;
-  switch (kind) {
-    case MachineKind::H2R:
-      machine_.emplace<core::fsm::H2rFsm>(parameters_);
-      break;
-    case MachineKind::R2H:
-      machine_.emplace<core::fsm::R2hFsm>(parameters_);
-      break;
-    case MachineKind::R2RGiver:
-      machine_.emplace<core::fsm::R2rGiverFsm>(parameters_);
-      break;
-    case MachineKind::R2RReceiver:
-      machine_.emplace<core::fsm::R2rReceiverFsm>(parameters_);
-      break;
-    case MachineKind::None:
-      machine_.emplace<std::monostate>();
-      break;
-  }
+// The ports of a recorded row: what the devices reported at that tick.
+struct RecordedRobot::RowPorts {
+  struct Sensors final : drivers::FingertipSensorPort {
+    const RobotTelemetry* row = nullptr;
+    drivers::FingertipSample latest() const override {
+      drivers::FingertipSample sample;
+      sample.stamp = row->sensorStamp;
+      sample.sequence = row->sensorSequence;
+      sample.fingers = {fingerWrench(*row, 0), fingerWrench(*row, 1)};
+      sample.status = static_cast<drivers::DeviceStatus>(row->sensorStatus);
+      return sample;
+    }
+  };
+  struct Gripper final : drivers::GripperPort {
+    const RobotTelemetry* row = nullptr;
+    double fallbackWidth = 0.05;
+    bool fault = false;
+    void command(const drivers::GripperCommand&) override {}  // open loop: nothing acts
+    drivers::GripperState state() const override {
+      drivers::GripperState state;
+      // The opening of the row (the sidecar's object width where a recording has none).
+      state.width = std::isfinite(row->gripperWidth) ? row->gripperWidth : fallbackWidth;
+      state.measuredForce = row->gripperMeasuredForce;
+      state.status = fault ? drivers::DeviceStatus::Fault : drivers::DeviceStatus::Ok;
+      return state;
+    }
+  };
+  struct Arm final : drivers::ArmPort {
+    const RobotTelemetry* row = nullptr;
+    void command(const drivers::ArmCommand&) override {}  // the replayed arm is ReplayArm
+    drivers::ArmState state() const override {
+      drivers::ArmState state;
+      state.pose.linear() = worldFromGrasp(*row);
+      state.pose.translation() = vector3(row->armPosition);
+      state.completedMotionId = row->completedMotionId;
+      return state;
+    }
+  };
+  Sensors sensors;
+  Gripper gripper;
+  Arm arm;
+};
+
+RecordedRobot::RecordedRobot(std::shared_ptr<const core::LimitSurfaceCurves> curves,
+                             const core::ControlParameters& parameters, const RunMetadata& metadata,
+                             int robot)
+    : ports_(std::make_unique<RowPorts>()) {
+  const RobotControllerConfig config = recordedControllerConfig(metadata, robot);
+  ports_->gripper.fallbackWidth = config.objectWidth;
+  controller_ = std::make_unique<RobotController>(robot, std::move(curves), parameters, config,
+                                                  ports_->sensors, ports_->gripper, ports_->arm);
 }
 
-bool RecordedRowController::finished() const {
-  return std::visit(
-      [](const auto& m) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
-          return false;
-        } else {
-          return m.finished();
-        }
-      },
-      machine_);
-}
+RecordedRobot::~RecordedRobot() = default;
 
-core::fsm::FsmOutput RecordedRowController::step(RobotTelemetry& robot, double time,
-                                                 double period) {
-  // The finger offset is the gripper's measured opening of the row, as the task feeds it (the
-  // sidecar's object width only where the recording has no finite opening).
-  if (std::isfinite(robot.gripperWidth)) {
-    core::GraspEstimatorParameters estimatorParameters = estimator_.parameters();
-    estimatorParameters.fingerOffset = robot.gripperWidth;
-    estimator_.setParameters(estimatorParameters);
-  }
-  const core::GraspEstimate& e = estimator_.step(fingerWrench(robot, 0), fingerWrench(robot, 1),
-                                                 worldFromGrasp(robot), period);
-  core::fsm::FsmInputs in;
-  in.time = time;
-  in.period = period;
-  in.valid = robot.inputValid && e.valid;
-  core::fsm::copyEstimateInputs(e, in);
-  in.gripForceReference = grip_.forceReference();
-  in.visionValid = robot.visionValid;
-  in.servoTrajectoryEnded = robot.servoTrajectoryEnded;
-  in.servoErrorNorm = robot.servoError;
-  in.completedMotionId = robot.completedMotionId;
-  in.retreatDirection = vector3(robot.retreatDirection);
-  in.regraspDirection = vector3(robot.regraspDirection);
-  in.presentDisplacement = vector3(robot.presentDisplacement);
-
-  double virtualAngle = 0.0;
-  std::uint8_t state = 0;
-  core::fsm::FsmOutput out = std::visit(
-      [&](auto& m) -> core::fsm::FsmOutput {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>) {
-          core::fsm::FsmOutput hold;  // no machine: keep the grip, arm stopped
-          return hold;
-        } else {
-          core::fsm::FsmOutput o = m.step(in);
-          state = static_cast<std::uint8_t>(m.state());
-          if constexpr (std::is_same_v<std::decay_t<decltype(m)>, core::fsm::R2rGiverFsm>) {
-            virtualAngle = m.virtualAngle();
-          }
-          return o;
-        }
-      },
-      machine_);
-
-  const core::GripControlInput gripInput{e.minGripForce, e.slipVelocity, e.freePivotForce,
-                                         in.valid};
-  const core::GripCommand command = grip_.step(out.grip, gripInput, period);
-
-  robot.fingerCor[0] = e.fingers[0].limitSurface.cor;
-  robot.fingerCor[1] = e.fingers[1].limitSurface.cor;
-  robot.gripForce = e.gripForce;
-  robot.tangentialForce = e.tangentialForce;
-  robot.torsion = e.fingers[0].load.torsion - e.fingers[1].load.torsion;
-  robot.minGripForce = e.minGripForce;
-  robot.slipVelocity = e.slipVelocity;
-  robot.virtualSlipVelocity = e.virtualSlipVelocity;
-  robot.virtualAngle = virtualAngle;
-  robot.verticalForce = e.guardLoad.verticalForce;  // as the task records them
-  robot.pullForce = e.guardLoad.pullForce;
-  robot.estimateValid = e.valid;
-  robot.fsmState = state;
-  robot.gripMode = static_cast<std::uint8_t>(command.mode);
-  robot.armMotion = static_cast<std::uint8_t>(out.arm.kind);
-  robot.armMotionId = out.arm.motionId;
-  robot.servoEnabled = out.servoEnabled;
-  robot.faultHold = out.faultHold;
-  robot.gripReference = command.forceReference;
-  robot.dynamicForce = command.dynamicForce;
-  robot.machine = static_cast<std::uint8_t>(kind_);
-  return out;
+const core::fsm::FsmOutput& RecordedRobot::step(RobotTelemetry& row, double time, double period) {
+  // The ports read a copy: the controller writes its columns into `row` as it goes.
+  const RobotTelemetry recorded = row;
+  ports_->sensors.row = &recorded;
+  ports_->gripper.row = &recorded;
+  ports_->arm.row = &recorded;
+  const auto hold = static_cast<HoldReason>(recorded.holdReason);
+  ports_->gripper.fault = hold == HoldReason::DeviceFault;
+  ControllerTickInputs inputs;
+  inputs.time = time;
+  inputs.period = period;
+  inputs.operatorHold = hold == HoldReason::Operator;
+  inputs.emergencyStop = hold == HoldReason::EmergencyStop;
+  inputs.deadlineMissStreak = hold == HoldReason::DeadlineMisses ? inputs.deadlineMissLimit : 0;
+  inputs.servoAvailable = recorded.visionValid;
+  inputs.servoErrorNorm = recorded.servoError;
+  inputs.servoTrajectoryEnded = recorded.servoTrajectoryEnded;
+  ControllerEvents events;
+  return controller_->step(inputs, row, events);
 }
 
 ReplayOptions recordedReplayOptions(const Recording& recording) {
@@ -283,9 +264,10 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
     result.notes.push_back("recording: " + warning);
   }
 
-  const core::LimitSurfaceCurves curves(options.parameters.pressureExponent);
+  const auto curves =
+      std::make_shared<const core::LimitSurfaceCurves>(options.parameters.pressureExponent);
   const double period = metadata.period;
-  std::vector<std::unique_ptr<RecordedRowController>> controllers;
+  std::vector<std::unique_ptr<RecordedRobot>> robots;
   std::vector<ReplayArm> arms;
   for (int i = 0; i < metadata.robotCount; ++i) {
     const RobotRunInfo& info = metadata.robots[static_cast<std::size_t>(i)];
@@ -293,9 +275,7 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
       throw RecordingError(recording.sidecarPath.toStdString() + ": robots[" + std::to_string(i) +
                            "].machines is empty: nothing to replay");
     }
-    controllers.push_back(
-        std::make_unique<RecordedRowController>(curves, options.parameters, info));
-    controllers.back()->selectMachine(machineKindFromName(info.machines.front()));
+    robots.push_back(std::make_unique<RecordedRobot>(curves, options.parameters, metadata, i));
     arms.emplace_back(recordedMotions(recording.records, i), period);
   }
 
@@ -310,15 +290,10 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
     TelemetryRecord record = recording.records[row];
     for (int i = 0; i < metadata.robotCount; ++i) {
       RobotTelemetry& robot = record.robots[i];
-      // The recorded active machine decides when "h2r+r2h" moves on to R2H.
-      const auto recordedKind = static_cast<MachineKind>(robot.machine);
-      if (recordedKind != MachineKind::None && recordedKind <= MachineKind::R2RReceiver) {
-        controllers[static_cast<std::size_t>(i)]->selectMachine(recordedKind);
-      }
       robot.completedMotionId =
           arms[static_cast<std::size_t>(i)].completedAt(static_cast<long>(row));
-      const core::fsm::FsmOutput out =
-          controllers[static_cast<std::size_t>(i)]->step(robot, record.time, period);
+      const core::fsm::FsmOutput& out =
+          robots[static_cast<std::size_t>(i)]->step(robot, record.time, period);
       arms[static_cast<std::size_t>(i)].command(out.arm, static_cast<long>(row));
       if (out.transition)
         result.replayedTransitions.push_back(recordedTransition(*out.transition, i));

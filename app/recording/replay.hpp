@@ -1,6 +1,6 @@
 // Replay of a recording with other parameters ("what would ψ_p = 0.8 have done?"): the recorded
-// sensor signals (finger wrenches, arm orientation, the vision and arm inputs of the machines) go
-// through a fresh GraspEstimator, the run's state machine(s) and GripController; the replayed
+// sensor signals (finger wrenches, gripper opening, arm pose, the vision and arm inputs of the
+// machines) go through a fresh RobotController — the same class the run used — and the replayed
 // transitions are compared with the recorded ones. OPEN LOOP: the recorded plant does not react to
 // the replayed commands (a later release does not keep the partner pulling, an earlier one does
 // not drop the object), so results after the first diverging transition are indicative only.
@@ -15,9 +15,7 @@
 #include <variant>
 #include <vector>
 
-#include "control/grip_controller.hpp"
-#include "estimation/grasp_estimator.hpp"
-#include "fsm/handover_fsm.hpp"
+#include "control/robot_controller.hpp"
 #include "params/control_parameters.hpp"
 #include "recording/recording_format.hpp"
 #include "recording/recording_reader.hpp"
@@ -25,42 +23,34 @@
 
 namespace handover::app {
 
-// The values of the telemetry column r<i>.machine.
-
-// One robot's controller without devices: GraspEstimator → state machine → GripController, the
-// order of one worker tick (DESIGN.md steps 2–4). The replay and the tests that make synthetic
+// One robot's RobotController (app/control — the code the run ran) fed from recorded rows: the
+// row's fingertip sample, gripper opening and arm pose stand in for the ports; its vision columns
+// for the servo's camera output; its hold reason for what the controller cannot know from the
+// ports (the operator, an e-stop, deadline misses, a device fault). The controller writes its
+// estimate and decision columns back into the row. The replay and the tests that make synthetic
 // recordings both run it, so a replay with the recorded parameters reproduces the recording.
-class RecordedRowController {
+class RecordedRobot {
  public:
-  RecordedRowController(const core::LimitSurfaceCurves& curves,
-                        const core::ControlParameters& parameters, const RobotRunInfo& robot);
+  RecordedRobot(std::shared_ptr<const core::LimitSurfaceCurves> curves,
+                const core::ControlParameters& parameters, const RunMetadata& metadata, int robot);
+  ~RecordedRobot();
 
-  // Starts `kind` from its initial state when it is not the running machine (estimator and grip
-  // controller keep their state: "h2r+r2h" goes on holding the object).
-  void selectMachine(MachineKind kind);
-  MachineKind machine() const { return kind_; }
+  // One tick on `row` (its input columns read, its controller columns written). completedMotionId
+  // in the row is what the (replayed) arm reports as done.
+  const core::fsm::FsmOutput& step(RobotTelemetry& row, double time, double period);
 
-  // One tick. Reads the sensor and input fields of `robot` (wrench, arm_q*, input_valid,
-  // vision_valid, servo_trajectory_ended, servo_error, completed_motion_id, retreat/regrasp/
-  // present vectors) and writes the estimate and decision fields (f*_cor … pull_force,
-  // estimate_valid, fsm_state, grip_mode, arm_motion, arm_motion_id, servo_enabled, fault_hold,
-  // grip_reference, dynamic_force, virtual_angle, machine). Returns the machine's output.
-  core::fsm::FsmOutput step(RobotTelemetry& robot, double time, double period);
-
-  const core::GraspEstimate& estimate() const { return estimator_.estimate(); }
-  const core::GripController& gripController() const { return grip_; }
-  bool finished() const;
+  const RobotController& controller() const { return *controller_; }
+  MachineKind machine() const { return controller_->machine(); }
+  bool finished() const { return controller_->finished(); }
 
  private:
-  using Machine = std::variant<std::monostate, core::fsm::H2rFsm, core::fsm::R2hFsm,
-                               core::fsm::R2rGiverFsm, core::fsm::R2rReceiverFsm>;
-
-  core::ControlParameters parameters_;
-  core::GraspEstimator estimator_;
-  core::GripController grip_;
-  Machine machine_;
-  MachineKind kind_ = MachineKind::None;
+  struct RowPorts;
+  std::unique_ptr<RowPorts> ports_;
+  std::unique_ptr<RobotController> controller_;
 };
+
+// The controller configuration a recording's sidecar describes for robot `robot`.
+RobotControllerConfig recordedControllerConfig(const RunMetadata& metadata, int robot);
 
 struct ReplayOptions {
   core::ControlParameters parameters;  // the parameters to try (motion.* keys included)

@@ -23,45 +23,6 @@ sim::PlanarPose planarPose(const Eigen::Isometry3d& pose) {
   return {sim::Vector2(p.x(), p.y()), std::atan2(r(1, 0), r(0, 0))};
 }
 
-// What robot `index`'s controller is configured with: its machine, the friction it believes (the
-// object database's entry, RobotSpec::belief — never the simulated world's own pad), the device
-// limit, the grip it starts holding with, and the grasp it goes to (the object's centre of
-// gravity seen from the grasp, for the R2R receiver's regrasp).
-RobotControllerConfig controllerConfig(const sim::ScenarioSpec& scenario, int index,
-                                       const Eigen::Matrix3d& startWorldFromGrasp,
-                                       const SimTaskOptions& options) {
-  const sim::RobotSpec& spec = scenario.robots[index];
-  RobotControllerConfig config;
-  switch (scenario.task) {
-    case sim::TaskKind::H2R:
-    case sim::TaskKind::H2RThenR2H:
-      if (index == 0) config.machine = MachineKind::H2R;
-      config.presentAfterReceiving = scenario.task == sim::TaskKind::H2RThenR2H;
-      break;
-    case sim::TaskKind::R2H:
-      if (index == 0) config.machine = MachineKind::R2H;
-      break;
-    case sim::TaskKind::R2R:
-      config.machine = index == 0 ? MachineKind::R2RReceiver : MachineKind::R2RGiver;
-      break;
-  }
-  config.carryPause = options.carryPause;
-  config.mu = spec.belief.mu;
-  config.delta = spec.belief.delta;
-  config.viscousPerArea = spec.belief.viscousPerArea;
-  config.sigma1 = spec.belief.sigma1;
-  config.objectWidth = scenario.object.width;
-  config.gripperMaxForce = spec.gripper.maxForce;
-  config.initialGrip = spec.startsHolding ? spec.initialGrip : 0.0;
-  // The grasp point on the object (object frame, the object upright at the start) → the centre
-  // of gravity as a vector from the grasp, in the grasp frame of the start pose.
-  const Eigen::Vector3d towardCog =
-      sim::worldFromPlane() * Eigen::Vector3d(-spec.graspPoint.x(), -spec.graspPoint.y(), 0.0);
-  config.centreOfGravityInGrasp = startWorldFromGrasp.transpose() * towardCog;
-  config.staleTicks = options.staleTicks;
-  return config;
-}
-
 // robots[0]'s camera (H2R robot, R2R receiver): the object's textured shape, the target image of
 // robots[0]'s grasp (rendered at build time by handover_make_object_targets: each object's default
 // grasp and the grasps of the shipped scenarios; vision/object_targets.hpp, which throws naming
@@ -95,6 +56,42 @@ std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenari
 
 }  // namespace
 
+RobotControllerConfig simControllerConfig(const sim::ScenarioSpec& scenario, int index,
+                                          const SimTaskOptions& options) {
+  const sim::RobotSpec& spec = scenario.robots[static_cast<std::size_t>(index)];
+  RobotControllerConfig config;
+  switch (scenario.task) {
+    case sim::TaskKind::H2R:
+    case sim::TaskKind::H2RThenR2H:
+      if (index == 0) config.machine = MachineKind::H2R;
+      config.presentAfterReceiving = scenario.task == sim::TaskKind::H2RThenR2H;
+      break;
+    case sim::TaskKind::R2H:
+      if (index == 0) config.machine = MachineKind::R2H;
+      break;
+    case sim::TaskKind::R2R:
+      config.machine = index == 0 ? MachineKind::R2RReceiver : MachineKind::R2RGiver;
+      break;
+  }
+  config.carryPause = options.carryPause;
+  config.mu = spec.belief.mu;
+  config.delta = spec.belief.delta;
+  config.viscousPerArea = spec.belief.viscousPerArea;
+  config.sigma1 = spec.belief.sigma1;
+  config.objectWidth = scenario.object.width;
+  config.gripperMaxForce = spec.gripper.maxForce;
+  config.initialGrip = spec.startsHolding ? spec.initialGrip : 0.0;
+  // The grasp point on the object (object frame, the object upright at the start, the gripper at
+  // its grasp angle) → the centre of gravity as a vector from the grasp, in the grasp frame.
+  sim::PlanarPose start;
+  start.angle = spec.graspAngle;
+  const Eigen::Vector3d towardCog =
+      sim::worldFromPlane() * Eigen::Vector3d(-spec.graspPoint.x(), -spec.graspPoint.y(), 0.0);
+  config.centreOfGravityInGrasp = sim::worldPose(start).linear().transpose() * towardCog;
+  config.staleTicks = options.staleTicks;
+  return config;
+}
+
 SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
                                  const core::ControlParameters& parameters,
                                  std::shared_ptr<const core::LimitSurfaceCurves> curves,
@@ -114,10 +111,9 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
     world_.setPartnerScripted(false);  // the giver's own controller drives it
   }
   for (int i = 0; i < robotCount_; ++i) {
-    const Eigen::Matrix3d startWorldFromGrasp = world_.arm(i).state().pose.linear();
     controllers_[i] = std::make_unique<RobotController>(
-        i, curves_, parameters, controllerConfig(scenario, i, startWorldFromGrasp, options_),
-        world_.sensors(i), world_.gripper(i), world_.arm(i));
+        i, curves_, parameters, simControllerConfig(scenario, i, options_), world_.sensors(i),
+        world_.gripper(i), world_.arm(i));
   }
   parameterVersion_ = 0;
   // robots[0] servos to its grasp through its eye-in-hand camera as the H2R robot and as the R2R

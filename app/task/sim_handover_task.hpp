@@ -37,6 +37,13 @@ struct SimTaskOptions {
   bool cameraSnapshots = false;     // the camera stage publishes frames for a camera view
 };
 
+// What robot `robot`'s controller is configured with on this scenario: its machine, the friction
+// it believes (the object database's entry — never the simulated world's own pad), the device
+// limit, the grip it starts holding with, and the grasp it goes to. Also what a recording's
+// sidecar keeps of it, so that a replay configures the same controller.
+RobotControllerConfig simControllerConfig(const drivers::sim::ScenarioSpec& scenario, int robot,
+                                          const SimTaskOptions& options = {});
+
 class SimHandoverTask : public TickTask {
  public:
   SimHandoverTask(const drivers::sim::ScenarioSpec& scenario,

@@ -24,6 +24,7 @@ inline RunMetadata testMetadata(int robotCount = 1) {
   m.object = "A";
   m.robotCount = robotCount;
   m.period = 0.002;
+  m.carryPause = 1.5;                 // not the default either
   m.parameters.pullThreshold = 0.75;  // not the default, to see it come back
   for (int i = 0; i < robotCount; ++i) {
     RobotRunInfo robot;
@@ -37,6 +38,8 @@ inline RunMetadata testMetadata(int robotCount = 1) {
     robot.plantViscousPerArea = 3.0e8;
     robot.plantViscousSaturation = 1.2;
     robot.initialGripReference = 2.5;
+    robot.gripperMaxForce = 20.0 + 60.0 * i;
+    robot.centreOfGravityInGrasp = {0.0, -0.045 + 0.01 * i, 0.002};
     m.robots.push_back(robot);
   }
   return m;

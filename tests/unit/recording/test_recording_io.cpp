@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <QDir>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -109,6 +110,12 @@ TEST_P(RecordingIo, RoundTripReproducesEveryColumnEventAndParameter) {
   EXPECT_EQ(m.robots[0].machines, testMetadata(robotCount).robots[0].machines);
   EXPECT_DOUBLE_EQ(m.robots[robotCount - 1].mu, 0.85 - 0.1 * (robotCount - 1));
   EXPECT_DOUBLE_EQ(m.robots[0].initialGripReference, 2.5);
+  // What configures the same controller again in a replay (app/control/robot_controller.hpp).
+  EXPECT_DOUBLE_EQ(m.carryPause, 1.5);
+  EXPECT_DOUBLE_EQ(m.robots[robotCount - 1].gripperMaxForce, 20.0 + 60.0 * (robotCount - 1));
+  EXPECT_DOUBLE_EQ(m.robots[robotCount - 1].centreOfGravityInGrasp[1],
+                   -0.045 + 0.01 * (robotCount - 1));
+  EXPECT_DOUBLE_EQ(m.robots[0].centreOfGravityInGrasp[2], 0.002);
   const core::ControlParameters expected = testMetadata(robotCount).parameters;
   for (const core::ParameterBinding& binding : core::parameterBindings()) {
     EXPECT_EQ(recording.parameters().*binding.member, expected.*binding.member) << binding.key;
@@ -445,6 +452,42 @@ TEST(RecordingReader, AParameterTheSidecarLacksTakesItsDefaultAndIsListed) {
   EXPECT_EQ(recording.parameters().noiseMargin, core::ControlParameters{}.noiseMargin);
   EXPECT_EQ(recording.metadata().defaultedParameters,
             std::vector<std::string>{"sensor.noise_margin"});
+}
+
+// A sidecar from before the controller's configuration was recorded: the replay's controller
+// gets no device clamp, no regrasp target and the task's usual 2 s carry pause.
+TEST(RecordingReader, ASidecarWithoutTheControllersConfigurationReadsItsDefaults) {
+  QTemporaryDir dir;
+  const QString csv = writeSample(dir, 1, 3);
+  const QString sidecar = sidecarPathFor(csv);
+  QJsonObject json = QJsonDocument::fromJson(readFile(sidecar)).object();
+  ASSERT_TRUE(json.contains("carry_pause"));
+  json.remove("carry_pause");
+  QJsonArray robots = json.value("robots").toArray();
+  QJsonObject robot = robots[0].toObject();
+  ASSERT_TRUE(robot.contains("gripper_max_force"));
+  robot.remove("gripper_max_force");
+  robot.remove("centre_of_gravity_in_grasp");
+  robots[0] = robot;
+  json.insert("robots", robots);
+  writeFile(sidecar, QJsonDocument(json).toJson());
+  const RunMetadata m = readRecording(csv).metadata();
+  EXPECT_DOUBLE_EQ(m.carryPause, 2.0);
+  EXPECT_TRUE(std::isinf(m.robots[0].gripperMaxForce));
+  EXPECT_EQ(m.robots[0].centreOfGravityInGrasp, (std::array<double, 3>{0.0, 0.0, 0.0}));
+  // A malformed one is named.
+  robot.insert("centre_of_gravity_in_grasp", QJsonArray{0.0, 1.0});
+  robots[0] = robot;
+  json.insert("robots", robots);
+  writeFile(sidecar, QJsonDocument(json).toJson());
+  try {
+    readRecording(csv);
+    ADD_FAILURE() << "no error";
+  } catch (const RecordingError& error) {
+    EXPECT_NE(std::string(error.what()).find("centre_of_gravity_in_grasp"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("needs 3 numbers"), std::string::npos) << error.what();
+  }
 }
 
 TEST(RecordingWriter, RowsAreFlushedEveryQuarterSecondSoACrashLeavesAReadablePrefix) {

@@ -62,13 +62,16 @@ void syntheticSensors(RobotTelemetry& robot, double t, double gripReference) {
   robot.armOrientation[1] = q.x();
   robot.armOrientation[2] = q.y();
   robot.armOrientation[3] = q.z();
+  robot.sensorSequence = static_cast<std::uint32_t>(std::lround(t / kPeriod)) + 1;  // a new sample
+  robot.sensorStamp = t;
   robot.sampleFresh = true;
   robot.inputValid = true;
   robot.gripperMeasuredForce = normal;
   robot.retreatDirection[0] = -1.0;
 }
 
-// Runs the closed loop (synthetic plant + RecordedRowController) and records it.
+// Runs the closed loop (synthetic plant + the robot controller on recorded-row ports) and records
+// it.
 QString makeR2hRecording(const QTemporaryDir& dir) {
   RunMetadata metadata = testing::testMetadata(1);
   metadata.parameters = core::ControlParameters{};
@@ -80,9 +83,9 @@ QString makeR2hRecording(const QTemporaryDir& dir) {
   metadata.robots[0].initialGripReference = 4.0;
   const QString csv = dir.filePath("r2h.csv");
   RecordingWriter writer(csv, metadata);
-  const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
-  RecordedRowController controller(curves, metadata.parameters, metadata.robots[0]);
-  controller.selectMachine(MachineKind::R2H);
+  RecordedRobot controller(
+      std::make_shared<const core::LimitSurfaceCurves>(metadata.parameters.pressureExponent),
+      metadata.parameters, metadata, 0);
   double reference = metadata.robots[0].initialGripReference;
   const int rows = static_cast<int>(kDuration / kPeriod);
   for (int i = 0; i < rows; ++i) {
@@ -293,9 +296,9 @@ QString makeH2rRecording(const QTemporaryDir& dir) {
   metadata.robots[0].initialGripReference = 0.0;
   const QString csv = dir.filePath("h2r.csv");
   RecordingWriter writer(csv, metadata);
-  const core::LimitSurfaceCurves curves(metadata.parameters.pressureExponent);
-  RecordedRowController controller(curves, metadata.parameters, metadata.robots[0]);
-  controller.selectMachine(MachineKind::H2R);
+  RecordedRobot controller(
+      std::make_shared<const core::LimitSurfaceCurves>(metadata.parameters.pressureExponent),
+      metadata.parameters, metadata, 0);
   double reference = 0.0;
   std::uint32_t running = 0;
   std::uint32_t completed = 0;
