@@ -61,11 +61,22 @@ add_subdirectory(study)
 # The realtime worker loop (handover_runtime).
 add_subdirectory(runtime)
 
+# The hardware rig: hardware profiles, the rig backend on the device drivers, --hardware
+# (handover_hardware).
+add_library(handover_hardware STATIC
+  hardware/hardware_profile.cpp
+  hardware/hardware_rig.cpp
+  hardware/hardware_command.cpp
+)
+target_link_libraries(handover_hardware PUBLIC handover_app handover_recording handover_runtime
+  handover_wsg handover_suntouch PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_hardware)
+
 add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 add_dependencies(handover-studio handover_object_targets)
-target_link_libraries(handover-studio PRIVATE handover_headless handover_study handover_app handover_ui
-  handover_warnings)
+target_link_libraries(handover-studio PRIVATE handover_headless handover_study handover_hardware
+  handover_app handover_ui handover_warnings)
 handover_use_precompiled_headers(handover-studio)
 
 # cmake --install: the program, its resources and target images (found beside the binary as
@@ -75,6 +86,7 @@ install(TARGETS handover-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/resources/parameters.json ${CMAKE_SOURCE_DIR}/resources/objects.json
   DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/scenarios ${CMAKE_SOURCE_DIR}/resources/studies
+  ${CMAKE_SOURCE_DIR}/resources/hardware
   DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio)
 install(DIRECTORY ${HANDOVER_TARGET_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/handover-studio/targets
   FILES_MATCHING PATTERN "*.hvt")

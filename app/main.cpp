@@ -22,6 +22,7 @@
 #include "config/parameter_schema.hpp"
 #include "core_demo.hpp"
 #include "figures/figures.hpp"
+#include "hardware/hardware_command.hpp"
 #include "headless/headless_runner.hpp"
 #include "headless/replay_command.hpp"
 #include "main_window.hpp"
@@ -40,6 +41,8 @@ void printUsage() {
                "       handover-studio RECORDING.csv   (the window on a recorded run)\n"
                "       handover-studio --headless --scenario FILE [options]"
                " (see --headless --help)\n"
+               "       handover-studio --hardware PROFILE [options]   (the controller on real"
+               " devices, headless; see --hardware --help)\n"
                "       handover-studio --replay RECORDING.csv [--set key=value ...]"
                " (see --replay --help)\n"
                "       handover-studio --study FILE [--shard I/N] [--jobs N] [--report F]"
@@ -212,8 +215,8 @@ int main(int argc, char** argv) {
     QApplication application(argc, argv);
     return handover::ui::runFigureCommand(QApplication::arguments().mid(1), std::cout, std::cerr);
   }
-  if (!has("--headless") && !has("--replay") && !has("--study") && !has("--merge") &&
-      !has("--demo") && !has("--help") && !has("-h")) {
+  if (!has("--headless") && !has("--hardware") && !has("--replay") && !has("--study") &&
+      !has("--merge") && !has("--demo") && !has("--help") && !has("-h")) {
     const std::optional<WindowArguments> window = parseWindowArguments(arguments);
     if (!window) return 2;
     return runWindow(argc, argv, resources, targets, *window);
@@ -221,6 +224,9 @@ int main(int argc, char** argv) {
 
   QCoreApplication application(argc, argv);
   const QStringList list = QCoreApplication::arguments();
+  if (list.contains(QStringLiteral("--hardware"))) {
+    return handover::app::runHardwareCommand(list.mid(1), resources, std::cout, std::cerr);
+  }
   if (list.contains(QStringLiteral("--headless"))) {
     return handover::app::runHeadless(list.mid(1), resources, std::cout, std::cerr);
   }

@@ -83,7 +83,16 @@ FingerCounters SunTouchFingertips::counters(int finger) const {
   return fingers_[finger].counters;
 }
 
-void SunTouchFingertips::setError(const std::string& message) {
+std::string SunTouchFingertips::lastError(int finger) const {
+  const std::lock_guard<std::mutex> lock(fingers_[finger].countersMutex);
+  return fingers_[finger].error;
+}
+
+void SunTouchFingertips::setError(int finger, const std::string& message) {
+  {
+    const std::lock_guard<std::mutex> lock(fingers_[finger].countersMutex);
+    fingers_[finger].error = message;
+  }
   const std::lock_guard<std::mutex> lock(errorMutex_);
   lastError_ = message;
 }
@@ -124,7 +133,7 @@ void SunTouchFingertips::run(int index) {
           ++counts.reopenings;
           filterStarted = false;
         } else {
-          setError(error);
+          setError(index, error);
           publishStatus(DeviceStatus::Disconnected);
         }
       }
@@ -139,7 +148,7 @@ void SunTouchFingertips::run(int index) {
                std::chrono::duration_cast<std::chrono::steady_clock::duration>(minimumPeriod);
     const SerialLink::Read read = link.pollFrame(bytes, options_.replyTimeout, error);
     if (read == SerialLink::Read::Disconnected) {
-      setError(error);
+      setError(index, error);
       publishStatus(DeviceStatus::Disconnected);
       storeCounters();
       continue;

@@ -54,8 +54,9 @@ class SunTouchFingertips final : public FingertipSensorPort {
   // FingertipSensorPort, from the tick: wait-free, no allocation.
   FingertipSample latest() const override;
 
-  // Not for the tick (a lock).
+  // Not for the tick (a lock): the newest problem of either finger, or of one finger.
   std::string lastError() const;
+  std::string lastError(int finger) const;
   FingerCounters counters(int finger) const;
 
  private:
@@ -72,10 +73,11 @@ class SunTouchFingertips final : public FingertipSensorPort {
     std::atomic<bool> biasRequested{false};
     mutable std::mutex countersMutex;
     FingerCounters counters;
+    std::string error;  // this finger's newest problem (under countersMutex)
   };
 
   void run(int index);
-  void setError(const std::string& message);
+  void setError(int finger, const std::string& message);
 
   SunTouchOptions options_;
   std::array<FingertipCalibration, 2> calibrations_;

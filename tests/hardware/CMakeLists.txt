@@ -18,3 +18,9 @@ target_link_libraries(suntouch-peer PRIVATE handover_warnings)
 handover_add_gtest(test_suntouch_driver SOURCES test_suntouch_driver.cpp
   LIBS handover_suntouch handover_allocation_counter LABELS realtime)
 add_dependencies(test_suntouch_driver suntouch-peer)
+
+# The rig backend and --hardware on those peers (hardware profiles, device checks by name, the
+# controller in real time on the devices).
+handover_add_gtest(test_hardware_rig SOURCES test_hardware_rig.cpp
+  LIBS handover_hardware handover_allocation_counter LABELS realtime)
+add_dependencies(test_hardware_rig wsg-peer suntouch-peer)

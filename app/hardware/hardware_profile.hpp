@@ -1,0 +1,66 @@
+// A hardware profile (resources/hardware/*.json): the rig's robots — which WSG at which address
+// with which limits, which SUNTouch fingertips on which serial devices with which calibration
+// files, the camera, the arm interface — and the Table 1 friction each robot's controller
+// believes. Loaded and validated like a scenario: a ConfigError names the file, the key, the
+// value found and what is allowed.
+#pragma once
+
+#include <QString>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "config/json_fields.hpp"
+#include "drivers/wsg/wsg_client.hpp"
+
+namespace handover::app {
+
+struct HardwareGripperProfile {
+  std::string kind = "wsg";  // the one implemented: the Weiss WSG-50 / WSG-32 (drivers/wsg)
+  std::string model = "WSG-50";
+  std::string address;
+  int port = 1000;
+  drivers::wsg::WsgLimits limits;
+  double forceGain = 1.5e-3;  // m/s per N, the host force loop (drivers/wsg/wsg_gripper.hpp)
+};
+
+struct HardwareFingertipsProfile {
+  std::string kind = "suntouch";            // SUNTouch over USB serial (drivers/suntouch)
+  std::array<std::string, 2> devices;       // serial device per finger
+  std::array<std::string, 2> calibrations;  // calibration file per finger (absolute)
+};
+
+struct HardwareArmProfile {
+  // "simulated": a simulated arm at a start pose in the handover plane (no arm driver is in
+  // this build yet; the rig tests use one).
+  std::string kind = "simulated";
+  std::array<double, 2> position{};  // m, in the handover plane (x right, y up)
+  double angle = 0.0;                // rad, the grasp frame's angle in that plane
+};
+
+struct HardwareRobotProfile {
+  std::string robot;  // "iiwa", "sia5f": the name the telemetry and the sidecar carry
+  HardwareGripperProfile gripper;
+  HardwareFingertipsProfile fingertips;
+  std::string camera = "none";  // the only kind this build has (no RGB-D driver yet)
+  HardwareArmProfile arm;
+  // Table 1 for this robot's fingertips on the object (what its controller believes).
+  double mu = 0.85, delta = 1.83e-3, viscousPerArea = 3.47e8, sigma1 = 0.0;
+  double objectWidth = 0.05;  // m, the finger offset until the gripper reports its opening
+  double initialGrip = 0.0;   // N, the grip reference when the robot starts holding
+};
+
+struct HardwareProfile {
+  QString file;
+  std::string name;
+  std::string description;
+  std::string task;        // "r2h", "h2r", "r2r" (a camera is needed for h2r and the r2r receiver)
+  double duration = 60.0;  // s
+  std::vector<HardwareRobotProfile> robots;
+};
+
+// Throws ConfigError. Relative calibration paths are taken from the profile's folder.
+HardwareProfile loadHardwareProfile(const QString& path);
+HardwareProfile parseHardwareProfile(const QJsonObject& json, const QString& file);
+
+}  // namespace handover::app

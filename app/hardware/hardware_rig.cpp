@@ -1,0 +1,199 @@
+// The hardware rig backend (hardware_rig.hpp).
+#include "hardware/hardware_rig.hpp"
+
+#include <thread>
+
+namespace handover::app {
+namespace {
+
+MachineKind machineFor(const std::string& task, int robot) {
+  if (task == "r2h") return robot == 0 ? MachineKind::R2H : MachineKind::None;
+  if (task == "h2r") return robot == 0 ? MachineKind::H2R : MachineKind::None;
+  if (task == "r2r") return robot == 0 ? MachineKind::R2RReceiver : MachineKind::R2RGiver;
+  return MachineKind::None;
+}
+
+}  // namespace
+
+HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
+                                 const core::ControlParameters& parameters,
+                                 std::shared_ptr<const core::LimitSurfaceCurves> curves)
+    : profile_(profile) {
+  robots_.resize(profile.robots.size());
+  for (std::size_t i = 0; i < profile.robots.size(); ++i) {
+    const HardwareRobotProfile& spec = profile.robots[i];
+    Robot& robot = robots_[i];
+    const int index = static_cast<int>(i);
+    robot.gripperName = "robot " + std::to_string(index) + " gripper " + spec.gripper.model;
+    robot.gripperAddress = spec.gripper.address + ":" + std::to_string(spec.gripper.port);
+    drivers::wsg::WsgGripperOptions gripper;
+    gripper.connection.host = spec.gripper.address;
+    gripper.connection.port = static_cast<std::uint16_t>(spec.gripper.port);
+    gripper.limits = spec.gripper.limits;
+    gripper.forceGain = spec.gripper.forceGain;
+    robot.gripper = std::make_unique<drivers::wsg::WsgGripper>(gripper);
+
+    std::array<drivers::suntouch::FingertipCalibration, 2> calibrations;
+    drivers::suntouch::SunTouchOptions fingertips;
+    for (int k = 0; k < 2; ++k) {
+      const auto f = static_cast<std::size_t>(k);
+      robot.fingertipNames[f] = "robot " + std::to_string(index) + " fingertip " +
+                                std::to_string(k) + " on " + spec.fingertips.devices[f];
+      try {
+        calibrations[f] =
+            drivers::suntouch::FingertipCalibration::load(spec.fingertips.calibrations[f]);
+      } catch (const std::runtime_error& error) {
+        throw ConfigError(profile.file.toStdString() + ": robots[" + std::to_string(index) +
+                          "].fingertips.calibrations[" + std::to_string(k) + "]: " + error.what());
+      }
+      fingertips.devices[f] = spec.fingertips.devices[f];
+    }
+    robot.fingertips =
+        std::make_unique<drivers::suntouch::SunTouchFingertips>(fingertips, calibrations);
+
+    drivers::sim::PlanarPose start;
+    start.position = drivers::sim::Vector2(spec.arm.position[0], spec.arm.position[1]);
+    start.angle = spec.arm.angle;
+    robot.arm = std::make_unique<drivers::sim::ArmModel>(drivers::sim::ArmModelParameters{}, start);
+
+    RobotControllerConfig config;
+    config.machine = machineFor(profile.task, index);
+    config.mu = spec.mu;
+    config.delta = spec.delta;
+    config.viscousPerArea = spec.viscousPerArea;
+    config.sigma1 = spec.sigma1;
+    config.objectWidth = spec.objectWidth;
+    config.gripperMaxForce = spec.gripper.limits.maxForce;
+    config.initialGrip = spec.initialGrip;
+    robot.controller = std::make_unique<RobotController>(
+        index, curves, parameters, config, *robot.fingertips, *robot.gripper, *robot.arm);
+  }
+}
+
+HardwareRigTask::~HardwareRigTask() {
+  for (Robot& robot : robots_) {
+    robot.gripper->stop();
+    robot.fingertips->stop();
+  }
+}
+
+std::vector<std::string> HardwareRigTask::connect(double timeout) {
+  for (Robot& robot : robots_) {
+    robot.gripper->start();
+    robot.fingertips->start();
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  const auto allAnswered = [this] {
+    for (const Robot& robot : robots_) {
+      if (robot.gripper->state().status != drivers::DeviceStatus::Ok) return false;
+      if (robot.fingertips->latest().status != drivers::DeviceStatus::Ok) return false;
+    }
+    return true;
+  };
+  while (!allAnswered() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::vector<std::string> problems;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f s", timeout);
+  for (const Robot& robot : robots_) {
+    if (robot.gripper->state().status != drivers::DeviceStatus::Ok) {
+      const std::string why = robot.gripper->lastError();  // it names the address
+      problems.push_back(
+          robot.gripperName + ": " +
+          (why.empty() ? "WSG at " + robot.gripperAddress + ": no answer within " + seconds : why));
+    }
+    for (int k = 0; k < 2; ++k) {
+      const drivers::suntouch::FingerCounters counters = robot.fingertips->counters(k);
+      if (counters.frames > 110) continue;                     // reading, and its bias is taken
+      const std::string why = robot.fingertips->lastError(k);  // it names the device
+      problems.push_back(robot.fingertipNames[static_cast<std::size_t>(k)] + ": " +
+                         (!why.empty() ? why
+                                       : std::to_string(counters.frames) + " frames within " +
+                                             seconds + " (the bias takes 110)"));
+    }
+  }
+  return problems;
+}
+
+std::vector<std::string> HardwareRigTask::deviceReport() const {
+  std::vector<std::string> lines;
+  for (const Robot& robot : robots_) {
+    const drivers::GripperState gripper = robot.gripper->state();
+    char text[200];
+    std::snprintf(text, sizeof text, "%s at %s: %s, width %.1f mm, force %.2f N, %llu exchanges",
+                  robot.gripperName.c_str(), robot.gripperAddress.c_str(),
+                  drivers::deviceStatusName(gripper.status), gripper.width * 1000.0,
+                  gripper.measuredForce,
+                  static_cast<unsigned long long>(robot.gripper->exchanges()));
+    lines.emplace_back(text);
+    for (int k = 0; k < 2; ++k) {
+      const drivers::suntouch::FingerCounters c = robot.fingertips->counters(k);
+      std::snprintf(text, sizeof text,
+                    "%s: %ld frames (%.0f Hz), %ld spikes dropped, %ld corrupt, %ld timeouts",
+                    robot.fingertipNames[static_cast<std::size_t>(k)].c_str(), c.frames, c.rate,
+                    c.rejected, c.corrupt, c.timeouts);
+      lines.emplace_back(text);
+    }
+  }
+  return lines;
+}
+
+void HardwareRigTask::adopt(const core::ControlParameters& parameters,
+                            std::uint32_t version) noexcept {
+  parameterVersion_ = version;
+  for (Robot& robot : robots_) robot.controller->adopt(parameters);
+}
+
+void HardwareRigTask::command(const WorkerCommand& command) noexcept {
+  switch (command.kind) {
+    case WorkerCommand::Kind::Start:
+      stopped_ = false;
+      break;
+    case WorkerCommand::Kind::Stop:
+      stopped_ = true;
+      break;
+    case WorkerCommand::Kind::Hold:
+      operatorHold_ = true;
+      break;
+    case WorkerCommand::Kind::Resume:
+      if (!emergencyStop_) operatorHold_ = false;
+      break;
+    case WorkerCommand::Kind::EmergencyStop:
+      emergencyStop_ = true;
+      break;
+  }
+}
+
+bool HardwareRigTask::finished() const noexcept {
+  return stopped_ || time_ >= profile_.duration;
+}
+
+void HardwareRigTask::tick(const TickContext& context, TelemetryRecord& record) noexcept {
+  const auto now = std::chrono::steady_clock::now();
+  if (!started_) {
+    start_ = now;
+    started_ = true;
+  }
+  time_ = std::chrono::duration<double>(now - start_).count();
+  record.tick = context.tick;
+  record.time = time_;
+  record.parameterVersion = parameterVersion_;
+  record.robotCount = static_cast<std::uint8_t>(robots_.size());
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& robot = robots_[i];
+    ControllerTickInputs inputs;
+    inputs.time = time_;
+    inputs.period = context.period;
+    inputs.deadlineMissStreak = context.deadlineMissStreak;
+    inputs.deadlineMissLimit = context.deadlineMissLimit;
+    inputs.operatorHold = operatorHold_;
+    inputs.emergencyStop = emergencyStop_;
+    ControllerEvents events;
+    robot.controller->step(inputs, record.robots[i], events);
+    for (int k = 0; k < events.count; ++k) publishEvent(events.events[k]);
+    robot.arm->step(time_, context.period);
+  }
+}
+
+}  // namespace handover::app

@@ -1,0 +1,67 @@
+// The hardware rig as a world backend: the devices a hardware profile names (WSG grippers through
+// drivers/wsg, SUNTouch fingertips through drivers/suntouch, a simulated arm until an arm driver
+// exists) behind the ports, one RobotController per robot on them — the class the simulated world
+// runs — ticked in real time by the worker. It has no truth: telemetry holds what the controller
+// measured and decided. Devices are started and checked by name (connect()) before a task runs.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/robot_controller.hpp"
+#include "drivers/sim/arm_model.hpp"
+#include "drivers/suntouch/suntouch_fingertips.hpp"
+#include "drivers/wsg/wsg_gripper.hpp"
+#include "hardware/hardware_profile.hpp"
+#include "runtime/tick_task.hpp"
+
+namespace handover::app {
+
+class HardwareRigTask : public TickTask {
+ public:
+  // Loads the calibration files (ConfigError naming a file that does not load); starts nothing.
+  HardwareRigTask(const HardwareProfile& profile, const core::ControlParameters& parameters,
+                  std::shared_ptr<const core::LimitSurfaceCurves> curves = nullptr);
+  ~HardwareRigTask() override;
+
+  // Starts every device's driver and waits up to `timeout` s for each to answer (gripper: its
+  // first fast-mode exchange; fingertips: a frame with the bias taken). One line per device that
+  // did not, naming the robot, the device and why; empty when all answered.
+  std::vector<std::string> connect(double timeout);
+  // One line per device with its state, for the operator ("robot 0 gripper WSG-50 at …: ok").
+  std::vector<std::string> deviceReport() const;
+
+  void tick(const TickContext& context, TelemetryRecord& record) noexcept override;
+  void adopt(const core::ControlParameters& parameters, std::uint32_t version) noexcept override;
+  void command(const WorkerCommand& command) noexcept override;
+  bool finished() const noexcept override;
+  double time() const noexcept override { return time_; }
+
+  int robotCount() const { return static_cast<int>(robots_.size()); }
+  const RobotController& controller(int robot) const { return *robots_[robot].controller; }
+
+ private:
+  struct Robot {
+    std::string gripperName;
+    std::string gripperAddress;
+    std::array<std::string, 2> fingertipNames;
+    std::unique_ptr<drivers::wsg::WsgGripper> gripper;
+    std::unique_ptr<drivers::suntouch::SunTouchFingertips> fingertips;
+    std::unique_ptr<drivers::sim::ArmModel> arm;
+    std::unique_ptr<RobotController> controller;
+  };
+
+  HardwareProfile profile_;
+  std::vector<Robot> robots_;
+  std::uint32_t parameterVersion_ = 0;
+  bool stopped_ = false;
+  bool operatorHold_ = false;
+  bool emergencyStop_ = false;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point start_;
+  double time_ = 0.0;
+};
+
+}  // namespace handover::app

@@ -1,0 +1,235 @@
+// The hardware rig end to end on stand-in devices: hardware profiles validated with messages
+// that name the key, --hardware refusing to start while a device does not answer (naming each),
+// and the same RobotController as on the simulated world running in real time on a WSG peer and
+// two SUNTouch peers (their answers in the recording: the gripper closing on the peer's object,
+// fresh fingertip samples, no safe hold).
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <sstream>
+
+#include "allocation_counter.hpp"
+#include "build_paths.hpp"
+#include "hardware/hardware_command.hpp"
+#include "hardware/hardware_profile.hpp"
+#include "hardware/hardware_rig.hpp"
+#include "peer_process.hpp"
+#include "recording/recording_reader.hpp"
+
+namespace handover::app {
+namespace {
+
+using handover::testing::PeerProcess;
+
+QJsonObject profileJson(std::uint16_t port, const std::string& device0, const std::string& device1,
+                        double duration = 1.5) {
+  const QString calibration =
+      QString::fromUtf8(HANDOVER_SOURCE_DIR) + QStringLiteral("/resources/hardware/calibration/");
+  return QJsonObject{
+      {"schema", "handover-studio/hardware-profile"},
+      {"version", 1},
+      {"name", "test rig"},
+      {"task", "r2h"},
+      {"duration", duration},
+      {"robots", QJsonArray{QJsonObject{
+                     {"robot", "iiwa"},
+                     {"gripper", QJsonObject{{"kind", "wsg"},
+                                             {"model", "WSG-50"},
+                                             {"address", "127.0.0.1"},
+                                             {"port", port},
+                                             {"limits", QJsonObject{{"max_width", 0.11},
+                                                                    {"max_speed", 0.2},
+                                                                    {"max_force", 20.0}}}}},
+                     {"fingertips",
+                      QJsonObject{{"kind", "suntouch"},
+                                  {"devices", QJsonArray{QString::fromStdString(device0),
+                                                         QString::fromStdString(device1)}},
+                                  {"calibrations", QJsonArray{calibration + "example_left.cal",
+                                                              calibration + "example_right.cal"}}}},
+                     {"arm", QJsonObject{{"kind", "simulated"},
+                                         {"position", QJsonArray{0.6, 1.1}},
+                                         {"angle", 1.5707963}}},
+                     {"friction",
+                      QJsonObject{{"mu", 0.85}, {"delta", 0.00183}, {"viscous_per_area", 3.47e8}}},
+                     {"object_width", 0.065},
+                     {"initial_grip", 5.0}}}}};
+}
+
+QString writeProfile(const QTemporaryDir& dir, const QJsonObject& json) {
+  const QString path = dir.filePath(QStringLiteral("rig.json"));
+  QFile file(path);
+  EXPECT_TRUE(file.open(QIODevice::WriteOnly));
+  file.write(QJsonDocument(json).toJson());
+  return path;
+}
+
+void expectProfileError(QJsonObject json, const std::string& message) {
+  try {
+    parseHardwareProfile(json, QStringLiteral("rig.json"));
+    ADD_FAILURE() << "no error, expected: " << message;
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
+  }
+}
+
+QJsonObject withRobot(QJsonObject json, const char* section, const char* key, QJsonValue value) {
+  QJsonArray robots = json["robots"].toArray();
+  QJsonObject robot = robots[0].toObject();
+  if (section == nullptr) {
+    robot[key] = value;
+  } else {
+    QJsonObject part = robot[section].toObject();
+    part[key] = value;
+    robot[section] = part;
+  }
+  robots[0] = robot;
+  json["robots"] = robots;
+  return json;
+}
+
+TEST(HardwareProfile, TheShippedExampleLoads) {
+  const HardwareProfile profile =
+      loadHardwareProfile(QString::fromUtf8(HANDOVER_SOURCE_DIR) +
+                          QStringLiteral("/resources/hardware/lab_r2h_iiwa.json"));
+  ASSERT_EQ(profile.robots.size(), 1u);
+  EXPECT_EQ(profile.task, "r2h");
+  EXPECT_EQ(profile.robots[0].gripper.address, "192.168.1.20");
+  EXPECT_DOUBLE_EQ(profile.robots[0].gripper.limits.maxForce, 20.0);
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(profile.robots[0].fingertips.calibrations[1])));
+}
+
+TEST(HardwareProfile, EveryMistakeIsNamedWithWhatIsAllowed) {
+  const QJsonObject good = profileJson(1000, "/dev/ttyUSB0", "/dev/ttyUSB1");
+  EXPECT_NO_THROW(parseHardwareProfile(good, QStringLiteral("rig.json")));
+  QJsonObject json = good;
+  json["task"] = "h2r";
+  expectProfileError(json, "servos to its grasp by camera in task \"h2r\"");
+  expectProfileError(withRobot(good, "gripper", "address", ""), "robots[0].gripper.address");
+  QJsonObject limits =
+      good["robots"].toArray()[0].toObject()["gripper"].toObject()["limits"].toObject();
+  limits["max_force"] = 100.0;
+  expectProfileError(withRobot(good, "gripper", "limits", limits), "max_force");
+  expectProfileError(withRobot(good, "gripper", "model", "WSG-99"),
+                     "is \"WSG-99\"; this build has: WSG-50, WSG-32");
+  expectProfileError(withRobot(good, "arm", "kind", "iiwa-fri"),
+                     "is \"iiwa-fri\"; this build has: simulated");
+  expectProfileError(withRobot(good, "fingertips", "devices", QJsonArray{"/dev/ttyUSB0"}),
+                     "needs 2 serial devices");
+  expectProfileError(withRobot(good, nullptr, "gripers", QJsonObject{}), "gripers");
+}
+
+TEST(HardwareProfile, AMissingCalibrationFileIsNamedWhenTheRigIsBuilt) {
+  HardwareProfile profile =
+      parseHardwareProfile(profileJson(1000, "/dev/a", "/dev/b"), QStringLiteral("rig.json"));
+  profile.robots[0].fingertips.calibrations[1] = "/nonexistent/right.cal";
+  try {
+    HardwareRigTask rig(profile, core::ControlParameters{});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("rig.json: robots[0].fingertips.calibrations[1]: /nonexistent/right.cal: "
+                        "cannot open"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+int runHardware(const QStringList& arguments, std::string& out, std::string& err) {
+  std::ostringstream o, e;
+  const int code = runHardwareCommand(
+      arguments, QString::fromUtf8(HANDOVER_SOURCE_DIR) + QStringLiteral("/resources"), o, e);
+  out = o.str();
+  err = e.str();
+  return code;
+}
+
+TEST(HardwareCommand, AbsentDevicesAreNamedAndTheTaskDoesNotStart) {
+  std::uint16_t freePort = 0;
+  {
+    PeerProcess peer(handover::testing::buildWsgPeerBinary(), {});
+    freePort = peer.port();
+  }
+  ASSERT_NE(freePort, 0);
+  QTemporaryDir dir;
+  const QString profile =
+      writeProfile(dir, profileJson(freePort, "/dev/handover-absent-0", "/dev/handover-absent-1"));
+  std::string out, err;
+  EXPECT_EQ(runHardware({"--hardware", profile, "--connect-timeout", "1"}, out, err), 2);
+  EXPECT_NE(err.find("the rig is not ready, the task does not start"), std::string::npos) << err;
+  EXPECT_NE(err.find("robot 0 gripper WSG-50: WSG at 127.0.0.1:" + std::to_string(freePort) +
+                     ": cannot connect"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("robot 0 fingertip 0 on /dev/handover-absent-0: fingertip sensor "
+                     "/dev/handover-absent-0: cannot open (No such file or directory)"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("robot 0 fingertip 1 on /dev/handover-absent-1"), std::string::npos) << err;
+}
+
+TEST(HardwareCommand, TheControllerRunsOnTheDevicesAndRecordsWhatTheyAnswered) {
+  PeerProcess gripper(handover::testing::buildWsgPeerBinary(), {"--object-width", "65"});
+  PeerProcess left(handover::testing::buildSunTouchPeerBinary(), {});
+  PeerProcess right(handover::testing::buildSunTouchPeerBinary(), {});
+  ASSERT_NE(gripper.port(), 0);
+  ASSERT_FALSE(left.device().empty());
+  ASSERT_FALSE(right.device().empty());
+  QTemporaryDir dir;
+  const QString profile =
+      writeProfile(dir, profileJson(gripper.port(), left.device(), right.device(), 1.5));
+  const QString csv = dir.filePath(QStringLiteral("rig.csv"));
+  std::string out, err;
+  ASSERT_EQ(
+      runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout", "20"},
+                  out, err),
+      0)
+      << err << out;
+  EXPECT_NE(
+      out.find("robot 0 gripper WSG-50 at 127.0.0.1:" + std::to_string(gripper.port()) + ": ok"),
+      std::string::npos)
+      << out;
+  const Recording recording = readRecording(csv);
+  EXPECT_EQ(recording.metadata().task, "r2h");
+  EXPECT_DOUBLE_EQ(recording.metadata().robots[0].gripperMaxForce, 20.0);
+  ASSERT_GT(recording.records.size(), 100u);
+  const RobotTelemetry& first = recording.records.front().robots[0];
+  const RobotTelemetry& last = recording.records.back().robots[0];
+  EXPECT_GT(last.sensorSequence, first.sensorSequence + 100);  // fingertip frames kept coming
+  EXPECT_EQ(last.machine, static_cast<std::uint8_t>(MachineKind::R2H));
+  // The force loop closed the WSG from its 80 mm toward the peer's 65 mm object.
+  EXPECT_LT(last.gripperWidth, first.gripperWidth);
+  EXPECT_LT(last.gripperWidth, 0.0700);
+  for (const TelemetryRecord& record : recording.records) {
+    ASSERT_EQ(record.robots[0].holdReason, 0) << "safe hold at " << record.time << " s";
+    ASSERT_EQ(record.robots[0].sensorStatus, 0) << record.time;
+  }
+}
+
+// The tick of the hardware path allocates nothing: the controller reads the drivers' triple
+// buffers and writes commands into them; the I/O is on the drivers' threads.
+TEST(HardwareRig, TheTickAllocatesNothing) {
+  PeerProcess gripper(handover::testing::buildWsgPeerBinary(), {});
+  PeerProcess left(handover::testing::buildSunTouchPeerBinary(), {});
+  PeerProcess right(handover::testing::buildSunTouchPeerBinary(), {});
+  const HardwareProfile profile = parseHardwareProfile(
+      profileJson(gripper.port(), left.device(), right.device()), QStringLiteral("rig.json"));
+  HardwareRigTask rig(profile, core::ControlParameters{});
+  ASSERT_TRUE(rig.connect(20.0).empty());
+  TelemetryRecord record;
+  TickContext context;
+  const long before = handover::testing::allocationCountOnThisThread();
+  for (int i = 0; i < 2000; ++i) {
+    context.tick = static_cast<std::uint64_t>(i);
+    rig.tick(context, record);
+  }
+  EXPECT_EQ(handover::testing::allocationCountOnThisThread(), before);
+  EXPECT_GT(record.robots[0].sensorSequence, 0u);
+}
+
+}  // namespace
+}  // namespace handover::app
