@@ -134,6 +134,13 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   result.droppedTransitions = metrics.droppedTransitions();
   result.simulatedTime = task.time();
   result.abandoned = abandoned;
+  if (const std::uint64_t unconverged = task.world().plant().unconvergedSteps(); unconverged > 0) {
+    // The simulated world's own health: an implicit step that stopped at the iteration limit.
+    result.notes.push_back("the simulated plant's Newton iteration stopped unconverged in " +
+                           std::to_string(unconverged) + " step(s) (at " +
+                           std::to_string(drivers::sim::GraspPlant::kMaxNewtonIterations) +
+                           " iterations; the run went on with the last iterate)");
+  }
   for (int r = 0; r < static_cast<int>(scenario.robots.size()); ++r) {
     for (std::string note : {task.forceNoiseMessage(r), task.unsettledInitMessage(r)}) {
       if (!note.empty()) result.notes.push_back(std::move(note));

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "control/grip_controller.hpp"
@@ -130,17 +129,21 @@ void RunMetrics::reset() {
   finished_ = false;
 }
 
-RunMetrics::PhaseAccumulator* RunMetrics::phaseOfMachine(const char* machine) noexcept {
-  if (machine == nullptr) return nullptr;
-  HandoverPhase wanted;
-  if (std::strcmp(machine, "H2R") == 0) {
-    wanted = HandoverPhase::H2R;
-  } else if (std::strcmp(machine, "R2H") == 0) {
-    wanted = HandoverPhase::R2H;
-  } else if (std::strncmp(machine, "R2R", 3) == 0) {
-    wanted = HandoverPhase::R2R;
-  } else {
-    return nullptr;
+RunMetrics::PhaseAccumulator* RunMetrics::phaseOfMachine(MachineKind machine) noexcept {
+  HandoverPhase wanted = HandoverPhase::H2R;
+  switch (machine) {
+    case MachineKind::H2R:
+      wanted = HandoverPhase::H2R;
+      break;
+    case MachineKind::R2H:
+      wanted = HandoverPhase::R2H;
+      break;
+    case MachineKind::R2RGiver:
+    case MachineKind::R2RReceiver:
+      wanted = HandoverPhase::R2R;
+      break;
+    case MachineKind::None:
+      return nullptr;
   }
   for (int i = 0; i < phaseCount_; ++i) {
     if (phases_[i].score.phase == wanted && !phases_[i].closed) return &phases_[i];
@@ -156,7 +159,7 @@ void RunMetrics::onEvent(const RuntimeEvent& event) noexcept {
   } else {
     ++droppedTransitions_;
   }
-  PhaseAccumulator* phase = phaseOfMachine(t.machine);
+  PhaseAccumulator* phase = phaseOfMachine(machineKindOf(t.machine));
   if (phase == nullptr) return;
   PhaseScore& s = phase->score;
   switch (s.phase) {
@@ -167,7 +170,7 @@ void RunMetrics::onEvent(const RuntimeEvent& event) noexcept {
     case HandoverPhase::R2H:
       break;  // its cue is the human's pull, seen in the records
     case HandoverPhase::R2R:
-      if (std::strcmp(t.machine, "R2R giver") == 0) {
+      if (machineKindOf(t.machine) == MachineKind::R2RGiver) {
         if (t.fromState == raw(R2rGiverState::Wait) && t.toState == raw(R2rGiverState::Release) &&
             !phase->released) {
           s.cueTime = event.time;  // Eq. 17: the release that succeeds is the last one

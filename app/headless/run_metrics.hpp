@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "drivers/sim/scenario_spec.hpp"
+#include "runtime/machine_kind.hpp"
 #include "runtime/telemetry.hpp"
 #include "runtime/tick_task.hpp"
 
@@ -140,7 +141,7 @@ class RunMetrics {
   void updateRobot(PhaseAccumulator& phase, RobotScore& score, const TelemetryRecord& record,
                    bool partnerHolds, double dt) noexcept;
   void closePhase(PhaseAccumulator& phase) noexcept;
-  PhaseAccumulator* phaseOfMachine(const char* machine) noexcept;
+  PhaseAccumulator* phaseOfMachine(MachineKind machine) noexcept;
   bool phaseRunsNow(const PhaseAccumulator& phase, const TelemetryRecord& record) const noexcept;
 
   drivers::sim::TaskKind task_;

@@ -10,5 +10,7 @@ namespace handover::app {
 enum class MachineKind : std::uint8_t { None = 0, H2R = 1, R2H = 2, R2RGiver = 3, R2RReceiver = 4 };
 const char* machineKindName(MachineKind kind);             // the machines' kMachineName; "none"
 MachineKind machineKindFromName(const std::string& name);  // None when unknown
+// The same for a transition's machine name (TransitionEvent::machine): no allocation.
+MachineKind machineKindOf(const char* name) noexcept;
 
 }  // namespace handover::app

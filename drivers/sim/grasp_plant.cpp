@@ -2,6 +2,8 @@
 #include "drivers/sim/grasp_plant.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace handover::drivers::sim {
 
@@ -21,7 +23,7 @@ int GraspPlant::addGripper(const PadProperties& pad, double padStiffness) {
                    .twist = {},
                    .reference = {},
                    .referenceTwist = {},
-                   .compliance = {},
+                   .compliance = {.enabled = false},  // rigid until setCompliance()
                    .fingerWidth = object_.width + 0.04,
                    .padStiffness = padStiffness,
                    .pads = {ContactPatch(pad), ContactPatch(pad)},
@@ -56,39 +58,92 @@ double GraspPlant::gripperNormalForce(const GripperBody& gripper) const {
   return compression > 0.0 ? gripper.padStiffness * compression : 0.0;
 }
 
+void GraspPlant::setCompliance(int index, const ArmCompliance& compliance) {
+  if (compliance.enabled) {
+    int others = 0;
+    for (int g = 0; g < gripperCount(); ++g) {
+      if (g != index && grippers_[g].compliance.enabled) ++others;
+    }
+    if (others >= kMaxCompliantGrippers) {
+      throw std::invalid_argument(
+          "grasp plant: gripper " + std::to_string(index) + " would be compliant arm number " +
+          std::to_string(others + 1) + "; the implicit step has unknowns for at most " +
+          std::to_string(kMaxCompliantGrippers) + " (make the others rigid: arm.compliant false)");
+    }
+  }
+  grippers_[index].compliance = compliance;
+}
+
 int GraspPlant::unknowns() const {
   int n = 3;
   for (int c : column_) n = std::max(n, c + 3);
   return n;
 }
 
-void GraspPlant::evaluate(const StateVector& velocity, double h, bool commit, Evaluation& e) {
+GraspPlant::GripperMotion GraspPlant::gripperMotion(std::size_t g,
+                                                    const StateVector& velocity) const {
+  const GripperBody& gripper = grippers_[g];
+  const int column = column_[g];
+  GripperMotion motion;
+  // The gripper's twist: an unknown when its arm is compliant, the arm's command otherwise.
+  motion.gripperTwist = gripper.referenceTwist;
+  if (column >= 0) {
+    motion.gripperTwist.linear = Vector2(velocity(column), velocity(column + 1));
+    motion.gripperTwist.angular = velocity(column + 2);
+  }
+  const Eigen::Matrix2d r = rotation2(gripper.pose.angle);
+  const Vector2 lever = gripper.pose.position - pose_.position;  // CoG → contact centre
+  const Vector2 v(velocity(0), velocity(1));
+  const double omega = velocity(2);
+  // Object surface velocity at the contact centre relative to the gripper, in the grasp frame.
+  const Vector2 relativeWorld = v + omega * perpendicular(lever) - motion.gripperTwist.linear;
+  motion.relative = r.transpose() * relativeWorld;
+  motion.relativeRate = omega - motion.gripperTwist.angular;
+  return motion;
+}
+
+GraspPlant::HandResponse GraspPlant::handResponse(const HandGrasp& hand,
+                                                  const StateVector& velocity, double h) const {
+  HandResponse response;
+  const Vector2 v(velocity(0), velocity(1));
+  const double omega = velocity(2);
+  response.arm = rotation2(pose_.angle) * hand.objectPoint;
+  response.point = pose_.position + response.arm;
+  response.pointVelocity = v + omega * perpendicular(response.arm);
+  // Impedance of the hand toward its anchor, evaluated at the end of the step (implicit).
+  Vector2 demand = hand.stiffness * (hand.anchor + h * hand.anchorVelocity -
+                                     (response.point + h * response.pointVelocity)) +
+                   hand.damping * (hand.anchorVelocity - response.pointVelocity) + hand.feedforward;
+  response.gain = hand.stiffness * h + hand.damping;
+  double torqueDemand = hand.rotationalStiffness * (hand.anchorAngle - (pose_.angle + h * omega)) -
+                        hand.rotationalDamping * omega;
+  response.torqueGain = hand.rotationalStiffness * h + hand.rotationalDamping;
+  // Friction-limited grasp: the skin slips beyond μ·grip (force) and μ·grip·arm (torque).
+  const double forceLimit = hand.friction * hand.gripForce;
+  const double torqueLimit = forceLimit * hand.torqueArm;
+  if (demand.norm() > forceLimit) {
+    response.forceScale = forceLimit / std::max(demand.norm(), 1e-300);
+  }
+  if (std::abs(torqueDemand) > torqueLimit) {
+    response.torqueScale = torqueLimit / std::max(std::abs(torqueDemand), 1e-300);
+  }
+  response.demand = demand * response.forceScale;
+  response.torque = cross2(response.arm, response.demand) + torqueDemand * response.torqueScale;
+  return response;
+}
+
+void GraspPlant::evaluate(const StateVector& velocity, double h, Evaluation& e) const {
   const int n = static_cast<int>(velocity.size());
   e.force.setZero(n);
   e.jacobian.setZero(n, n);
-  const Vector2 v(velocity(0), velocity(1));
-  const double omega = velocity(2);
   e.force(1) -= object_.mass * kGravity;
 
   for (std::size_t g = 0; g < grippers_.size(); ++g) {
-    GripperBody& gripper = grippers_[g];
+    const GripperBody& gripper = grippers_[g];
     const int column = column_[g];
-    // The gripper's twist: an unknown when its arm is compliant, the arm's command otherwise.
-    PlanarTwist gripperTwist = gripper.referenceTwist;
-    if (column >= 0) {
-      gripperTwist.linear = Vector2(velocity(column), velocity(column + 1));
-      gripperTwist.angular = velocity(column + 2);
-    }
+    const GripperMotion motion = gripperMotion(g, velocity);
     const Eigen::Matrix2d r = rotation2(gripper.pose.angle);
-    const Vector2 lever = gripper.pose.position - pose_.position;  // CoG → contact centre
-    // Object surface velocity at the contact centre relative to the gripper, in the grasp frame.
-    const Vector2 relativeWorld = v + omega * perpendicular(lever) - gripperTwist.linear;
-    const Vector2 relative = r.transpose() * relativeWorld;
-    const double relativeRate = omega - gripperTwist.angular;
-    if (commit) {
-      gripper.relativeTwist = {relative, relativeRate};
-      gripper.twist = gripperTwist;
-    }
+    const Vector2 lever = gripper.pose.position - pose_.position;
     // ∂(relative, rate)/∂(gripper twist), and (force, torsion) in the grasp frame → on the
     // gripper (reversed, about its contact centre).
     Eigen::Matrix3d gripperMap = Eigen::Matrix3d::Zero();
@@ -109,13 +164,8 @@ void GraspPlant::evaluate(const StateVector& velocity, double h, bool commit, Ev
     b(2, 2) = 1.0;
     const double normal = gripperNormalForce(gripper);
     for (int finger = 0; finger < 2; ++finger) {
-      ContactPatch& pad = gripper.pads[finger];
-      if (commit) {
-        gripper.normalForce[finger] = normal;
-        pad.commit(normal, relative, relativeRate, h);
-        continue;
-      }
-      const ContactPatch::Response response = pad.respond(normal, relative, relativeRate, h);
+      const ContactPatch::Response response =
+          gripper.pads[finger].respond(normal, motion.relative, motion.relativeRate, h);
       const Eigen::Vector3d local(response.onObject.force.x(), response.onObject.force.y(),
                                   response.onObject.torsion);
       e.force.head<3>() += b * local;
@@ -129,6 +179,7 @@ void GraspPlant::evaluate(const StateVector& velocity, double h, bool commit, Ev
     }
     if (column >= 0) {
       // The arm's impedance pulls the gripper toward the commanded pose (end of the step).
+      const PlanarTwist& gripperTwist = motion.gripperTwist;
       const ArmCompliance& c = gripper.compliance;
       const double damping = 2.0 * c.dampingRatio * std::sqrt(c.stiffness * c.mass);
       const double rotationalDamping =
@@ -150,66 +201,20 @@ void GraspPlant::evaluate(const StateVector& velocity, double h, bool commit, Ev
     }
   }
 
-  for (HandGrasp& hand : hands_) {
-    if (!hand.active) {
-      if (commit) {
-        hand.force.setZero();
-        hand.torque = 0.0;
-        hand.slipping = false;
-      }
-      continue;
-    }
-    const Vector2 arm = rotation2(pose_.angle) * hand.objectPoint;
-    const Vector2 point = pose_.position + arm;
-    const Vector2 pointVelocity = v + omega * perpendicular(arm);
-    // Impedance of the hand toward its anchor, evaluated at the end of the step (implicit).
-    Vector2 demand =
-        hand.stiffness * (hand.anchor + h * hand.anchorVelocity - (point + h * pointVelocity)) +
-        hand.damping * (hand.anchorVelocity - pointVelocity) + hand.feedforward;
-    const double gain = hand.stiffness * h + hand.damping;
-    double torqueDemand =
-        hand.rotationalStiffness * (hand.anchorAngle - (pose_.angle + h * omega)) -
-        hand.rotationalDamping * omega;
-    const double torqueGain = hand.rotationalStiffness * h + hand.rotationalDamping;
-    // Friction-limited grasp: the skin slips beyond μ·grip (force) and μ·grip·arm (torque).
-    const double forceLimit = hand.friction * hand.gripForce;
-    const double torqueLimit = forceLimit * hand.torqueArm;
-    double forceScale = 1.0;
-    double torqueScale = 1.0;
-    if (demand.norm() > forceLimit) forceScale = forceLimit / std::max(demand.norm(), 1e-300);
-    if (std::abs(torqueDemand) > torqueLimit) {
-      torqueScale = torqueLimit / std::max(std::abs(torqueDemand), 1e-300);
-    }
-    demand *= forceScale;
-    torqueDemand *= torqueScale;
-    const double torque = cross2(arm, demand) + torqueDemand;
-    if (commit) {
-      hand.force = demand;
-      hand.torque = torque;
-      hand.slipping = forceScale < 1.0 || torqueScale < 1.0;
-      // Elasto-plastic anchor: while slipping, the anchor follows so the spring stays at the
-      // friction limit instead of winding up.
-      if (forceScale < 1.0 && hand.stiffness > 0.0) {
-        const Vector2 pointNext = point + h * pointVelocity;
-        const Vector2 stretch = hand.anchor + h * hand.anchorVelocity - pointNext;
-        hand.anchor = pointNext + forceScale * stretch - h * hand.anchorVelocity;
-      }
-      if (torqueScale < 1.0 && hand.rotationalStiffness > 0.0) {
-        const double angleNext = pose_.angle + h * omega;
-        hand.anchorAngle = angleNext + torqueScale * (hand.anchorAngle - angleNext);
-      }
-      continue;
-    }
-    e.force(0) += demand.x();
-    e.force(1) += demand.y();
-    e.force(2) += torque;
+  for (const HandGrasp& hand : hands_) {
+    if (!hand.active) continue;
+    const HandResponse response = handResponse(hand, velocity, h);
+    e.force(0) += response.demand.x();
+    e.force(1) += response.demand.y();
+    e.force(2) += response.torque;
     // Jacobian (with the saturation factor frozen): ∂demand/∂(v, ω) = −gain·[I, ⊥arm].
+    const Vector2& arm = response.arm;
     Eigen::Matrix<double, 2, 3> dPoint;
     dPoint << 1.0, 0.0, -arm.y(), 0.0, 1.0, arm.x();
-    const Eigen::Matrix<double, 2, 3> dDemand = -forceScale * gain * dPoint;
+    const Eigen::Matrix<double, 2, 3> dDemand = -response.forceScale * response.gain * dPoint;
     e.jacobian.block<2, 3>(0, 0) += dDemand;
     e.jacobian.block<1, 3>(2, 0) += arm.x() * dDemand.row(1) - arm.y() * dDemand.row(0);
-    e.jacobian(2, 2) -= torqueScale * torqueGain;
+    e.jacobian(2, 2) -= response.torqueScale * response.torqueGain;
   }
 
   if (push_.force.squaredNorm() > 0.0) {
@@ -217,6 +222,44 @@ void GraspPlant::evaluate(const StateVector& velocity, double h, bool commit, Ev
     e.force(0) += push_.force.x();
     e.force(1) += push_.force.y();
     e.force(2) += cross2(arm, push_.force);
+  }
+}
+
+void GraspPlant::commit(const StateVector& velocity, double h) {
+  for (std::size_t g = 0; g < grippers_.size(); ++g) {
+    GripperBody& gripper = grippers_[g];
+    const GripperMotion motion = gripperMotion(g, velocity);
+    gripper.relativeTwist = {motion.relative, motion.relativeRate};
+    gripper.twist = motion.gripperTwist;
+    const double normal = gripperNormalForce(gripper);
+    for (int finger = 0; finger < 2; ++finger) {
+      gripper.normalForce[finger] = normal;
+      gripper.pads[finger].commit(normal, motion.relative, motion.relativeRate, h);
+    }
+  }
+  for (HandGrasp& hand : hands_) {
+    if (!hand.active) {
+      hand.force.setZero();
+      hand.torque = 0.0;
+      hand.slipping = false;
+      continue;
+    }
+    const HandResponse response = handResponse(hand, velocity, h);
+    hand.force = response.demand;
+    hand.torque = response.torque;
+    hand.slipping = response.forceScale < 1.0 || response.torqueScale < 1.0;
+    // Elasto-plastic anchor: while slipping, the anchor follows so the spring stays at the
+    // friction limit instead of winding up.
+    const double omega = velocity(2);
+    if (response.forceScale < 1.0 && hand.stiffness > 0.0) {
+      const Vector2 pointNext = response.point + h * response.pointVelocity;
+      const Vector2 stretch = hand.anchor + h * hand.anchorVelocity - pointNext;
+      hand.anchor = pointNext + response.forceScale * stretch - h * hand.anchorVelocity;
+    }
+    if (response.torqueScale < 1.0 && hand.rotationalStiffness > 0.0) {
+      const double angleNext = pose_.angle + h * omega;
+      hand.anchorAngle = angleNext + response.torqueScale * (hand.anchorAngle - angleNext);
+    }
   }
 }
 
@@ -253,8 +296,9 @@ void GraspPlant::step(double h) {
   // Residual r(V) = M·(V − V₀)/h − F(V) = 0, Newton with the contacts' Jacobian. A frozen
   // (dropped) object is held at rest: its rows become V = 0.
   lastIterations_ = 0;
+  lastConverged_ = false;
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    evaluate(velocity, h, false, evaluation_);
+    evaluate(velocity, h, evaluation_);
     StateVector residual = mass.cwiseProduct(velocity - previous) / h - evaluation_.force;
     StateMatrix derivative = -evaluation_.jacobian;
     derivative.diagonal() += mass / h;
@@ -268,9 +312,13 @@ void GraspPlant::step(double h) {
     lastIterations_ = iteration + 1;
     bool converged = std::abs(delta(0)) + std::abs(delta(1)) < 1e-12 && std::abs(delta(2)) < 1e-10;
     for (int c = 3; c < n; ++c) converged = converged && std::abs(delta(c)) < 1e-9;
-    if (converged) break;
+    if (converged) {
+      lastConverged_ = true;
+      break;
+    }
   }
-  evaluate(velocity, h, true, evaluation_);
+  if (!lastConverged_) ++unconvergedSteps_;
+  commit(velocity, h);
   twist_.linear = velocity.head<2>();
   twist_.angular = velocity(2);
   pose_.position += h * twist_.linear;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "drivers/sim/contact_patch.hpp"
@@ -87,6 +88,7 @@ class GraspPlant {
   PlanarTwist& objectTwist() { return twist_; }
   const PlanarTwist& objectTwist() const { return twist_; }
 
+  // A gripper on a rigid arm (setCompliance() makes it a body of its own).
   int addGripper(const PadProperties& pad, double padStiffness);
   GripperBody& gripper(int index) { return grippers_[index]; }
   const GripperBody& gripper(int index) const { return grippers_[index]; }
@@ -109,6 +111,12 @@ class GraspPlant {
   // for compliant grippers their kinetic energy and the arm spring's.
   double mechanicalEnergy() const;
   int lastNewtonIterations() const { return lastIterations_; }
+  // Steps whose Newton iteration stopped at kMaxNewtonIterations without converging (the run
+  // goes on with the last iterate; a report says how many).
+  std::uint64_t unconvergedSteps() const { return unconvergedSteps_; }
+  // Makes gripper `index` a body of its own on a compliant arm. Throws std::invalid_argument for
+  // a third one: the implicit step has unknowns for two (it would silently stay rigid).
+  void setCompliance(int index, const ArmCompliance& compliance);
   bool frozen() const { return frozen_; }
   // Stops the object (it hit the floor): it no longer moves.
   void freeze() {
@@ -128,7 +136,28 @@ class GraspPlant {
                            // each compliant gripper (about its contact centre)
     StateMatrix jacobian;  // ∂force/∂twists
   };
-  void evaluate(const StateVector& velocity, double h, bool commit, Evaluation& e);
+  // The contacts, hands, arms and gravity for a trial twist V: the Newton residual's forces and
+  // their Jacobian. Pure: no state changes (commit() does that with the final V).
+  void evaluate(const StateVector& velocity, double h, Evaluation& e) const;
+  // The state at the end of the step with the solved twist: bristles, normal forces, relative
+  // twists, hand forces and anchors.
+  void commit(const StateVector& velocity, double h);
+  // One gripper's twist and the object's motion relative to it, for a trial twist.
+  struct GripperMotion {
+    PlanarTwist gripperTwist;
+    Vector2 relative = Vector2::Zero();  // object surface at the contact centre, grasp frame
+    double relativeRate = 0.0;
+  };
+  GripperMotion gripperMotion(std::size_t gripper, const StateVector& velocity) const;
+  // A hand's friction-limited impedance force for a trial twist.
+  struct HandResponse {
+    Vector2 arm = Vector2::Zero(), point = Vector2::Zero(), pointVelocity = Vector2::Zero();
+    Vector2 demand = Vector2::Zero();            // force on the object (limited)
+    double torque = 0.0;                         // about the CoG (limited)
+    double forceScale = 1.0, torqueScale = 1.0;  // < 1 while the skin slips
+    double gain = 0.0, torqueGain = 0.0;
+  };
+  HandResponse handResponse(const HandGrasp& hand, const StateVector& velocity, double h) const;
   int unknowns() const;
   double gripperNormalForce(const GripperBody& gripper) const;
 
@@ -141,6 +170,8 @@ class GraspPlant {
   std::vector<int> column_;  // per gripper: first unknown of its twist, −1 when rigid
   Evaluation evaluation_;
   int lastIterations_ = 0;
+  bool lastConverged_ = true;
+  std::uint64_t unconvergedSteps_ = 0;
   bool frozen_ = false;
 };
 

@@ -58,7 +58,7 @@ SimWorld::SimWorld(const ScenarioSpec& scenario)
     GripperBody& body = plant_.gripper(robot.body);
     body.pose = pose;
     body.reference = pose;
-    body.compliance = spec.compliance;
+    plant_.setCompliance(robot.body, spec.compliance);
     body.fingerWidth = width;
     robots_.push_back(std::move(robot));
   }

@@ -177,6 +177,41 @@ TEST(SimPlant, NewtonConvergesInFewIterations) {
     worst = std::max(worst, world.plant().lastNewtonIterations());
   }
   EXPECT_LT(worst, GraspPlant::kMaxNewtonIterations);
+  EXPECT_EQ(world.plant().unconvergedSteps(), 0u);
+}
+
+// A step far too long for the stiff contacts: Newton hits its iteration limit, and that is
+// counted (the headless report notes it), not silent.
+TEST(SimPlant, AnUnconvergedStepIsCounted) {
+  SimWorld world(heldObject(5.0));
+  runFor(world, 0.2);
+  ASSERT_EQ(world.plant().unconvergedSteps(), 0u);
+  world.plant().objectTwist().angular = 5.0;  // a violent spin meets the bristles' stiffness
+  world.plant().step(0.5);
+  EXPECT_EQ(world.plant().lastNewtonIterations(), GraspPlant::kMaxNewtonIterations);
+  EXPECT_EQ(world.plant().unconvergedSteps(), 1u);
+}
+
+// The implicit step has unknowns for two compliant arms; a third is refused, not made rigid.
+TEST(SimPlant, AThirdCompliantArmIsAnError) {
+  GraspPlant plant(RigidObject{});
+  ArmCompliance compliant;
+  compliant.enabled = true;
+  for (int i = 0; i < 3; ++i) plant.addGripper(PadProperties{}, 4000.0);
+  plant.setCompliance(0, compliant);
+  plant.setCompliance(1, compliant);
+  try {
+    plant.setCompliance(2, compliant);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("gripper 2 would be compliant arm number 3"),
+              std::string::npos)
+        << error.what();
+  }
+  ArmCompliance rigid;
+  rigid.enabled = false;
+  plant.setCompliance(0, rigid);  // rigid again: now the third may be compliant
+  EXPECT_NO_THROW(plant.setCompliance(2, compliant));
 }
 
 }  // namespace
