@@ -210,6 +210,37 @@ TEST(HardwareCommand, TheControllerRunsOnTheDevicesAndRecordsWhatTheyAnswered) {
   }
 }
 
+// A gripper that stops answering mid-run puts the controller in its safe hold (device fault):
+// the grip reference is kept as it was — never opened — and the recording says why.
+TEST(HardwareCommand, ALostGripperIsASafeHoldThatKeepsTheGrip) {
+  PeerProcess gripper(handover::testing::buildWsgPeerBinary(),
+                      {"--object-width", "65", "--silent-after", "60"});
+  PeerProcess left(handover::testing::buildSunTouchPeerBinary(), {});
+  PeerProcess right(handover::testing::buildSunTouchPeerBinary(), {});
+  QTemporaryDir dir;
+  const QString profile =
+      writeProfile(dir, profileJson(gripper.port(), left.device(), right.device(), 2.0));
+  const QString csv = dir.filePath(QStringLiteral("rig.csv"));
+  std::string out, err;
+  ASSERT_EQ(
+      runHardware({"--hardware", profile, "--record", csv, "--connect-timeout", "20"}, out, err), 0)
+      << err << out;
+  EXPECT_NE(out.find("safe hold, robot 0: "), std::string::npos) << out;
+  const Recording recording = readRecording(csv);
+  // (With no load on the stand-in fingertips, slipping avoidance had lowered the reference to
+  // its 0.5 N floor before the gripper went silent: that is the grip the hold keeps.)
+  double kept = -1.0;
+  for (const TelemetryRecord& record : recording.records) {
+    const RobotTelemetry& robot = record.robots[0];
+    if (robot.holdReason != static_cast<std::uint8_t>(HoldReason::DeviceFault)) continue;
+    if (kept < 0.0) kept = robot.gripReference;
+    EXPECT_TRUE(robot.faultHold);
+    EXPECT_EQ(robot.gripMode, static_cast<std::uint8_t>(core::GripMode::Hold)) << record.time;
+    ASSERT_DOUBLE_EQ(robot.gripReference, kept) << "the grip changed at " << record.time << " s";
+  }
+  EXPECT_GE(kept, 0.5) << "no device-fault hold in the recording, or the grip was let go";
+}
+
 // The tick of the hardware path allocates nothing: the controller reads the drivers' triple
 // buffers and writes commands into them; the I/O is on the drivers' threads.
 TEST(HardwareRig, TheTickAllocatesNothing) {
