@@ -139,8 +139,8 @@ void ParameterSchema::checkConsistency(const core::ControlParameters& p, const Q
           QStringLiteral(") must be below fsm.withdraw_ratio (ν_w = ") +
           formatNumber(p.withdrawRatio) + QStringLiteral("), Eqs. 14–15"));
   }
-  if (!(p.minGripForce < p.maxGripForce)) {
-    raise(origin + QStringLiteral(": grip.min_force (") + formatNumber(p.minGripForce) +
+  if (!(p.closingGripForce < p.maxGripForce)) {
+    raise(origin + QStringLiteral(": grip.min_force (") + formatNumber(p.closingGripForce) +
           QStringLiteral(" N) must be below grip.max_force (") + formatNumber(p.maxGripForce) +
           QStringLiteral(" N)"));
   }

@@ -62,7 +62,7 @@ FsmOutput H2rFsm::step(const FsmInputs& in) noexcept {
     FsmOutput out = detail::faultHoldOutput();
     if (state_ == H2rState::Grasp) {
       out.grip = detail::gripMode(GripMode::FixedForce,
-                                  std::clamp(in.gripForce, 0.0, parameters_.minGripForce));
+                                  std::clamp(in.gripForce, 0.0, parameters_.closingGripForce));
     }
     return out;
   }
@@ -83,12 +83,12 @@ void H2rFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       }
       break;
     case H2rState::Grasp:
-      if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
+      if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.closingGripForce),
                           in.period, parameters_.contactConfirmTime)) {
         enter(H2rState::MoveBack, in, out, "contact at min grip force",
               {{"f_n", in.gripForce},
                {"contacts", static_cast<double>(in.contacts)},
-               {"f_n,min", p.minGripForce}});
+               {"f_n,min", p.closingGripForce}});
       }
       break;
     case H2rState::MoveBack: {
@@ -114,7 +114,7 @@ void H2rFsm::command(const FsmInputs& in, FsmOutput& out) {
       out.servoEnabled = true;
       break;
     case H2rState::Grasp:  // close with the minimum grip force; the servo keeps tracking
-      out.grip = detail::gripMode(GripMode::FixedForce, parameters_.minGripForce);
+      out.grip = detail::gripMode(GripMode::FixedForce, parameters_.closingGripForce);
       out.arm = detail::armServo();
       out.servoEnabled = true;
       break;

@@ -65,7 +65,7 @@ FsmOutput R2rReceiverFsm::step(const FsmInputs& in) noexcept {
     FsmOutput out = detail::faultHoldOutput();
     if (initPhase_ == R2rReceiverInitPhase::Closing) {
       out.grip = detail::gripMode(GripMode::FixedForce,
-                                  std::clamp(in.gripForce, 0.0, parameters_.minGripForce));
+                                  std::clamp(in.gripForce, 0.0, parameters_.closingGripForce));
     }
     return out;
   }
@@ -88,7 +88,7 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
           }
           break;
         case R2rReceiverInitPhase::Closing:
-          if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.minGripForce),
+          if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.closingGripForce),
                               in.period, parameters_.contactConfirmTime)) {
             enterInitPhase(R2rReceiverInitPhase::Unloading);
           }
@@ -162,7 +162,7 @@ void R2rReceiverFsm::command(const FsmInputs& in, FsmOutput& out) {
           out.servoEnabled = true;
           break;
         case R2rReceiverInitPhase::Closing:
-          out.grip = detail::gripMode(GripMode::FixedForce, parameters_.minGripForce);
+          out.grip = detail::gripMode(GripMode::FixedForce, parameters_.closingGripForce);
           out.arm = detail::armServo();
           out.servoEnabled = true;
           break;

@@ -18,7 +18,7 @@ constexpr std::array kBindings{
     ParameterBinding{"grip.proportional_gain", &ControlParameters::proportionalGain},
     ParameterBinding{"grip.integral_gain", &ControlParameters::integralGain},
     ParameterBinding{"grip.integrator_dc_gain", &ControlParameters::integratorDcGain},
-    ParameterBinding{"grip.min_force", &ControlParameters::minGripForce},
+    ParameterBinding{"grip.min_force", &ControlParameters::closingGripForce},
     ParameterBinding{"grip.max_force", &ControlParameters::maxGripForce},
     ParameterBinding{"grip.pivot_filter", &ControlParameters::pivotFilter},
     ParameterBinding{"grip.release_rate", &ControlParameters::releaseRate},
@@ -75,7 +75,7 @@ GripControllerParameters gripControllerParameters(const ControlParameters& p) {
   g.proportionalGain = p.proportionalGain;
   g.integralGain = p.integralGain;
   g.integratorDcGain = p.integratorDcGain;
-  g.minForce = p.minGripForce;
+  g.minForce = p.closingGripForce;
   g.maxForce = p.maxGripForce;
   g.pivotFilterAt500Hz = p.pivotFilter;
   g.releaseRate = p.releaseRate;

@@ -25,7 +25,7 @@ struct ControlParameters {
   double proportionalGain = 13.0;  // K_p
   double integralGain = 50.0;      // K_i
   double integratorDcGain = 35.0;  // K_dc
-  double minGripForce = 0.5;       // N
+  double closingGripForce = 0.5;   // N, f_n,min: the closing force and SA's lower bound
   double maxGripForce = 20.0;      // N
   double pivotFilter = 0.006;      // α at 500 Hz
   double releaseRate = 0.3;        // N/s

@@ -231,7 +231,7 @@ TEST_F(ConfigFiles, OverridesAreCheckedAgainstTheSchema) {
   EXPECT_THAT(message("fsm.pull_threshold"), HasSubstr("not of the form key=value"));
   EXPECT_THAT(message("grip.min_force=nan"), HasSubstr("out of range"));
   EXPECT_DOUBLE_EQ(p.pullThreshold, 0.8);  // failed assignments change nothing
-  p.minGripForce = 5.0;
+  p.closingGripForce = 5.0;
   p.maxGripForce = 4.0;
   EXPECT_THROW(ParameterSchema::checkConsistency(p, QStringLiteral("--set")), ConfigError);
 }

@@ -370,7 +370,7 @@ bool guardHeld(const TransitionEvent& e, const FsmInputs& in, const ControlParam
   if (guard == "grasp reached")
     return graspPoseReached(in.servoTrajectoryEnded, in.servoErrorNorm, p.servoTolerance);
   if (guard == "contact at min grip force")
-    return graspContactEstablished(in.contacts, in.gripForce, p.minGripForce);
+    return graspContactEstablished(in.contacts, in.gripForce, p.closingGripForce);
   if (guard == "grip released")
     return gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold);
   return true;  // the named timing conditions ("presented", "cue sent", …)
