@@ -274,8 +274,9 @@ void MainWindow::buildToolBar() {
                  QStringLiteral("A recorded run (CSV + JSON sidecar): replay it, tune any "
                                 "parameter on it (what-if), compare runs"));
   setItemEnabled(source_, 2, false,
-                 QStringLiteral("Not yet: the real WSG grippers, SUNTouch fingertips and camera "
-                                "come with the device-ports issue"));
+                 QStringLiteral("Not yet in the window: a hardware profile (WSG grippers, SUNTouch "
+                                "fingertips) runs headless with handover-studio --hardware PROFILE "
+                                "(README, \"Real devices\")"));
   source_->setToolTip(QStringLiteral("Where the run's data come from"));
   connect(source_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     if (index == 1 && !session_->isOpen()) {
