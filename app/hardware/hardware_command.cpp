@@ -40,17 +40,16 @@ RunMetadata hardwareMetadata(const HardwareProfile& profile,
   for (std::size_t i = 0; i < profile.robots.size(); ++i) {
     const HardwareRobotProfile& spec = profile.robots[i];
     RobotRunInfo robot;
-    if (profile.task == "r2h") robot.machines = {kMachineR2h};
-    if (profile.task == "h2r") robot.machines = {kMachineH2r};
-    if (profile.task == "r2r") robot.machines = {i == 0 ? kMachineR2rReceiver : kMachineR2rGiver};
+    const RobotControllerConfig config = rigControllerConfig(profile, static_cast<int>(i));
+    robot.machines = {machineKindName(config.machine)};
     robot.robot = spec.robot;
-    robot.mu = spec.mu;
-    robot.delta = spec.delta;
-    robot.viscousPerArea = spec.viscousPerArea;
-    robot.sigma1 = spec.sigma1;
-    robot.fingerOffset = spec.objectWidth;
-    robot.initialGripReference = spec.initialGrip;
-    robot.gripperMaxForce = spec.gripper.limits.maxForce;
+    robot.mu = config.mu;
+    robot.delta = config.delta;
+    robot.viscousPerArea = config.viscousPerArea;
+    robot.sigma1 = config.sigma1;
+    robot.fingerOffset = config.objectWidth;
+    robot.initialGripReference = config.initialGrip;
+    robot.gripperMaxForce = config.gripperMaxForce;
     m.robots.push_back(robot);
   }
   return m;

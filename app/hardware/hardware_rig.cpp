@@ -15,6 +15,20 @@ MachineKind machineFor(const std::string& task, int robot) {
 
 }  // namespace
 
+RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int index) {
+  const HardwareRobotProfile& spec = profile.robots[static_cast<std::size_t>(index)];
+  RobotControllerConfig config;
+  config.machine = machineFor(profile.task, index);
+  config.mu = spec.mu;
+  config.delta = spec.delta;
+  config.viscousPerArea = spec.viscousPerArea;
+  config.sigma1 = spec.sigma1;
+  config.objectWidth = spec.objectWidth;
+  config.gripperMaxForce = spec.gripper.limits.maxForce;
+  config.initialGrip = spec.initialGrip;
+  return config;
+}
+
 HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
                                  const core::ControlParameters& parameters,
                                  std::shared_ptr<const core::LimitSurfaceCurves> curves)
@@ -146,27 +160,11 @@ void HardwareRigTask::adopt(const core::ControlParameters& parameters,
 }
 
 void HardwareRigTask::command(const WorkerCommand& command) noexcept {
-  switch (command.kind) {
-    case WorkerCommand::Kind::Start:
-      stopped_ = false;
-      break;
-    case WorkerCommand::Kind::Stop:
-      stopped_ = true;
-      break;
-    case WorkerCommand::Kind::Hold:
-      operatorHold_ = true;
-      break;
-    case WorkerCommand::Kind::Resume:
-      if (!emergencyStop_) operatorHold_ = false;
-      break;
-    case WorkerCommand::Kind::EmergencyStop:
-      emergencyStop_ = true;
-      break;
-  }
+  operatorState_.apply(command);
 }
 
 bool HardwareRigTask::finished() const noexcept {
-  return stopped_ || time_ >= profile_.duration;
+  return operatorState_.stopped || time_ >= profile_.duration;
 }
 
 void HardwareRigTask::tick(const TickContext& context, TelemetryRecord& record) noexcept {
@@ -187,8 +185,8 @@ void HardwareRigTask::tick(const TickContext& context, TelemetryRecord& record) 
     inputs.period = context.period;
     inputs.deadlineMissStreak = context.deadlineMissStreak;
     inputs.deadlineMissLimit = context.deadlineMissLimit;
-    inputs.operatorHold = operatorHold_;
-    inputs.emergencyStop = emergencyStop_;
+    inputs.operatorHold = operatorState_.hold;
+    inputs.emergencyStop = operatorState_.emergencyStop;
     ControllerEvents events;
     robot.controller->step(inputs, record.robots[i], events);
     for (int k = 0; k < events.count; ++k) publishEvent(events.events[k]);

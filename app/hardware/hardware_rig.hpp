@@ -19,6 +19,11 @@
 
 namespace handover::app {
 
+// The controller configuration of robot `robot` on the rig: its machine, the Table 1 friction,
+// the device limit, the object width and initial grip of the profile (also what a recording's
+// sidecar keeps of it).
+RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int robot);
+
 class HardwareRigTask : public TickTask {
  public:
   // Loads the calibration files (ConfigError naming a file that does not load); starts nothing.
@@ -56,9 +61,7 @@ class HardwareRigTask : public TickTask {
   HardwareProfile profile_;
   std::vector<Robot> robots_;
   std::uint32_t parameterVersion_ = 0;
-  bool stopped_ = false;
-  bool operatorHold_ = false;
-  bool emergencyStop_ = false;
+  OperatorState operatorState_;
   bool started_ = false;
   std::chrono::steady_clock::time_point start_;
   double time_ = 0.0;

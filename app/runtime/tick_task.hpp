@@ -49,6 +49,33 @@ struct WorkerCommand {
   Kind kind = Kind::Start;
 };
 
+// What the operator's commands leave a task in (Start/Stop, Hold/Resume, the e-stop that only
+// Stop ends): one rule for every task.
+struct OperatorState {
+  bool stopped = false;
+  bool hold = false;
+  bool emergencyStop = false;
+  void apply(const WorkerCommand& command) noexcept {
+    switch (command.kind) {
+      case WorkerCommand::Kind::Start:
+        stopped = false;
+        break;
+      case WorkerCommand::Kind::Stop:
+        stopped = true;
+        break;
+      case WorkerCommand::Kind::Hold:
+        hold = true;
+        break;
+      case WorkerCommand::Kind::Resume:
+        if (!emergencyStop) hold = false;
+        break;
+      case WorkerCommand::Kind::EmergencyStop:
+        emergencyStop = true;
+        break;
+    }
+  }
+};
+
 struct TickContext {
   std::uint64_t tick = 0;
   double period = 0.002;          // s, the nominal loop period

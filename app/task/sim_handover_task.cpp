@@ -155,29 +155,13 @@ void SimHandoverTask::adopt(const core::ControlParameters& parameters,
 }
 
 void SimHandoverTask::command(const WorkerCommand& command) noexcept {
-  switch (command.kind) {
-    case WorkerCommand::Kind::Start:
-      stopped_ = false;
-      break;
-    case WorkerCommand::Kind::Stop:
-      stopped_ = true;
-      break;
-    case WorkerCommand::Kind::Hold:
-      operatorHold_ = true;
-      break;
-    case WorkerCommand::Kind::Resume:
-      if (!emergencyStop_) operatorHold_ = false;
-      break;
-    case WorkerCommand::Kind::EmergencyStop:
-      emergencyStop_ = true;
-      break;
-  }
+  operatorState_.apply(command);
 }
 
 // An e-stop does not end the task: it keeps ticking in the safe hold (grip kept, arm stopped)
 // until the operator stops it.
 bool SimHandoverTask::finished() const noexcept {
-  return stopped_ || world_.time() >= scenario_.duration || world_.truth().dropped;
+  return operatorState_.stopped || world_.time() >= scenario_.duration || world_.truth().dropped;
 }
 
 std::string SimHandoverTask::forceNoiseMessage(int index) const {
@@ -222,8 +206,8 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   inputs.period = context.period;
   inputs.deadlineMissStreak = context.deadlineMissStreak;
   inputs.deadlineMissLimit = context.deadlineMissLimit;
-  inputs.operatorHold = operatorHold_;
-  inputs.emergencyStop = emergencyStop_;
+  inputs.operatorHold = operatorState_.hold;
+  inputs.emergencyStop = operatorState_.emergencyStop;
 
   // The servo (robots[0] as the H2R robot or the R2R receiver): the camera's newest VisionOutput
   // (SPEC §4), its Eq. 4 twist turned into the gripper's planar twist; a missing, stale or lost

@@ -103,9 +103,7 @@ class SimHandoverTask : public TickTask {
   std::array<std::unique_ptr<RobotController>, kMaxRobots> controllers_;
   std::array<RobotTruth, kMaxRobots> truth_{};
   int robotCount_ = 0;
-  bool stopped_ = false;
-  bool operatorHold_ = false;
-  bool emergencyStop_ = false;
+  OperatorState operatorState_;
   std::uint32_t parameterVersion_ = 0;
   int visionRobot_ = -1;           // the robot servoing by camera (robots[0]), −1: none
   double visionStaleLimit_ = 0.0;  // s, age beyond which an output is not used

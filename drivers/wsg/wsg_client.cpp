@@ -91,17 +91,7 @@ bool WsgClient::setAcceleration(double acceleration, WsgError& error) {
 }
 
 bool WsgClient::acceleration(double& acceleration, WsgError& error) {
-  if (!simple(CommandId::GetAcceleration, {}, error)) return false;
-  float value = 0.0F;
-  if (!readFloat(reply_.data, 0, value)) {
-    error.kind = WsgError::Kind::Malformed;
-    error.message = "WSG at " + connection_.address() + ": " +
-                    commandText(static_cast<std::uint8_t>(CommandId::GetAcceleration)) +
-                    " replied without its value";
-    return false;
-  }
-  acceleration = value / kMillimetresPerMetre;
-  return true;
+  return queryFloat(CommandId::GetAcceleration, {}, kMillimetresPerMetre, acceleration, error);
 }
 
 bool WsgClient::setForceLimit(double force, WsgError& error) {
@@ -112,17 +102,7 @@ bool WsgClient::setForceLimit(double force, WsgError& error) {
 }
 
 bool WsgClient::forceLimit(double& force, WsgError& error) {
-  if (!simple(CommandId::GetForceLimit, {}, error)) return false;
-  float value = 0.0F;
-  if (!readFloat(reply_.data, 0, value)) {
-    error.kind = WsgError::Kind::Malformed;
-    error.message = "WSG at " + connection_.address() + ": " +
-                    commandText(static_cast<std::uint8_t>(CommandId::GetForceLimit)) +
-                    " replied without its value";
-    return false;
-  }
-  force = value;
-  return true;
+  return queryFloat(CommandId::GetForceLimit, {}, 1.0, force, error);
 }
 
 bool WsgClient::systemState(std::uint32_t& state, WsgError& error, AutoUpdate update) {
@@ -152,12 +132,8 @@ bool WsgClient::graspingState(std::uint8_t& state, WsgError& error) {
   return true;
 }
 
-bool WsgClient::queryFloat(CommandId id, double scale, double& value, AutoUpdate update,
-                           WsgError& error) {
-  std::vector<std::uint8_t> payload;
-  appendU8(payload, updateFlags(update));
-  appendU16(payload, update.periodMs);
-  connection_.expectUpdates(static_cast<std::uint8_t>(id), update.enabled);
+bool WsgClient::queryFloat(CommandId id, const std::vector<std::uint8_t>& payload, double scale,
+                           double& value, WsgError& error) {
   if (!simple(id, payload, error)) return false;
   float raw = 0.0F;
   if (!readFloat(reply_.data, 0, raw)) {
@@ -168,6 +144,15 @@ bool WsgClient::queryFloat(CommandId id, double scale, double& value, AutoUpdate
   }
   value = raw / scale;
   return true;
+}
+
+bool WsgClient::queryFloat(CommandId id, double scale, double& value, AutoUpdate update,
+                           WsgError& error) {
+  std::vector<std::uint8_t> payload;
+  appendU8(payload, updateFlags(update));
+  appendU16(payload, update.periodMs);
+  connection_.expectUpdates(static_cast<std::uint8_t>(id), update.enabled);
+  return queryFloat(id, payload, scale, value, error);
 }
 
 bool WsgClient::openingWidth(double& width, WsgError& error, AutoUpdate update) {

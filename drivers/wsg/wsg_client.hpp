@@ -74,6 +74,8 @@ class WsgClient {
   bool checkRange(const char* what, double value, double low, double high, const char* unit,
                   WsgError& error) const;
   bool simple(CommandId id, const std::vector<std::uint8_t>& payload, WsgError& error);
+  bool queryFloat(CommandId id, const std::vector<std::uint8_t>& payload, double scale,
+                  double& value, WsgError& error);
   bool queryFloat(CommandId id, double scale, double& value, AutoUpdate update, WsgError& error);
   bool latestFloat(CommandId id, double scale, double& value) const;
   bool parseFast(const WsgReply& reply, WsgFastState& state, WsgError& error) const;

@@ -94,4 +94,17 @@ class PeerProcess {
   std::string device_;
 };
 
+// Polls `condition` every 5 ms until it holds or `safetySeconds` pass (a net for a broken build,
+// not a timing assertion): the result is what the caller asserts.
+template <typename Condition>
+bool eventually(Condition condition, double safetySeconds = 20.0) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(safetySeconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    ::usleep(5000);
+  }
+  return condition();
+}
+
 }  // namespace handover::testing

@@ -16,21 +16,11 @@
 namespace handover::drivers::suntouch {
 namespace {
 
+using handover::testing::eventually;
 using handover::testing::PeerProcess;
 
 PeerProcess startFingertip(std::vector<std::string> arguments = {}) {
   return PeerProcess(handover::testing::buildSunTouchPeerBinary(), arguments);
-}
-
-template <typename Condition>
-bool eventually(Condition condition, double safetySeconds = 20.0) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(safetySeconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return condition();
 }
 
 // fz = Σ volts (every taxel weighs 1 N/V), fx = taxel 1's volts: the peer's load pattern then

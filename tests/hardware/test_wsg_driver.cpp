@@ -17,6 +17,7 @@
 namespace handover::drivers::wsg {
 namespace {
 
+using handover::testing::eventually;
 using handover::testing::PeerProcess;
 
 PeerProcess startPeer(std::vector<std::string> arguments = {}) {
@@ -30,19 +31,6 @@ WsgConnectionOptions loopback(std::uint16_t port, double replyTimeout = 2.0) {
   options.replyTimeout = replyTimeout;
   options.pendingTimeout = 30.0;
   return options;
-}
-
-// Polls `condition` every 10 ms until it holds or `safetySeconds` pass (a net for a broken
-// build, not a timing assertion): the result is what the caller asserts.
-template <typename Condition>
-bool eventually(Condition condition, double safetySeconds = 20.0) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(safetySeconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return condition();
 }
 
 struct PeerCounters {
