@@ -70,17 +70,9 @@ HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
     start.angle = spec.arm.angle;
     robot.arm = std::make_unique<drivers::sim::ArmModel>(drivers::sim::ArmModelParameters{}, start);
 
-    RobotControllerConfig config;
-    config.machine = machineFor(profile.task, index);
-    config.mu = spec.mu;
-    config.delta = spec.delta;
-    config.viscousPerArea = spec.viscousPerArea;
-    config.sigma1 = spec.sigma1;
-    config.objectWidth = spec.objectWidth;
-    config.gripperMaxForce = spec.gripper.limits.maxForce;
-    config.initialGrip = spec.initialGrip;
     robot.controller = std::make_unique<RobotController>(
-        index, curves, parameters, config, *robot.fingertips, *robot.gripper, *robot.arm);
+        index, curves, parameters, rigControllerConfig(profile, index), *robot.fingertips,
+        *robot.gripper, *robot.arm);
   }
 }
 
