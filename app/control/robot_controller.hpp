@@ -58,6 +58,19 @@ struct ControllerTickInputs {
   drivers::Vector6d servoTwist = drivers::Vector6d::Zero();  // world frame, for the arm
   double servoErrorNorm = 0.0;
   bool servoTrajectoryEnded = false;
+
+  // A task's tick: its clock, the worker's loop health and the operator (no servo output yet).
+  static ControllerTickInputs of(double time, const TickContext& context,
+                                 const OperatorState& operatorState) noexcept {
+    ControllerTickInputs inputs;
+    inputs.time = time;
+    inputs.period = context.period;
+    inputs.deadlineMissStreak = context.deadlineMissStreak;
+    inputs.deadlineMissLimit = context.deadlineMissLimit;
+    inputs.operatorHold = operatorState.hold;
+    inputs.emergencyStop = operatorState.emergencyStop;
+    return inputs;
+  }
 };
 
 // The events of one tick (a hold entered or cleared, a transition), for the task to publish.

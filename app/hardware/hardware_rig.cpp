@@ -172,13 +172,7 @@ void HardwareRigTask::tick(const TickContext& context, TelemetryRecord& record) 
   record.robotCount = static_cast<std::uint8_t>(robots_.size());
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& robot = robots_[i];
-    ControllerTickInputs inputs;
-    inputs.time = time_;
-    inputs.period = context.period;
-    inputs.deadlineMissStreak = context.deadlineMissStreak;
-    inputs.deadlineMissLimit = context.deadlineMissLimit;
-    inputs.operatorHold = operatorState_.hold;
-    inputs.emergencyStop = operatorState_.emergencyStop;
+    ControllerTickInputs inputs = ControllerTickInputs::of(time_, context, operatorState_);
     ControllerEvents events;
     robot.controller->step(inputs, record.robots[i], events);
     for (int k = 0; k < events.count; ++k) publishEvent(events.events[k]);

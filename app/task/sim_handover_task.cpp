@@ -201,13 +201,7 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
                                 RobotTelemetry& out) noexcept {
   RobotController& controller = *controllers_[index];
   const double now = world_.time();
-  ControllerTickInputs inputs;
-  inputs.time = now;
-  inputs.period = context.period;
-  inputs.deadlineMissStreak = context.deadlineMissStreak;
-  inputs.deadlineMissLimit = context.deadlineMissLimit;
-  inputs.operatorHold = operatorState_.hold;
-  inputs.emergencyStop = operatorState_.emergencyStop;
+  ControllerTickInputs inputs = ControllerTickInputs::of(now, context, operatorState_);
 
   // The servo (robots[0] as the H2R robot or the R2R receiver): the camera's newest VisionOutput
   // (SPEC §4), its Eq. 4 twist turned into the gripper's planar twist; a missing, stale or lost
