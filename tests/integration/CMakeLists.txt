@@ -42,7 +42,8 @@ handover_add_gtest(test_force_noise SOURCES test_force_noise.cpp LIBS handover_a
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
 handover_add_gtest(test_task_watchdog SOURCES test_task_watchdog.cpp LIBS handover_app)
 # The run's parameters reach its controller (the limit-surface table of contact.pressure_exponent).
-handover_add_gtest(test_task_parameters SOURCES test_task_parameters.cpp LIBS handover_app)
+handover_add_gtest(test_task_parameters SOURCES test_task_parameters.cpp
+  LIBS handover_app handover_headless handover_recording)
 
 # The task's camera servo (H2R, R2R receiver) loads the objects' target images (rendered at
 # build time).
