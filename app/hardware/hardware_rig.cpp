@@ -62,6 +62,7 @@ HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
       }
       fingertips.devices[f] = spec.fingertips.devices[f];
     }
+    robot.biasFrames = fingertips.conditioning.biasDiscard + fingertips.conditioning.biasAverage;
     robot.fingertips =
         std::make_unique<drivers::suntouch::SunTouchFingertips>(fingertips, calibrations);
 
@@ -111,12 +112,13 @@ std::vector<std::string> HardwareRigTask::connect(double timeout) {
     }
     for (int k = 0; k < 2; ++k) {
       const drivers::suntouch::FingerCounters counters = robot.fingertips->counters(k);
-      if (counters.frames > 110) continue;                     // reading, and its bias is taken
+      if (counters.frames >= robot.biasFrames) continue;       // reading, and its bias is taken
       const std::string why = robot.fingertips->lastError(k);  // it names the device
       problems.push_back(robot.fingertipNames[static_cast<std::size_t>(k)] + ": " +
-                         (!why.empty() ? why
-                                       : std::to_string(counters.frames) + " frames within " +
-                                             seconds + " (the bias takes 110)"));
+                         (!why.empty()
+                              ? why
+                              : std::to_string(counters.frames) + " frames within " + seconds +
+                                    " (the bias takes " + std::to_string(robot.biasFrames) + ")"));
     }
   }
   return problems;

@@ -52,6 +52,7 @@ class HardwareRigTask : public TickTask {
     std::string gripperName;
     std::string gripperAddress;
     std::array<std::string, 2> fingertipNames;
+    long biasFrames = 0;  // frames a fingertip reads before its bias is taken (discard + average)
     std::unique_ptr<drivers::wsg::WsgGripper> gripper;
     std::unique_ptr<drivers::suntouch::SunTouchFingertips> fingertips;
     std::unique_ptr<drivers::sim::ArmModel> arm;

@@ -11,7 +11,6 @@
 #include <map>
 #include <tuple>
 
-#include "fsm/estimate_inputs.hpp"
 
 namespace handover::app {
 namespace {

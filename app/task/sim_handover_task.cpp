@@ -7,7 +7,6 @@
 #include <string>
 
 #include "build_folders.hpp"
-#include "fsm/estimate_inputs.hpp"
 #include "vision/object_targets.hpp"
 #include "vision/target_image.hpp"
 

@@ -99,12 +99,14 @@ std::string WsgGripper::lastError() const {
   return lastError_;
 }
 
-void WsgGripper::report(const WsgError& error, DeviceStatus status) {
+void WsgGripper::noteError(const std::string& message) {
   errors_.fetch_add(1, std::memory_order_relaxed);
-  {
-    const std::lock_guard<std::mutex> lock(errorMutex_);
-    lastError_ = error.message;
-  }
+  const std::lock_guard<std::mutex> lock(errorMutex_);
+  lastError_ = message;
+}
+
+void WsgGripper::report(const WsgError& error, DeviceStatus status) {
+  noteError(error.message);
   GripperState state = lastState_;
   state.status = status;
   state.faultCode = error.status;
@@ -161,12 +163,9 @@ void WsgGripper::run() {
         exchanges_.fetch_add(1, std::memory_order_relaxed);
         const std::uint32_t faults = read.systemState & kStateFaultMask;
         if (faults != 0) {
-          WsgError fault;
-          fault.kind = WsgError::Kind::Status;
-          fault.message = "WSG at " + client_.connection().address() +
-                          " reports a fault: " + systemFaultText(read.systemState) +
-                          " (fingers held; acknowledge on the gripper)";
-          report(fault, DeviceStatus::Fault);
+          noteError("WSG at " + client_.connection().address() +
+                    " reports a fault: " + systemFaultText(read.systemState) +
+                    " (fingers held; acknowledge on the gripper)");
           publish(read, DeviceStatus::Fault, faults);
         } else {
           publish(read, DeviceStatus::Ok, 0);

@@ -65,6 +65,8 @@ class WsgGripper final : public GripperPort {
 
  private:
   void run();
+  void noteError(const std::string& message);  // counted, and kept for lastError()
+  // An exchange that failed: the last state again with this status and the error's code.
   void report(const WsgError& error, DeviceStatus status);
   void publish(const WsgFastState& read, DeviceStatus status, std::uint32_t faultCode);
 
