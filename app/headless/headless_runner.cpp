@@ -22,6 +22,7 @@
 #include "headless/command_line.hpp"
 #include "headless/recording_observer.hpp"
 #include "headless/seed_batch.hpp"
+#include "runtime/lockstep_loop.hpp"
 #include "task/sim_handover_task.hpp"
 
 namespace handover::app {
@@ -104,22 +105,14 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
       },
       &sink);
   if (observer != nullptr) observer->onRunStart(scenario, parameters);
-  TickContext context;
-  context.period = 1.0 / parameters.loopRate;
-  context.measuredPeriod = context.period;
-  TelemetryRecord record;
   bool abandoned = false;
-  while (!task.finished()) {
-    if (abandon != nullptr && abandon->load(std::memory_order_relaxed)) {
-      abandoned = true;
-      break;
-    }
-    task.tick(context, record);
+  LockstepLoop loop(task, 1.0 / parameters.loopRate);
+  loop.run([&](const TelemetryRecord& record) {
     metrics.onRecord(record);
     if (observer != nullptr) observer->onRecord(record);
-    task.betweenTicks();  // lockstep: the simulated camera's frame when one is due
-    ++context.tick;
-  }
+    abandoned = abandon != nullptr && abandon->load(std::memory_order_relaxed) && !task.finished();
+    return !abandoned;
+  });
   metrics.finish();
   if (observer != nullptr) observer->onRunEnd(metrics);
 

@@ -1,8 +1,9 @@
-// Shared by the end-to-end tests: run a shipped scenario in lockstep through the task controller
-// and collect its records' summary and its events.
+// Shared by the end-to-end tests: run a shipped scenario in lockstep (LockstepLoop) through the
+// task and collect its records' summary and its events.
 #pragma once
 
 #include <QDir>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "config/object_database.hpp"
 #include "config/parameter_schema.hpp"
 #include "config/scenario_file.hpp"
+#include "runtime/lockstep_loop.hpp"
 #include "task/sim_handover_task.hpp"
 
 namespace handover::app::testing {
@@ -54,7 +56,9 @@ inline core::ControlParameters defaultParameters() {
 
 inline ScenarioRun runScenario(const drivers::sim::ScenarioSpec& spec,
                                const core::ControlParameters& parameters, int keepEvery = 10) {
-  static const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  // Shared by the runs with the default k; other parameters get their own (SimHandoverTask).
+  static const auto curves =
+      std::make_shared<const core::LimitSurfaceCurves>(defaultParameters().pressureExponent);
   ScenarioRun run;
   SimHandoverTask task(spec, parameters, curves);
   task.setEventSink(
@@ -63,15 +67,11 @@ inline ScenarioRun runScenario(const drivers::sim::ScenarioSpec& spec,
         return true;
       },
       &run);
-  TickContext context;
-  context.period = 1.0 / parameters.loopRate;
-  TelemetryRecord record;
-  while (!task.finished()) {
-    task.tick(context, record);
-    if (context.tick % keepEvery == 0) run.records.push_back(record);
-    task.betweenTicks();  // the simulated camera's frame (lockstep vision)
-    ++context.tick;
-  }
+  LockstepLoop loop(task, 1.0 / parameters.loopRate);
+  loop.run([&](const TelemetryRecord& record) {
+    if (record.tick % static_cast<std::uint64_t>(keepEvery) == 0) run.records.push_back(record);
+    return true;
+  });
   run.dropped = task.world().truth().dropped;
   run.endTime = task.time();
   for (int r = 0; r < static_cast<int>(spec.robots.size()); ++r) {

@@ -27,15 +27,14 @@ long allocationsDuringTicks(const char* file, double seconds, double shareTime =
         return true;
       },
       &events);
-  TickContext context;
-  TelemetryRecord record;
+  LockstepLoop loop(task, 1.0 / parameters.loopRate);
   long allocations = 0;
-  while (!task.finished()) {
+  while (!loop.finished()) {
     const long before = handover::testing::allocationCount();
-    task.tick(context, record);
+    loop.tick();
     allocations += handover::testing::allocationCount() - before;
-    task.betweenTicks();  // the camera frame when one is due (outside the tick)
-    ++context.tick;
+    loop.betweenTicks();  // the camera frame when one is due (outside the tick)
+    loop.nextTick();
   }
   EXPECT_GE(events, 3) << file;  // the run did go through its transitions
   if (task.vision() != nullptr) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "runtime/lockstep_loop.hpp"
 #include "scenario_runner_support.hpp"
 
 namespace handover::app {
@@ -37,11 +38,11 @@ WatchdogRun runWithFault(const Injection& inject, double length, const Injection
         return true;
       },
       &run);
-  TickContext context;
-  TelemetryRecord record;
+  LockstepLoop loop(task, 0.002);
+  TickContext& context = loop.context();
   double holdingSince = -1.0;
   bool cleared = false;
-  while (!task.finished()) {
+  while (!loop.finished()) {
     if (run.faultTime < 0.0 && holdingSince >= 0.0 && task.time() >= holdingSince + 0.5) {
       inject(task, context);
       run.faultTime = task.time();
@@ -51,14 +52,14 @@ WatchdogRun runWithFault(const Injection& inject, double length, const Injection
       cleared = true;
     }
     if (run.faultTime >= 0.0 && task.time() >= run.faultTime + length) break;
-    task.tick(context, record);
-    task.betweenTicks();
+    const TelemetryRecord& record = loop.tick();
+    loop.betweenTicks();
     if (holdingSince < 0.0 && task.machine(0) == MachineKind::R2H &&
         record.robots[0].fsmState == static_cast<std::uint8_t>(core::fsm::R2hState::Wait)) {
       holdingSince = record.time;
     }
     if (run.faultTime >= 0.0) run.records.push_back(record);
-    ++context.tick;
+    loop.nextTick();
   }
   EXPECT_GE(run.faultTime, 0.0) << "the robot never held the object";
   return run;

@@ -27,15 +27,12 @@ namespace {
 template <typename BetweenTicks>
 std::vector<TelemetryRecord> runToEnd(SimHandoverTask& task, double period,
                                       BetweenTicks betweenTicks) {
-  TickContext context;
-  context.period = period;
-  TelemetryRecord record;
+  LockstepLoop loop(task, period);
   std::vector<TelemetryRecord> records;
-  while (!task.finished()) {
-    task.tick(context, record);
-    records.push_back(record);
+  while (!loop.finished()) {
+    records.push_back(loop.tick());
     betweenTicks(task.time());
-    ++context.tick;
+    loop.nextTick();
   }
   return records;
 }
@@ -333,14 +330,13 @@ TEST(VisionWiring, R2rReceiverWithoutCameraOutputsStaysAndCountsStaleTicks) {
   ASSERT_NE(task.vision(), nullptr);
   const double limit =
       options.vision.latency + options.visionStalePeriods / options.vision.frameRate;
-  TickContext context;
-  context.period = 1.0 / parameters.loopRate;
-  TelemetryRecord record;
+  LockstepLoop loop(task, 1.0 / parameters.loopRate);
+  const TickContext& context = loop.context();
   std::uint32_t count = 0;
   double startX = NAN, startZ = NAN;
-  while (!task.finished()) {
-    task.tick(context, record);  // no betweenTicks(): the camera never delivers a frame
-    ++context.tick;
+  while (!loop.finished()) {
+    const TelemetryRecord& record = loop.tick();  // no betweenTicks(): the camera never delivers
+    loop.nextTick();                              // a frame
     const RobotTelemetry& receiver = record.robots[0];
     if (std::isnan(startX)) {
       startX = receiver.armPosition[0];
