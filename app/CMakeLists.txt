@@ -95,7 +95,9 @@ install(FILES ${CMAKE_SOURCE_DIR}/resources/handover-studio.desktop
 install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/handover-studio.svg
   DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 
-# The window's live run: task, worker, camera and recorder of one run (handover_session).
+# The window's live run: task (simulated world or hardware rig), worker, camera and recorder of
+# one run (handover_session).
 add_library(handover_session STATIC session/live_run.cpp)
 target_link_libraries(handover_session PUBLIC handover_runtime handover_headless handover_recording
+  handover_hardware
   PRIVATE handover_warnings)

@@ -38,6 +38,8 @@ constexpr const char* kNoDisplay =
 void printUsage() {
   std::cout << "usage: handover-studio [--scenario FILE] [--speed S] [--start]\n"
                "                                       (the operator window, simulated world)\n"
+               "       handover-studio --profile PROFILE [--start]\n"
+               "                                       (the window on a hardware rig)\n"
                "       handover-studio RECORDING.csv   (the window on a recorded run)\n"
                "       handover-studio --headless --scenario FILE [options]"
                " (see --headless --help)\n"
@@ -55,6 +57,8 @@ void printUsage() {
                "  --scenario FILE   the window opens on this scenario (a file, or the name of\n"
                "                    a shipped one, e.g. r2r_object_C.json)\n"
                "  --speed S         realtime, 2, 5 or max (as fast as possible)\n"
+               "  --profile FILE    the window opens on this hardware profile (Source: Hardware\n"
+               "                    profile); Start connects its devices, then runs\n"
                "  --start           start the run as soon as the window is open\n"
                "  --demo            print the grip force the control core computes for each\n"
                "                    Table 1 object under a few loads\n"
@@ -105,6 +109,7 @@ void startupMessageHandler(QtMsgType type, const QMessageLogContext& context,
 struct WindowArguments {
   QString scenario;
   QString recording;  // a .csv to open
+  QString profile;    // a hardware profile to open
   std::optional<handover::app::RunSpeed> speed;
   bool start = false;
 };
@@ -122,6 +127,8 @@ std::optional<WindowArguments> parseWindowArguments(const std::vector<std::strin
       parsed.recording = QString::fromStdString(a);
     } else if (a == "--scenario" && hasValue) {
       parsed.scenario = QString::fromStdString(arguments[++i]);
+    } else if (a == "--profile" && hasValue) {
+      parsed.profile = QString::fromStdString(arguments[++i]);
     } else if (a == "--speed" && hasValue) {
       const std::string& v = arguments[++i];
       using handover::app::RunSpeed;
@@ -183,6 +190,10 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
       }
     }
     if (arguments.speed) window.setSpeed(*arguments.speed);
+    if (!arguments.profile.isEmpty() && !window.openHardwareProfile(arguments.profile)) {
+      std::cerr << "handover-studio: --profile: " << window.bannerText().toStdString() << "\n";
+      return 2;
+    }
     window.show();
     // A recording the reader refuses leaves the window on the simulated world, with the message.
     if (!arguments.recording.isEmpty()) window.openRecording(arguments.recording);

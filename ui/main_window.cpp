@@ -273,18 +273,25 @@ void MainWindow::buildToolBar() {
   setItemEnabled(source_, 1, true,
                  QStringLiteral("A recorded run (CSV + JSON sidecar): replay it, tune any "
                                 "parameter on it (what-if), compare runs"));
-  setItemEnabled(source_, 2, false,
-                 QStringLiteral("Not yet in the window: a hardware profile (WSG grippers, SUNTouch "
-                                "fingertips) runs headless with handover-studio --hardware PROFILE "
-                                "(README, \"Real devices\")"));
+  setItemEnabled(source_, 2, true,
+                 QStringLiteral("A hardware profile (resources/hardware/*.json): the WSG grippers, "
+                                "SUNTouch fingertips and arm it names; Start connects them and "
+                                "runs in real time (README, \"Real devices\")"));
   source_->setToolTip(QStringLiteral("Where the run's data come from"));
   connect(source_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     if (index == 1 && !session_->isOpen()) {
       openRecordingAction_->trigger();
-    } else if (index == 0 && session_->isOpen()) {
-      closeRecording();
+    } else if (index == 2 && !hardware_) {
+      const QString path =
+          QFileDialog::getOpenFileName(this, QStringLiteral("Open a hardware profile"),
+                                       options_.resources + QStringLiteral("/hardware"),
+                                       QStringLiteral("Hardware profiles (*.json)"));
+      if (!path.isEmpty()) openHardwareProfile(path);
+    } else if (index == 0) {
+      if (session_->isOpen()) closeRecording();
+      if (hardware_) closeHardwareProfile();
     }
-    source_->setCurrentIndex(session_->isOpen() ? 1 : 0);
+    source_->setCurrentIndex(currentSourceIndex());
   });
   bar->addWidget(new QLabel(QStringLiteral(" Source "), bar));
   bar->addWidget(source_);
@@ -298,8 +305,8 @@ void MainWindow::buildToolBar() {
     scenario_->setItemData(scenario_->count() - 1, QString::fromStdString(s.description),
                            Qt::ToolTipRole);
   }
-  bar->addWidget(new QLabel(QStringLiteral("  Scenario "), bar));
-  bar->addWidget(scenario_);
+  scenarioGroup_ = {bar->addWidget(new QLabel(QStringLiteral("  Scenario "), bar)),
+                    bar->addWidget(scenario_)};
 
   task_ = new QComboBox(bar);
   task_->setObjectName(QStringLiteral("task"));
@@ -317,10 +324,15 @@ void MainWindow::buildToolBar() {
         QStringLiteral("%1 — %2").arg(QString::fromStdString(o.id), QString::fromStdString(o.name)),
         QString::fromStdString(o.id));
   }
-  bar->addWidget(new QLabel(QStringLiteral("  Task "), bar));
-  bar->addWidget(task_);
-  bar->addWidget(new QLabel(QStringLiteral(" Object "), bar));
-  bar->addWidget(object_);
+  scenarioGroup_.push_back(bar->addWidget(new QLabel(QStringLiteral("  Task "), bar)));
+  scenarioGroup_.push_back(bar->addWidget(task_));
+  scenarioGroup_.push_back(bar->addWidget(new QLabel(QStringLiteral(" Object "), bar)));
+  scenarioGroup_.push_back(bar->addWidget(object_));
+  // In place of the scenario choosers while a hardware profile is the source.
+  profileLabel_ = new QLabel(bar);
+  profileLabel_->setObjectName(QStringLiteral("profileLabel"));
+  profileAction_ = bar->addWidget(profileLabel_);
+  profileAction_->setVisible(false);
   connect(scenario_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     const QString key = scenario_->itemData(index).toString();
     if (key == QLatin1String("composed")) return;
@@ -566,6 +578,8 @@ bool MainWindow::openScenarioFile(const QString& path) {
 
 void MainWindow::applySelection(ScenarioSelection selection) {
   if (session_->isOpen()) session_->close();  // back to the simulated world
+  hardware_.reset();
+  source_->setCurrentIndex(currentSourceIndex());
   selection_ = std::move(selection);
   showSelectionInChoosers();
   setWindowTitle(QStringLiteral("Handover Studio — %1").arg(selection_.label));
@@ -626,7 +640,8 @@ QString MainWindow::recordPathFor(const QString& label) const {
 }
 
 bool MainWindow::startRun() {
-  if (controller_->running()) return false;
+  if (controller_->running() || controller_->connecting()) return false;
+  if (hardware_) return startHardwareRun();
   drivers::sim::ScenarioSpec spec;
   try {
     spec = app::loadScenario(selection_.json, selection_.origin, objects_);
@@ -661,6 +676,108 @@ bool MainWindow::startRun() {
 
 void MainWindow::stopRun() {
   controller_->stop();
+}
+
+int MainWindow::currentSourceIndex() const {
+  if (session_->isOpen()) return 1;
+  return hardware_ ? 2 : 0;
+}
+
+bool MainWindow::openHardwareProfile(const QString& path) {
+  if (controller_->running() || controller_->connecting()) {
+    showBanner(QStringLiteral("Stop the run before choosing a hardware profile (%1)").arg(path),
+               true);
+    return false;
+  }
+  app::HardwareProfile profile;
+  try {
+    profile = app::loadHardwareProfile(path);
+  } catch (const std::exception& error) {
+    showBanner(QString::fromUtf8(error.what()), true);
+    source_->setCurrentIndex(currentSourceIndex());
+    return false;
+  }
+  if (session_->isOpen()) closeRecording();
+  hardware_ = std::move(profile);
+  showHardwareProfile();
+  updateRunControls();
+  return true;
+}
+
+void MainWindow::closeHardwareProfile() {
+  if (!hardware_ || controller_->running() || controller_->connecting()) return;
+  hardware_.reset();
+  applySelection(selection_);  // the simulated scenario chosen before
+  updateRunControls();
+}
+
+void MainWindow::showHardwareProfile() {
+  const app::HardwareProfile& profile = *hardware_;
+  const QString name = QString::fromStdString(profile.name);
+  setWindowTitle(QStringLiteral("Handover Studio — %1 (hardware)").arg(name));
+  const int robots = std::min<int>(static_cast<int>(profile.robots.size()), app::kMaxRobots);
+  const auto machines = machinesOfTask(profile.task, robots);
+  QStringList titles, devices;
+  for (int r = 0; r < robots; ++r) {
+    const app::HardwareRobotProfile& robot = profile.robots[static_cast<std::size_t>(r)];
+    QStringList roles;
+    for (const app::MachineKind m : machines[static_cast<std::size_t>(r)]) roles << roleOf(m);
+    titles << QStringLiteral("robot %1 — %2, %3")
+                  .arg(r)
+                  .arg(QString::fromStdString(robot.robot), roles.join(QStringLiteral(", then ")));
+    devices << QStringLiteral("%1: %2 at %3:%4, fingertips on %5 and %6, %7 arm")
+                   .arg(QString::fromStdString(robot.robot),
+                        QString::fromStdString(robot.gripper.model),
+                        QString::fromStdString(robot.gripper.address))
+                   .arg(robot.gripper.port)
+                   .arg(QString::fromStdString(robot.fingertips.devices[0]),
+                        QString::fromStdString(robot.fingertips.devices[1]),
+                        QString::fromStdString(robot.arm.kind));
+  }
+  store_.reset(robots);
+  log_->clear();
+  plots_->configure(machines, titles);
+  plots_->setParameters(parameters_->values());
+  overlay_.reset();
+  compare_->setStatus(QStringLiteral("No overlay."));
+  limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
+                                       parameters_->values().pressureExponent));
+  cursor_->configure(robots);
+  camera_->setNoCamera(QStringLiteral("No camera on this rig (its profile's camera is \"none\")"));
+  showBanner(QStringLiteral(
+                 "Hardware profile %1 (%2): %3. Start connects every device (up to "
+                 "%4 s each) and runs in real time; Source ▸ Simulated goes back to the scenarios.")
+                 .arg(name, taskLabel(profile.task), devices.join(QStringLiteral("; ")))
+                 .arg(options_.connectTimeout, 0, 'g', 3),
+             false);
+}
+
+bool MainWindow::startHardwareRun() {
+  app::LiveRunOptions options;
+  options.speed = app::RunSpeed::RealTime;
+  options.scenarioFile = hardware_->file;
+  options.realtimePriority = options_.realtimePriority;
+  const QString label = QString::fromStdString(hardware_->name);
+  if (recording_) {
+    if (!QDir().mkpath(recordFolder_)) {
+      showBanner(QStringLiteral("recording folder %1 cannot be created; choose another with "
+                                "File ▸ Recording folder")
+                     .arg(recordFolder_),
+                 true);
+      return false;
+    }
+    options.recordPath = recordPathFor(label);
+  }
+  showHardwareProfile();  // fresh columns, store and log for this run
+  if (const std::optional<QString> refusal =
+          controller_->startHardware(*hardware_, label, options, options_.connectTimeout)) {
+    showBanner(*refusal, true);
+    return false;
+  }
+  showBanner(QStringLiteral("Connecting to the devices of %1 …").arg(label), false);
+  connectingBanner_ = true;
+  setViewPaused(false);
+  return true;
 }
 
 void MainWindow::toggleHold() {
@@ -710,23 +827,38 @@ bool MainWindow::exportPlots(const QString& path) {
 }
 
 void MainWindow::updateRunControls() {
+  const bool connecting = controller_->connecting();
   const bool running = controller_->running();
   const bool estopped = controller_->emergencyStopped();
-  startAction_->setEnabled(!running);
-  stopAction_->setEnabled(running);
+  startAction_->setEnabled(!running && !connecting);
+  stopAction_->setEnabled(running || connecting);
   holdAction_->setEnabled(running && !estopped);
   holdAction_->setText(controller_->holdRequested() ? QStringLiteral("▶ Resume")
                                                     : QStringLiteral("❚❚ Hold"));
   estopAction_->setEnabled(running);
-  recordAction_->setEnabled(!running);
+  recordAction_->setEnabled(!running && !connecting);
   recordAction_->setToolTip(running ? QStringLiteral("Record applies to the next run")
                                     : QStringLiteral("Record the next run (CSV + JSON sidecar) "
                                                      "into %1 (Ctrl+R)")
                                           .arg(recordFolder_));
-  source_->setEnabled(!running);
-  scenario_->setEnabled(!running);
-  task_->setEnabled(!running);
-  object_->setEnabled(!running);
+  source_->setEnabled(!running && !connecting);
+  source_->setCurrentIndex(currentSourceIndex());
+  const bool simulated = !running && !connecting && !hardware_;
+  for (QAction* item : scenarioGroup_) item->setVisible(!hardware_);
+  profileAction_->setVisible(hardware_.has_value());
+  if (hardware_) {
+    profileLabel_->setText(QStringLiteral("  Profile <b>%1</b> (%2) ")
+                               .arg(QString::fromStdString(hardware_->name).toHtmlEscaped(),
+                                    taskLabel(hardware_->task)));
+    profileLabel_->setToolTip(hardware_->file);
+  }
+  if (connectingBanner_ && !connecting) {
+    connectingBanner_ = false;  // connected (the log lists the devices) or refused (message)
+    if (running) showBanner(QString(), false);
+  }
+  scenario_->setEnabled(simulated);
+  task_->setEnabled(simulated);
+  object_->setEnabled(simulated);
   speedBox_->setCurrentIndex(
       static_cast<int>(std::find(std::begin(kRunSpeeds), std::end(kRunSpeeds),
                                  controller_->running() ? controller_->speed() : speed_) -
@@ -741,7 +873,9 @@ void MainWindow::updateRunControls() {
                            : QStringLiteral("changes between real time and lockstep at the next "
                                             "Start"));
   }
-  speedBox_->setEnabled(!realTimeRun);
+  // A rig runs on the devices' clock: real time only.
+  speedBox_->setEnabled(!realTimeRun && !hardware_ && !connecting);
+  if (hardware_) speedBox_->setCurrentIndex(0);
   updateStatus();
 }
 

@@ -12,9 +12,11 @@
 #include <QTimer>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "config/object_database.hpp"
 #include "config/scenario_catalog.hpp"
+#include "hardware/hardware_profile.hpp"
 #include "model/batch_controller.hpp"
 #include "model/event_log.hpp"
 #include "model/parameter_set.hpp"
@@ -55,6 +57,7 @@ struct MainWindowOptions {
   QString settingsFile;           // empty: the user's QSettings ("Handover Studio")
   QString recordFolder;           // where Record writes; empty: the last one or ~/HandoverStudio
   bool realtimePriority = false;  // ask for SCHED_FIFO / mlockall in real-time runs
+  double connectTimeout = 5.0;    // s a hardware rig's device may take to answer at Start
 };
 
 // The scenario the window runs next.
@@ -90,6 +93,13 @@ class MainWindow : public QMainWindow {
   bool openScenarioFile(const QString& path);
   void setViewPaused(bool paused);
   bool exportPlots(const QString& path);
+
+  // The Hardware profile source: a profile (resources/hardware/*.json) whose rig the next Start
+  // connects and runs in real time; a profile the loader refuses shows its message and nothing
+  // changes. Choosing a scenario, a task × object or a recording closes it.
+  bool openHardwareProfile(const QString& path);
+  void closeHardwareProfile();
+  const app::HardwareProfile* hardwareProfile() const { return hardware_ ? &*hardware_ : nullptr; }
 
   // --- recordings, compare and batches (main_window_studies.cpp) -----------------------
   // Opens a recording (CSV + sidecar): plots, band and log from it, its parameters in the
@@ -146,6 +156,9 @@ class MainWindow : public QMainWindow {
   void saveSettings();
   void applySelection(ScenarioSelection selection);
   void showSelectionInChoosers();
+  void showHardwareProfile();
+  bool startHardwareRun();
+  int currentSourceIndex() const;
   void updateRunControls();
   void updateStatus();
   void updateLoopHealth();
@@ -174,6 +187,8 @@ class MainWindow : public QMainWindow {
   ParameterSet* parameters_ = nullptr;
   RunController* controller_ = nullptr;
   ScenarioSelection selection_;
+  std::optional<app::HardwareProfile> hardware_;  // the Hardware profile source when chosen
+  bool connectingBanner_ = false;                 // "Connecting …" shown until the rig answers
   app::RunSpeed speed_ = app::RunSpeed::RealTime;
   bool recording_ = false;
   QString recordFolder_;
@@ -209,6 +224,9 @@ class MainWindow : public QMainWindow {
   QComboBox* scenario_ = nullptr;
   QComboBox* task_ = nullptr;
   QComboBox* object_ = nullptr;
+  std::vector<QAction*> scenarioGroup_;  // the scenario, task and object choosers with labels
+  QLabel* profileLabel_ = nullptr;       // the hardware profile in their place
+  QAction* profileAction_ = nullptr;
   QComboBox* speedBox_ = nullptr;
   QDoubleSpinBox* windowBox_ = nullptr;
   QToolButton* estopButton_ = nullptr;

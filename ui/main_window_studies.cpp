@@ -77,7 +77,7 @@ void MainWindow::buildStudies(QDockWidget* tabbedWith) {
     store_.setRetention(SignalStore::kLiveRetention);
     plots_->clearGhost();
     whatIf_->showIdle(QStringLiteral("No recording open."));
-    source_->setCurrentIndex(0);
+    source_->setCurrentIndex(currentSourceIndex());
   });
   connect(session_, &RecordingSession::whatIfStarted, this,
           [this] { whatIf_->showRunning(QStringLiteral("the changed parameters")); });
@@ -138,7 +138,7 @@ void MainWindow::buildStudies(QDockWidget* tabbedWith) {
 // --- recordings ------------------------------------------------------------------------
 
 bool MainWindow::openRecording(const QString& csvPath) {
-  if (controller_->running()) {
+  if (controller_->running() || controller_->connecting()) {
     showBanner(QStringLiteral("Stop the run before opening a recording (%1)").arg(csvPath), true);
     return false;
   }
@@ -147,6 +147,7 @@ bool MainWindow::openRecording(const QString& csvPath) {
     showBanner(*error, true);
     return false;
   }
+  hardware_.reset();  // a recording is the source now
   const app::Recording& recording = session_->recording();
   const app::RunMetadata& meta = recording.metadata();
   const int robots = std::clamp(meta.robotCount, 1, app::kMaxRobots);

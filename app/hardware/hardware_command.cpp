@@ -27,34 +27,6 @@ constexpr const char* kUsage =
     "  --connect-timeout S seconds to wait for every device before giving up (default 5)\n"
     "exit status: 0 ran, 2 usage, configuration error, or a device that did not answer\n";
 
-RunMetadata hardwareMetadata(const HardwareProfile& profile,
-                             const core::ControlParameters& parameters) {
-  RunMetadata m;
-  m.scenarioName = profile.name;
-  m.scenarioFile = profile.file.toStdString();
-  m.task = profile.task;
-  m.object = "";
-  m.robotCount = static_cast<int>(profile.robots.size());
-  m.period = 1.0 / parameters.loopRate;
-  m.parameters = parameters;
-  for (std::size_t i = 0; i < profile.robots.size(); ++i) {
-    const HardwareRobotProfile& spec = profile.robots[i];
-    RobotRunInfo robot;
-    const RobotControllerConfig config = rigControllerConfig(profile, static_cast<int>(i));
-    robot.machines = {machineKindName(config.machine)};
-    robot.robot = spec.robot;
-    robot.mu = config.mu;
-    robot.delta = config.delta;
-    robot.viscousPerArea = config.viscousPerArea;
-    robot.sigma1 = config.sigma1;
-    robot.fingerOffset = config.objectWidth;
-    robot.initialGripReference = config.initialGrip;
-    robot.gripperMaxForce = config.gripperMaxForce;
-    m.robots.push_back(robot);
-  }
-  return m;
-}
-
 }  // namespace
 
 int runHardwareCommand(const QStringList& arguments, const QString& defaultResources,
@@ -124,7 +96,8 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
   std::unique_ptr<RecordingWriter> writer;
   try {
     if (!recordPath.isEmpty()) {
-      writer = std::make_unique<RecordingWriter>(recordPath, hardwareMetadata(profile, parameters));
+      writer =
+          std::make_unique<RecordingWriter>(recordPath, rigRecordingMetadata(profile, parameters));
     }
   } catch (const std::exception& error) {
     err << "handover-studio: --record: " << error.what() << "\n";

@@ -29,6 +29,40 @@ RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int in
   return config;
 }
 
+drivers::sim::TaskKind rigTaskKind(const HardwareProfile& profile) {
+  if (profile.task == "h2r") return drivers::sim::TaskKind::H2R;
+  if (profile.task == "r2r") return drivers::sim::TaskKind::R2R;
+  return drivers::sim::TaskKind::R2H;
+}
+
+RunMetadata rigRecordingMetadata(const HardwareProfile& profile,
+                                 const core::ControlParameters& parameters) {
+  RunMetadata m;
+  m.scenarioName = profile.name;
+  m.scenarioFile = profile.file.toStdString();
+  m.task = profile.task;
+  m.object = "";
+  m.robotCount = static_cast<int>(profile.robots.size());
+  m.period = 1.0 / parameters.loopRate;
+  m.parameters = parameters;
+  for (std::size_t i = 0; i < profile.robots.size(); ++i) {
+    const HardwareRobotProfile& spec = profile.robots[i];
+    RobotRunInfo robot;
+    const RobotControllerConfig config = rigControllerConfig(profile, static_cast<int>(i));
+    robot.machines = {machineKindName(config.machine)};
+    robot.robot = spec.robot;
+    robot.mu = config.mu;
+    robot.delta = config.delta;
+    robot.viscousPerArea = config.viscousPerArea;
+    robot.sigma1 = config.sigma1;
+    robot.fingerOffset = config.objectWidth;
+    robot.initialGripReference = config.initialGrip;
+    robot.gripperMaxForce = config.gripperMaxForce;
+    m.robots.push_back(robot);
+  }
+  return m;
+}
+
 HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
                                  const core::ControlParameters& parameters,
                                  std::shared_ptr<const core::LimitSurfaceCurves> curves)
@@ -137,9 +171,12 @@ std::vector<std::string> HardwareRigTask::deviceReport() const {
     lines.emplace_back(text);
     for (int k = 0; k < 2; ++k) {
       const drivers::suntouch::FingerCounters c = robot.fingertips->counters(k);
+      // The rate is measured over a second: none yet right after connect().
+      char rate[32] = "";
+      if (c.rate > 0.0) std::snprintf(rate, sizeof rate, " (%.0f Hz)", c.rate);
       std::snprintf(text, sizeof text,
-                    "%s: %ld frames (%.0f Hz), %ld spikes dropped, %ld corrupt, %ld timeouts",
-                    robot.fingertipNames[static_cast<std::size_t>(k)].c_str(), c.frames, c.rate,
+                    "%s: %ld frames%s, %ld spikes dropped, %ld corrupt, %ld timeouts",
+                    robot.fingertipNames[static_cast<std::size_t>(k)].c_str(), c.frames, rate,
                     c.rejected, c.corrupt, c.timeouts);
       lines.emplace_back(text);
     }

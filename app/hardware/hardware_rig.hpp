@@ -12,9 +12,11 @@
 
 #include "control/robot_controller.hpp"
 #include "drivers/sim/arm_model.hpp"
+#include "drivers/sim/scenario_spec.hpp"
 #include "drivers/suntouch/suntouch_fingertips.hpp"
 #include "drivers/wsg/wsg_gripper.hpp"
 #include "hardware/hardware_profile.hpp"
+#include "recording/recording_format.hpp"
 #include "runtime/tick_task.hpp"
 
 namespace handover::app {
@@ -23,6 +25,13 @@ namespace handover::app {
 // the device limit, the object width and initial grip of the profile (also what a recording's
 // sidecar keeps of it).
 RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int robot);
+
+// The profile's task as the run metrics and the window know it ("r2h" → R2H, …).
+drivers::sim::TaskKind rigTaskKind(const HardwareProfile& profile);
+// What a recording's sidecar keeps of a rig run: the profile, each robot's controller
+// configuration and the parameters (a replay configures the same controller from it).
+RunMetadata rigRecordingMetadata(const HardwareProfile& profile,
+                                 const core::ControlParameters& parameters);
 
 class HardwareRigTask : public TickTask {
  public:

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <exception>
+#include <stdexcept>
 #include <thread>
 
 #include "headless/recording_observer.hpp"
@@ -40,17 +41,33 @@ double lockstepSpeedOf(RunSpeed speed) {
 LiveRun::LiveRun(const drivers::sim::ScenarioSpec& scenario,
                  const core::ControlParameters& parameters,
                  std::shared_ptr<const core::LimitSurfaceCurves> curves, LiveRunOptions options)
-    : scenario_(scenario),
-      parameters_(parameters),
-      curves_(std::move(curves)),
-      options_(std::move(options)) {
-  const bool realTime = options_.speed == RunSpeed::RealTime;
+    : parameters_(parameters), options_(std::move(options)), taskKind_(scenario.task) {
+  robotCount_ = std::min<int>(static_cast<int>(scenario.robots.size()), kMaxRobots);
   SimTaskOptions taskOptions;
-  taskOptions.vision.mode = realTime ? VisionMode::Thread : VisionMode::Lockstep;
+  taskOptions.vision.mode =
+      options_.speed == RunSpeed::RealTime ? VisionMode::Thread : VisionMode::Lockstep;
   taskOptions.targetDirectory = options_.targetDirectory;
   taskOptions.cameraSnapshots = options_.cameraSnapshots;
-  task_ = std::make_unique<SimHandoverTask>(scenario_, parameters_, curves_, taskOptions);
+  auto task =
+      std::make_unique<SimHandoverTask>(scenario, parameters_, std::move(curves), taskOptions);
+  sim_ = task.get();
+  task_ = std::move(task);
+  buildWorker(recordingMetadata(scenario, parameters_, options_.scenarioFile));
+}
 
+LiveRun::LiveRun(std::unique_ptr<HardwareRigTask> rig, const HardwareProfile& profile,
+                 const core::ControlParameters& parameters, LiveRunOptions options)
+    : parameters_(parameters), options_(std::move(options)), taskKind_(rigTaskKind(profile)) {
+  if (rig == nullptr) throw std::invalid_argument("LiveRun: no hardware rig");
+  options_.speed = RunSpeed::RealTime;  // the devices' clock: no lockstep on a rig
+  robotCount_ = std::min(rig->robotCount(), kMaxRobots);
+  rig_ = rig.get();
+  task_ = std::move(rig);
+  buildWorker(rigRecordingMetadata(profile, parameters_));
+}
+
+void LiveRun::buildWorker(const RunMetadata& recording) {
+  const bool realTime = options_.speed == RunSpeed::RealTime;
   WorkerOptions worker;
   worker.rate = parameters_.loopRate;
   worker.mode = realTime ? LoopMode::RealTime : LoopMode::Lockstep;
@@ -62,9 +79,8 @@ LiveRun::LiveRun(const drivers::sim::ScenarioSpec& scenario,
   worker.telemetryCapacity = options_.telemetryCapacity;
   worker_ = std::make_unique<Worker>(*task_, worker);
   if (worker.consumers == 2) {
-    recorder_ = std::make_unique<Recorder>(
-        options_.recordPath, recordingMetadata(scenario_, parameters_, options_.scenarioFile),
-        worker_->telemetry(1), worker_->events(1));
+    recorder_ = std::make_unique<Recorder>(options_.recordPath, recording, worker_->telemetry(1),
+                                           worker_->events(1));
   }
   worker_->publishParameters(parameters_, version_);
 }
@@ -124,7 +140,7 @@ std::optional<std::string> LiveRun::finish(bool endedNormally) {
     }
   }
   worker_->stop();
-  if (task_->visionThread() != nullptr) task_->visionThread()->stop();
+  if (sim_ != nullptr && sim_->visionThread() != nullptr) sim_->visionThread()->stop();
   if (recorder_ != nullptr) {
     try {
       recorder_->stop(endedNormally);
@@ -136,11 +152,11 @@ std::optional<std::string> LiveRun::finish(bool endedNormally) {
 }
 
 const CameraSnapshot* LiveRun::latestCameraSnapshot() {
-  return task_->vision() != nullptr ? task_->vision()->latestSnapshot() : nullptr;
+  return sim_ != nullptr && sim_->vision() != nullptr ? sim_->vision()->latestSnapshot() : nullptr;
 }
 
-int LiveRun::robotCount() const {
-  return std::min<int>(static_cast<int>(scenario_.robots.size()), kMaxRobots);
+std::vector<std::string> LiveRun::deviceReport() const {
+  return rig_ != nullptr ? rig_->deviceReport() : std::vector<std::string>{};
 }
 
 std::uint64_t LiveRun::recordedRowsDropped() const {

@@ -1,7 +1,8 @@
-// One live run as the window drives it: the task on the simulated world, the worker thread that
-// ticks it (real time at its deadlines, or lockstep paced at 2×/5× or as fast as possible), the
-// camera (its own thread in real time, between ticks in lockstep), and optionally the threaded
-// recorder on a second pair of the worker's rings. The owner (the GUI thread) drains consumer 0,
+// One live run as the window drives it: the task — on the simulated world, or on a hardware rig
+// whose devices a profile names — the worker thread that ticks it (real time at its deadlines, or,
+// on the simulated world, lockstep paced at 2×/5× or as fast as possible), the camera (its own
+// thread in real time, between ticks in lockstep), and optionally the threaded recorder on a
+// second pair of the worker's rings. The owner (the GUI thread) drains consumer 0,
 // sends operator commands and parameter snapshots, and ends the run with finish(), which holds
 // the object safely, stops the worker and completes the recording. No call here blocks on the
 // worker's tick.
@@ -12,9 +13,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "contact/limit_surface.hpp"
 #include "drivers/sim/scenario_spec.hpp"
+#include "hardware/hardware_rig.hpp"
 #include "params/control_parameters.hpp"
 #include "recording/recorder.hpp"
 #include "runtime/worker.hpp"
@@ -46,6 +49,10 @@ class LiveRun {
   // RecordingError with a message naming what is wrong (scenario, target image, record path).
   LiveRun(const drivers::sim::ScenarioSpec& scenario, const core::ControlParameters& parameters,
           std::shared_ptr<const core::LimitSurfaceCurves> curves, LiveRunOptions options);
+  // A run on a hardware rig, its devices already connected (HardwareRigTask::connect): always
+  // in real time (the devices' clock); recorded with the profile in the sidecar.
+  LiveRun(std::unique_ptr<HardwareRigTask> rig, const HardwareProfile& profile,
+          const core::ControlParameters& parameters, LiveRunOptions options);
   ~LiveRun();  // finish() if still running
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;
@@ -82,19 +89,25 @@ class LiveRun {
   const RealtimeReport& realtimeReport() const { return worker_->realtimeReport(); }
   // The camera view's newest frame (nullptr without a camera or snapshots); reader: one thread.
   const CameraSnapshot* latestCameraSnapshot();
-  const drivers::sim::ScenarioSpec& scenario() const { return scenario_; }
-  int robotCount() const;
+  drivers::sim::TaskKind taskKind() const { return taskKind_; }
+  int robotCount() const { return robotCount_; }
+  // The rig's devices, one line each (empty on the simulated world).
+  std::vector<std::string> deviceReport() const;
+  bool onHardware() const { return rig_ != nullptr; }
   const QString& recordPath() const { return options_.recordPath; }
   std::uint64_t recordedRowsDropped() const;
 
  private:
   void post(WorkerCommand::Kind kind);
+  void buildWorker(const RunMetadata& recording);
 
-  drivers::sim::ScenarioSpec scenario_;
   core::ControlParameters parameters_;
-  std::shared_ptr<const core::LimitSurfaceCurves> curves_;
   LiveRunOptions options_;
-  std::unique_ptr<SimHandoverTask> task_;
+  drivers::sim::TaskKind taskKind_ = drivers::sim::TaskKind::H2R;
+  int robotCount_ = 1;
+  std::unique_ptr<TickTask> task_;
+  SimHandoverTask* sim_ = nullptr;  // task_ on the simulated world, or
+  HardwareRigTask* rig_ = nullptr;  // task_ on a hardware rig
   std::unique_ptr<Worker> worker_;
   std::unique_ptr<Recorder>
       recorder_;  // after worker_: destroyed first (its rings are the worker's)

@@ -20,53 +20,14 @@
 #include "hardware/hardware_rig.hpp"
 #include "peer_process.hpp"
 #include "recording/recording_reader.hpp"
+#include "rig_profile_support.hpp"
 
 namespace handover::app {
 namespace {
 
 using handover::testing::PeerProcess;
-
-QJsonObject profileJson(std::uint16_t port, const std::string& device0, const std::string& device1,
-                        double duration = 1.5) {
-  const QString calibration =
-      QString::fromUtf8(HANDOVER_SOURCE_DIR) + QStringLiteral("/resources/hardware/calibration/");
-  return QJsonObject{
-      {"schema", "handover-studio/hardware-profile"},
-      {"version", 1},
-      {"name", "test rig"},
-      {"task", "r2h"},
-      {"duration", duration},
-      {"robots", QJsonArray{QJsonObject{
-                     {"robot", "iiwa"},
-                     {"gripper", QJsonObject{{"kind", "wsg"},
-                                             {"model", "WSG-50"},
-                                             {"address", "127.0.0.1"},
-                                             {"port", port},
-                                             {"limits", QJsonObject{{"max_width", 0.11},
-                                                                    {"max_speed", 0.2},
-                                                                    {"max_force", 20.0}}}}},
-                     {"fingertips",
-                      QJsonObject{{"kind", "suntouch"},
-                                  {"devices", QJsonArray{QString::fromStdString(device0),
-                                                         QString::fromStdString(device1)}},
-                                  {"calibrations", QJsonArray{calibration + "example_left.cal",
-                                                              calibration + "example_right.cal"}}}},
-                     {"arm", QJsonObject{{"kind", "simulated"},
-                                         {"position", QJsonArray{0.6, 1.1}},
-                                         {"angle", 1.5707963}}},
-                     {"friction",
-                      QJsonObject{{"mu", 0.85}, {"delta", 0.00183}, {"viscous_per_area", 3.47e8}}},
-                     {"object_width", 0.065},
-                     {"initial_grip", 5.0}}}}};
-}
-
-QString writeProfile(const QTemporaryDir& dir, const QJsonObject& json) {
-  const QString path = dir.filePath(QStringLiteral("rig.json"));
-  QFile file(path);
-  EXPECT_TRUE(file.open(QIODevice::WriteOnly));
-  file.write(QJsonDocument(json).toJson());
-  return path;
-}
+using handover::testing::profileJson;
+using handover::testing::writeProfile;
 
 void expectProfileError(QJsonObject json, const std::string& message) {
   try {

@@ -36,6 +36,11 @@ handover_add_qtest(test_window_recordings SOURCES test_window_recordings.cpp LAB
 # Figures from a real recording and a real study report, to PNG, PDF and SVG (ui/figures).
 handover_add_qtest(test_figures SOURCES test_figures.cpp)
 target_link_libraries(test_figures PRIVATE handover_study)
+# The Hardware profile source on the stand-in devices of tests/hardware (wsg-peer, suntouch-peer):
+# real sockets, pseudo-terminals and driver threads on the wall clock.
+handover_add_qtest(test_window_hardware SOURCES test_window_hardware.cpp LABELS realtime)
+target_include_directories(test_window_hardware PRIVATE ${CMAKE_SOURCE_DIR}/tests/hardware)
+add_dependencies(test_window_hardware wsg-peer suntouch-peer)
 # A whole camera-driven H2R → R2H run through the window.
 handover_add_qtest(test_window_run SOURCES test_window_run.cpp LABELS slow)
 

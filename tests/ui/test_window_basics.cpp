@@ -21,7 +21,7 @@ class WindowBasics : public QObject {
 
  private slots:
   void opensOnObjectAReadyToStart();
-  void sourceChooserOffersRecordingsAndListsHardwareDisabledWithTheReason();
+  void sourceChooserOffersTheWorldRecordingsAndHardwareProfiles();
   void taskAndObjectComposeAScenarioOrSayWhyNot();
   void everyRunControlHasAShortcutListedUnderHelp();
   void plotsExportAsPngPdfAndSvg();
@@ -56,7 +56,7 @@ void WindowBasics::opensOnObjectAReadyToStart() {
   }
 }
 
-void WindowBasics::sourceChooserOffersRecordingsAndListsHardwareDisabledWithTheReason() {
+void WindowBasics::sourceChooserOffersTheWorldRecordingsAndHardwareProfiles() {
   WindowFixture f;
   MainWindow& w = f.open();
   auto* source = w.findChild<QComboBox*>(QStringLiteral("source"));
@@ -66,7 +66,7 @@ void WindowBasics::sourceChooserOffersRecordingsAndListsHardwareDisabledWithTheR
   QVERIFY(model != nullptr);
   QVERIFY(model->item(0)->isEnabled());
   QVERIFY(model->item(1)->isEnabled());  // recordings open in the window
-  QVERIFY(!model->item(2)->isEnabled());
+  QVERIFY(model->item(2)->isEnabled());  // hardware profiles too (test_window_hardware)
   QVERIFY(model->item(1)->toolTip().contains(QStringLiteral("what-if")));
   QVERIFY(model->item(2)->toolTip().contains(QStringLiteral("WSG")));
 }

@@ -45,13 +45,15 @@ RunController::RunController(SignalStore& store, EventLog& log, ParameterSet& pa
 }
 
 RunController::~RunController() {
+  if (connectThread_.joinable()) connectThread_.join();  // connect() returns within its timeout
   if (state_ == State::Running) finishRun(false);
 }
 
 std::optional<QString> RunController::start(const drivers::sim::ScenarioSpec& scenario,
                                             const QString& label,
                                             const app::LiveRunOptions& options) {
-  if (state_ == State::Running) return QStringLiteral("a run is going: stop it first");
+  if (state_ == State::Running || state_ == State::Connecting)
+    return QStringLiteral("a run is going: stop it first");
   const core::ControlParameters parameters = parameters_.values();
   std::unique_ptr<app::LiveRun> run;
   try {
@@ -63,15 +65,107 @@ std::optional<QString> RunController::start(const drivers::sim::ScenarioSpec& sc
   } catch (const std::exception& error) {
     return QString::fromUtf8(error.what());
   }
+  begin(std::move(run), scenario.task, label, options);
+  return std::nullopt;
+}
+
+std::optional<QString> RunController::startHardware(const app::HardwareProfile& profile,
+                                                    const QString& label,
+                                                    const app::LiveRunOptions& options,
+                                                    double connectTimeout) {
+  if (state_ == State::Running || state_ == State::Connecting)
+    return QStringLiteral("a run is going: stop it first");
+  const core::ControlParameters parameters = parameters_.values();
+  try {
+    if (!curves_ || curvesExponent_ != parameters.pressureExponent) {
+      curves_ = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
+      curvesExponent_ = parameters.pressureExponent;
+    }
+    pendingRig_ = std::make_unique<app::HardwareRigTask>(profile, parameters, curves_);
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
+  if (connectThread_.joinable()) connectThread_.join();
+  pendingProfile_ = profile;
+  pendingOptions_ = options;
+  pendingLabel_ = label;
+  connectCancelled_ = false;
+  LogEntry connecting;
+  connecting.text = QStringLiteral("connecting to the rig %1: %2 device(s), up to %3 s each")
+                        .arg(label)
+                        .arg(profile.robots.size() * 3)
+                        .arg(connectTimeout, 0, 'g', 3);
+  log_.clear();
+  log_.add(connecting);
+  state_ = State::Connecting;
+  emit stateChanged();
+  app::HardwareRigTask* rig = pendingRig_.get();
+  connectThread_ = std::thread([this, rig, connectTimeout] {
+    std::vector<std::string> problems = rig->connect(connectTimeout);
+    QMetaObject::invokeMethod(
+        this, [this, problems = std::move(problems)] { onRigConnected(problems); },
+        Qt::QueuedConnection);
+  });
+  return std::nullopt;
+}
+
+void RunController::onRigConnected(const std::vector<std::string>& problems) {
+  if (connectThread_.joinable()) connectThread_.join();
+  if (state_ != State::Connecting) return;
+  std::unique_ptr<app::HardwareRigTask> rig = std::move(pendingRig_);
+  const auto refuse = [this](const QString& text) {
+    state_ = State::Idle;
+    emit stateChanged();
+    emit message(text);
+  };
+  if (connectCancelled_) {
+    LogEntry cancelled;
+    cancelled.text = QStringLiteral("connecting cancelled by the operator; nothing started");
+    log_.add(cancelled);
+    refuse(cancelled.text);
+    return;
+  }
+  if (!problems.empty()) {
+    QStringList lines;
+    for (const std::string& problem : problems) {
+      LogEntry entry;
+      entry.text = QString::fromStdString(problem);
+      log_.add(entry);
+      lines << entry.text;
+    }
+    refuse(QStringLiteral("The rig is not ready, the task does not start: %1")
+               .arg(lines.join(QStringLiteral("; "))));
+    return;
+  }
+  std::unique_ptr<app::LiveRun> run;
+  try {
+    run = std::make_unique<app::LiveRun>(std::move(rig), pendingProfile_, parameters_.values(),
+                                         pendingOptions_);
+  } catch (const std::exception& error) {
+    refuse(QString::fromUtf8(error.what()));
+    return;
+  }
+  const std::vector<std::string> devices = run->deviceReport();
+  begin(std::move(run), app::rigTaskKind(pendingProfile_), pendingLabel_, pendingOptions_);
+  for (const std::string& line : devices) {
+    LogEntry entry;
+    entry.text = QString::fromStdString(line);
+    log_.add(entry);
+  }
+}
+
+void RunController::begin(std::unique_ptr<app::LiveRun> run, drivers::sim::TaskKind task,
+                          const QString& label, const app::LiveRunOptions& options) {
+  const bool onHardware = run->onHardware();
   run_ = std::move(run);
-  score_ = std::make_unique<app::RunMetrics>(scenario.task);
+  score_ = std::make_unique<app::RunMetrics>(task);
   store_.reset(run_->robotCount());
   log_.clear();
   pendingEvents_.clear();
   versionChanges_.clear();
   label_ = label;
   recordingPath_ = options.recordPath;
-  speed_ = options.speed;
+  speed_ = run_->speed();
   holdRequested_ = false;
   emergencyStopped_ = false;
   realTimeFactor_ = 0.0;
@@ -85,9 +179,10 @@ std::optional<QString> RunController::start(const drivers::sim::ScenarioSpec& sc
 
   LogEntry started;
   started.kind = LogEntry::Kind::RunStarted;
-  started.text = QStringLiteral("run started: %1 (%2, %3%4)")
-                     .arg(label, QString::fromStdString(drivers::sim::taskKindName(scenario.task)),
-                          QString::fromUtf8(app::runSpeedName(options.speed)),
+  started.text = QStringLiteral("run started: %1 (%2, %3%4%5)")
+                     .arg(label, QString::fromStdString(drivers::sim::taskKindName(task)),
+                          onHardware ? QStringLiteral("hardware rig, ") : QString(),
+                          QString::fromUtf8(app::runSpeedName(run_->speed())),
                           options.recordPath.isEmpty()
                               ? QString()
                               : QStringLiteral(", recording to ") + options.recordPath);
@@ -97,10 +192,13 @@ std::optional<QString> RunController::start(const drivers::sim::ScenarioSpec& sc
   run_->start();
   timer_.start();
   emit stateChanged();
-  return std::nullopt;
 }
 
 void RunController::stop() {
+  if (state_ == State::Connecting) {
+    connectCancelled_ = true;  // the devices answer within the timeout; then nothing starts
+    return;
+  }
   if (state_ != State::Running) return;
   finishRun(false);
 }
@@ -127,6 +225,7 @@ void RunController::emergencyStop() {
 }
 
 bool RunController::setSpeed(app::RunSpeed speed) {
+  if (state_ == State::Connecting) return false;  // a rig runs in real time
   if (state_ != State::Running) {
     speed_ = speed;
     return true;
@@ -240,6 +339,12 @@ void RunController::finishRun(bool endedNormally) {
   ended.text = endedNormally ? QStringLiteral("run ended (%1)").arg(label_)
                              : QStringLiteral("run stopped by the operator (%1)").arg(label_);
   log_.add(ended);
+  for (const std::string& line : run_->deviceReport()) {  // a rig's devices at the end
+    LogEntry device;
+    device.time = store_.latestTime();
+    device.text = QString::fromStdString(line);
+    log_.add(device);
+  }
   logScore();
   if (!recordingPath_.isEmpty()) {
     LogEntry recorded;

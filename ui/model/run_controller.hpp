@@ -1,4 +1,5 @@
-// The window's run control (no widgets): starts a live run (app/session/live_run) of a scenario,
+// The window's run control (no widgets): starts a live run (app/session/live_run) of a scenario
+// or on a hardware rig (its devices connected on a helper thread first, the window responsive),
 // drains the worker's telemetry and event rings at 60 Hz into the signal store and the event
 // log (no Qt signal per sample; the worker never waits on it in real time), forwards operator
 // commands and parameter changes, scores the run (SPEC §8) as it goes, and ends it safely
@@ -14,6 +15,9 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "headless/run_metrics.hpp"
 #include "model/event_log.hpp"
@@ -27,7 +31,7 @@ class RunController : public QObject {
   Q_OBJECT
 
  public:
-  enum class State : std::uint8_t { Idle, Running, Finished };
+  enum class State : std::uint8_t { Idle, Connecting, Running, Finished };
 
   RunController(SignalStore& store, EventLog& log, ParameterSet& parameters,
                 QObject* parent = nullptr);
@@ -38,7 +42,15 @@ class RunController : public QObject {
   // run's data stay then. `label` names the scenario in the log and the sidecar.
   std::optional<QString> start(const drivers::sim::ScenarioSpec& scenario, const QString& label,
                                const app::LiveRunOptions& options);
-  // Stop (the safe hold, then the end; the recording completed). Nothing when not running.
+  // Starts a run on the hardware rig of `profile` with the current parameters: loads its
+  // calibration files (a refusal names one that does not load), then connects every device on a
+  // helper thread, waiting up to `connectTimeout` s for each (state Connecting). When all have
+  // answered the run starts in real time and the log lists the devices; otherwise message()
+  // names each device that did not and why, the log keeps the lines, and nothing starts.
+  std::optional<QString> startHardware(const app::HardwareProfile& profile, const QString& label,
+                                       const app::LiveRunOptions& options, double connectTimeout);
+  // Stop (the safe hold, then the end; the recording completed). Nothing when not running; while
+  // connecting, the run will not start once the devices have answered.
   void stop();
   void hold();
   void resume();
@@ -48,6 +60,7 @@ class RunController : public QObject {
 
   State state() const { return state_; }
   bool running() const { return state_ == State::Running; }
+  bool connecting() const { return state_ == State::Connecting; }
   bool holdRequested() const { return holdRequested_; }
   bool emergencyStopped() const { return emergencyStopped_; }
   app::RunSpeed speed() const { return speed_; }
@@ -78,6 +91,9 @@ class RunController : public QObject {
   void message(const QString& text);
 
  private:
+  void begin(std::unique_ptr<app::LiveRun> run, drivers::sim::TaskKind task, const QString& label,
+             const app::LiveRunOptions& options);
+  void onRigConnected(const std::vector<std::string>& problems);
   void onParametersChanged(const std::vector<ParameterDifference>& changes);
   void feed(const app::RuntimeEvent& event);
   void finishRun(bool endedNormally);
@@ -88,6 +104,13 @@ class RunController : public QObject {
   ParameterSet& parameters_;
   QTimer timer_;
   std::unique_ptr<app::LiveRun> run_;
+  // A rig being connected: the task, its profile and options, the helper thread.
+  std::unique_ptr<app::HardwareRigTask> pendingRig_;
+  app::HardwareProfile pendingProfile_;
+  app::LiveRunOptions pendingOptions_;
+  QString pendingLabel_;
+  std::thread connectThread_;
+  bool connectCancelled_ = false;
   std::unique_ptr<app::RunMetrics> score_;
   std::shared_ptr<const core::LimitSurfaceCurves> curves_;
   double curvesExponent_ = 0.0;

@@ -22,6 +22,21 @@ EventLogView::EventLogView(EventLog& log, QWidget* parent) : QTableView(parent),
   setColumnWidth(EventLog::EventColumn, 300);
   setColumnWidth(EventLog::GuardColumn, 190);
   setToolTip(QStringLiteral("Click an entry to pause the plots with the cursor at its time"));
+  // An entry that is only text (run started, a device, a score) spans the guard and value
+  // columns, which it leaves empty, so that it reads whole.
+  connect(&log_, &QAbstractItemModel::rowsInserted, this,
+          [this](const QModelIndex&, int first, int last) {
+            for (int row = first; row <= last && row < log_.size(); ++row) {
+              const LogEntry& entry = log_.entry(row);
+              if (entry.kind != LogEntry::Kind::Transition && entry.guard.isEmpty() &&
+                  entry.values.empty()) {
+                setSpan(row, EventLog::EventColumn, 1,
+                        EventLog::ColumnCount - EventLog::EventColumn);
+              }
+            }
+          });
+  connect(&log_, &QAbstractItemModel::modelReset, this, [this] { clearSpans(); });  // (the view
+  // moves its spans itself when the oldest rows go)
   connect(&log_, &QAbstractItemModel::rowsInserted, this, [this] {
     QScrollBar* bar = verticalScrollBar();
     if (bar->value() >= bar->maximum() - 2) scrollToBottom();
