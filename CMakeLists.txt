@@ -26,7 +26,7 @@ find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vs visp_vision visp_klt
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc features2d)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc features2d imgcodecs videoio)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

@@ -46,7 +46,8 @@ endif()
 
 # The libraries below which a target needs no Qt (core, drivers, test support without Qt).
 set(HANDOVER_CORE_LEVEL_LIBRARIES handover_core handover_fsm handover_vision handover_drivers
-  handover_sim handover_sim_camera handover_wsg handover_suntouch handover_allocation_counter benchmark::benchmark)
+  handover_sim handover_sim_camera handover_wsg handover_suntouch handover_camera
+  handover_allocation_counter benchmark::benchmark)
 
 # handover_use_precompiled_headers(TARGET [LEVEL core|app]): TARGET reuses its level's set (tests:
 # the test_ variant). Without LEVEL it is app when any library TARGET links is above the core

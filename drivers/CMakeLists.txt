@@ -1,5 +1,6 @@
 # handover_drivers: the device ports (ports/) and their implementations: sim/ (the simulated
-# world), later replay/ and the hardware drivers. Depends on core only for shared value types.
+# world), sim_camera/, and the hardware drivers wsg/, suntouch/ and camera/. Depends on core only
+# for shared value types.
 add_library(handover_drivers STATIC
   ports/device_status.cpp
 )
@@ -11,3 +12,4 @@ add_subdirectory(sim)
 add_subdirectory(sim_camera)
 add_subdirectory(wsg)
 add_subdirectory(suntouch)
+add_subdirectory(camera)

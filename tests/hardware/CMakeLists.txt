@@ -24,3 +24,10 @@ add_dependencies(test_suntouch_driver suntouch-peer)
 handover_add_gtest(test_hardware_rig SOURCES test_hardware_rig.cpp
   LIBS handover_hardware handover_allocation_counter LABELS realtime)
 add_dependencies(test_hardware_rig wsg-peer suntouch-peer)
+
+# The RGB-D camera ports without a camera: recorded frames of the simulated camera through the
+# folder camera into the vision pipeline, and a V4L2 device that is not there.
+handover_add_gtest(test_camera_folder SOURCES test_camera_folder.cpp
+  LIBS handover_camera handover_sim_camera handover_vision Qt6::Core)
+target_include_directories(test_camera_folder PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/vision)
+add_dependencies(test_camera_folder handover_targets)

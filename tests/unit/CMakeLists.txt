@@ -21,6 +21,7 @@ add_subdirectory(recording)
 add_subdirectory(runtime)
 add_subdirectory(wsg)
 add_subdirectory(suntouch)
+add_subdirectory(camera)
 
 # Study files: grid expansion, runs, shards, fingerprint, messages (app/study).
 handover_add_gtest(test_study_file SOURCES test_study_file.cpp LIBS handover_study)
