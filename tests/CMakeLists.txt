@@ -135,6 +135,7 @@ set(HANDOVER_UI_ARTIFACTS "${CMAKE_CURRENT_BINARY_DIR}/ui/artifacts")
 set(HANDOVER_STUDIO_BINARY_GENEX "$<TARGET_FILE:handover-studio>")
 set(HANDOVER_WSG_PEER_BINARY_GENEX "$<TARGET_FILE:wsg-peer>")
 set(HANDOVER_SUNTOUCH_PEER_BINARY_GENEX "$<TARGET_FILE:suntouch-peer>")
+set(HANDOVER_WORLD_PEER_BINARY_GENEX "$<TARGET_FILE:world-peer>")
 configure_file(support/build_paths.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp.in"
   @ONLY)
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/build_paths.cpp"

@@ -173,7 +173,9 @@ void SunTouchFingertips::run(int index) {
     }
     const TaxelConditioner::Outcome outcome = conditioner.step(volts);
     storeCounters();
-    if (outcome == TaxelConditioner::Outcome::Rejected) continue;
+    // A rejected frame holds the last accepted one (the spike filter's output), published as
+    // this frame's sample: the finger is alive, and a load step the filter holds for its five
+    // frames (10 ms at 500 Hz) must not look like a silent sensor to the controller's watchdog.
     if (outcome == TaxelConditioner::Outcome::Biasing) {
       publishStatus(DeviceStatus::Stale);  // not usable until the bias is taken
       continue;

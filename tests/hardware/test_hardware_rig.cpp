@@ -3,6 +3,8 @@
 // and the same RobotController as on the simulated world running in real time on a WSG peer and
 // two SUNTouch peers (their answers in the recording: the gripper closing on the peer's object,
 // fresh fingertip samples, no safe hold).
+// And a whole R2H handover on devices whose answers come from the simulated world (world-peer):
+// the same machine transitions as the same controller on the simulated world.
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -21,6 +23,7 @@
 #include "peer_process.hpp"
 #include "recording/recording_reader.hpp"
 #include "rig_profile_support.hpp"
+#include "scenario_runner_support.hpp"
 
 namespace handover::app {
 namespace {
@@ -223,5 +226,115 @@ TEST(HardwareRig, TheTickAllocatesNothing) {
   EXPECT_GT(record.robots[0].sensorSequence, 0u);
 }
 
+// A linear fingertip calibration of full rank for the whole-handover test (the shipped examples
+// tie t_x to f_y and t_y to f_x, which no taxel pattern can undo): forces ≈ 1 N/V and torques
+// ≈ 4 mN·m/V per taxel, fixed pseudo-random coefficients.
+QString writeFullRankCalibration(const QTemporaryDir& dir, const QString& name, unsigned seed) {
+  std::ostringstream text;
+  text << "handover-studio fingertip-calibration 1\nfinger " << name.toStdString()
+       << "\nmodel linear\n";
+  const char* rows[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+  unsigned state = seed;
+  for (int r = 0; r < 6; ++r) {
+    text << "row " << rows[r];
+    const double scale = r < 3 ? 1.0 : 0.004;
+    for (int k = 0; k < 25; ++k) {
+      state = state * 1664525u + 1013904223u;
+      const double unit = static_cast<double>(state >> 8) / static_cast<double>(1u << 24);
+      text << ' ' << (r == 2 ? 2.0 * (0.5 + unit) : scale * (2.0 * unit - 1.0));
+    }
+    text << " 0\n";
+  }
+  const QString path = dir.filePath(name + QStringLiteral(".cal"));
+  QFile file(path);
+  EXPECT_TRUE(file.open(QIODevice::WriteOnly));
+  file.write(QByteArray::fromStdString(text.str()));
+  return path;
+}
+
+std::vector<std::string> transitionsOf(const std::vector<RecordedEvent>& events) {
+  std::vector<std::string> out;
+  for (const RecordedEvent& e : events) {
+    if (e.kind == RuntimeEvent::Kind::Transition)
+      out.push_back(e.machine + ": " + e.from + " → " + e.to);
+  }
+  return out;
+}
+
+// The end-to-end rig test: the controller on a WSG and two SUNTouch fingertips whose
+// answers come from the simulated world (world-peer: R2H of object A from holding, in real time)
+// goes through the same machine transitions as the same controller on the simulated world.
+TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {
+  // The reference: the same scenario on the simulated world, in lockstep.
+  const drivers::sim::ScenarioSpec spec = testing::r2hFromHoldingScenario(30.0);
+  const testing::ScenarioRun reference = testing::runScenario(spec, testing::defaultParameters());
+  std::vector<RecordedEvent> referenceEvents;
+  double doneAt = -1.0;
+  for (const RuntimeEvent& e : reference.events) {
+    if (e.kind != RuntimeEvent::Kind::Transition) continue;
+    referenceEvents.push_back(recordedTransition(e.transition, e.robot));
+    if (referenceEvents.back().to == "End") doneAt = e.time;
+  }
+  const std::vector<std::string> expected = transitionsOf(referenceEvents);
+  std::ostringstream simulated;
+  for (const RecordedEvent& e : referenceEvents) {
+    simulated << e.time << " " << e.machine << ": " << e.from << " -> " << e.to << "\n";
+  }
+  ASSERT_GT(doneAt, 0.0) << "the simulated R2H did not end:\n" << simulated.str();
+  ASSERT_GE(expected.size(), 3u);
+
+  QTemporaryDir dir;
+  const QString left = writeFullRankCalibration(dir, QStringLiteral("left"), 7);
+  const QString right = writeFullRankCalibration(dir, QStringLiteral("right"), 11);
+  PeerProcess world(
+      handover::testing::buildWorldPeerBinary(),
+      {"--resources", HANDOVER_RESOURCE_DIR, "--scenario", "h2r_r2h_object_A.json",
+       "--calibrations", left.toStdString(), right.toStdString(), "--initial-grip", "6"});
+  ASSERT_NE(world.port(), 0);
+  std::istringstream devices(world.device());
+  std::string device0, device1;
+  devices >> device0 >> device1;
+  ASSERT_FALSE(device1.empty()) << world.device();
+
+  // The rig as the world holds it: the arm at the world's grasp pose, the controller believing
+  // the object database's friction (what the simulated controller believes too).
+  const drivers::sim::SimWorld start(spec);
+  const drivers::sim::PlanarPose pose = start.plant().gripper(0).pose;
+  const RobotControllerConfig believed = simControllerConfig(spec, 0);
+  QJsonObject json = profileJson(world.port(), device0, device1, doneAt + 2.0);
+  QJsonArray robots = json["robots"].toArray();
+  QJsonObject robot = robots[0].toObject();
+  robot["fingertips"] = QJsonObject{
+      {"kind", "suntouch"},
+      {"devices", QJsonArray{QString::fromStdString(device0), QString::fromStdString(device1)}},
+      {"calibrations", QJsonArray{left, right}}};
+  robot["arm"] = QJsonObject{{"kind", "simulated"},
+                             {"position", QJsonArray{pose.position.x(), pose.position.y()}},
+                             {"angle", pose.angle}};
+  robot["friction"] = QJsonObject{{"mu", believed.mu},
+                                  {"delta", believed.delta},
+                                  {"viscous_per_area", believed.viscousPerArea}};
+  robot["object_width"] = believed.objectWidth;
+  robot["initial_grip"] = 6.0;
+  robots[0] = robot;
+  json["robots"] = robots;
+  const QString profile = writeProfile(dir, json);
+  const QString csv = dir.filePath(QStringLiteral("world.csv"));
+  std::string out, err;
+  ASSERT_EQ(
+      runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout", "20"},
+                  out, err),
+      0)
+      << err << out;
+  const Recording recording = readRecording(csv);
+  const std::vector<std::string> got = transitionsOf(recording.events());
+  std::ostringstream both;
+  for (const std::string& t : expected) both << "  simulated: " << t << "\n";
+  for (const std::string& t : got) both << "  rig:       " << t << "\n";
+  EXPECT_EQ(got, expected) << both.str() << out;
+  for (const TelemetryRecord& record : recording.records) {
+    ASSERT_EQ(record.robots[0].holdReason, 0) << "safe hold at " << record.time << " s\n" << out;
+  }
+}
 }  // namespace
 }  // namespace handover::app

@@ -10,11 +10,12 @@
 
 namespace handover::testing {
 
-const char* buildSourceDir() noexcept;       // <source>
-const char* buildStudioBinary() noexcept;    // <build>/app/handover-studio
-const char* buildUiArtifactsDir() noexcept;  // <build>/tests/ui/artifacts
-const char* buildWsgPeerBinary() noexcept;   // <build>/tests/hardware/wsg-peer
+const char* buildSourceDir() noexcept;           // <source>
+const char* buildStudioBinary() noexcept;        // <build>/app/handover-studio
+const char* buildUiArtifactsDir() noexcept;      // <build>/tests/ui/artifacts
+const char* buildWsgPeerBinary() noexcept;       // <build>/tests/hardware/wsg-peer
 const char* buildSunTouchPeerBinary() noexcept;  // <build>/tests/hardware/suntouch-peer
+const char* buildWorldPeerBinary() noexcept;     // <build>/tests/hardware/world-peer
 
 }  // namespace handover::testing
 
