@@ -13,9 +13,11 @@ add_library(handover_app STATIC
   runtime/tick_task.cpp
   runtime/machine_kind.cpp
   task/sim_handover_task.cpp
+  vision/camera_servo.cpp
   vision/camera_snapshot.cpp
   vision/eye_in_hand.cpp
   vision/object_targets.cpp
+  vision/port_vision_thread.cpp
   vision/sim_vision_stage.cpp
   vision/vision_thread.cpp
 )
@@ -69,7 +71,7 @@ add_library(handover_hardware STATIC
   hardware/hardware_command.cpp
 )
 target_link_libraries(handover_hardware PUBLIC handover_app handover_recording handover_runtime
-  handover_wsg handover_suntouch PRIVATE handover_warnings)
+  handover_wsg handover_suntouch handover_camera PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_hardware)
 
 add_executable(handover-studio main.cpp)

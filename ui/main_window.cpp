@@ -743,7 +743,14 @@ void MainWindow::showHardwareProfile() {
   limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
                                        parameters_->values().pressureExponent));
   cursor_->configure(robots);
-  camera_->setNoCamera(QStringLiteral("No camera on this rig (its profile's camera is \"none\")"));
+  const app::HardwareCameraProfile& rigCamera = profile.robots.front().camera;
+  camera_->setNoCamera(
+      rigCamera.kind == "none"
+          ? QStringLiteral("No camera on this rig (its profile's camera is \"none\")")
+          : QStringLiteral("The rig's camera (%1) feeds the servo; its images are not shown in "
+                           "this view yet — the servo error plot shows what it does")
+                .arg(QString::fromStdString(rigCamera.kind == "uvc" ? rigCamera.colorDevice
+                                                                    : rigCamera.folder)));
   showBanner(QStringLiteral(
                  "Hardware profile %1 (%2): %3. Start connects every device (up to "
                  "%4 s each) and runs in real time; Source ▸ Simulated goes back to the scenarios.")

@@ -18,13 +18,16 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: handover-studio [--headless] --hardware PROFILE [--set key=value ...]\n"
-    "                       [--record FILE] [--connect-timeout S] [--resources DIR]\n"
+    "                       [--record FILE] [--connect-timeout S] [--deadline-miss-limit N]\n"
+    "                       [--resources DIR]\n"
     "\n"
     "  --hardware PROFILE  hardware profile (resources/hardware/*.json): the devices, their\n"
     "                      addresses and limits, Table 1 per robot\n"
     "  --set key=value     override a parameter of resources/parameters.json\n"
     "  --record FILE       record the run (CSV + JSON sidecar)\n"
     "  --connect-timeout S seconds to wait for every device before giving up (default 5)\n"
+    "  --deadline-miss-limit N  missed loop deadlines in a row that put the task in its safe\n"
+    "                      hold (default 5)\n"
     "exit status: 0 ran, 2 usage, configuration error, or a device that did not answer\n";
 
 }  // namespace
@@ -34,6 +37,7 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
   QString profilePath, recordPath, resources = defaultResources;
   std::vector<std::string> assignments;
   double connectTimeout = 5.0;
+  int deadlineMissLimit = WorkerOptions{}.deadlineMissLimit;
   for (int i = 0; i < arguments.size(); ++i) {
     const QString& a = arguments[i];
     const bool hasValue = i + 1 < arguments.size();
@@ -50,6 +54,14 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
       recordPath = arguments[++i];
     } else if (a == QStringLiteral("--resources") && hasValue) {
       resources = arguments[++i];
+    } else if (a == QStringLiteral("--deadline-miss-limit") && hasValue) {
+      bool ok = false;
+      deadlineMissLimit = arguments[++i].toInt(&ok);
+      if (!ok || deadlineMissLimit < 1) {
+        err << "handover-studio: --deadline-miss-limit wants a whole number ≥ 1, got \""
+            << arguments[i].toStdString() << "\"\n";
+        return 2;
+      }
     } else if (a == QStringLiteral("--connect-timeout") && hasValue) {
       bool ok = false;
       connectTimeout = arguments[++i].toDouble(&ok);
@@ -106,6 +118,7 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
   WorkerOptions options;
   options.rate = parameters.loopRate;
   options.mode = LoopMode::RealTime;
+  options.deadlineMissLimit = deadlineMissLimit;
   Worker worker(*rig, options);
   worker.publishParameters(parameters, 1);
   worker.start();

@@ -110,16 +110,53 @@ HardwareProfile parseHardwareProfile(const QJsonObject& json, const QString& fil
           QDir::cleanPath(folder.absoluteFilePath(calibrations.at(k).toString())).toStdString();
     }
 
-    robot.camera = r.has(QStringLiteral("camera")) ? choice(r, QStringLiteral("camera"), {"none"})
-                                                   : std::string("none");
     const bool needsCamera = profile.task == "h2r" || (profile.task == "r2r" && i == 0);
-    if (needsCamera) {
+    if (r.has(QStringLiteral("camera")) && r.object().value(QStringLiteral("camera")).isObject()) {
+      const JsonFields c = r.child(QStringLiteral("camera"));
+      c.rejectUnknownKeys({"kind", "color_device", "depth_device", "calibration", "frame_rate",
+                           "folder", "paced", "target", "stale_after"});
+      HardwareCameraProfile& camera = robot.camera;
+      camera.kind = choice(c, QStringLiteral("kind"), {"none", "uvc", "folder"});
+      const auto path = [&](const char* key) {
+        const std::string value = c.string(QString::fromLatin1(key));
+        if (value.empty())
+          c.fail(QString::fromLatin1(key), QStringLiteral("is empty; give a path"));
+        return QDir::cleanPath(folder.absoluteFilePath(QString::fromStdString(value)))
+            .toStdString();
+      };
+      if (camera.kind == "uvc") {
+        camera.colorDevice = c.string(QStringLiteral("color_device"));
+        if (camera.colorDevice.empty()) {
+          c.fail(QStringLiteral("color_device"), QStringLiteral("is empty; give a video node"));
+        }
+        if (c.has(QStringLiteral("depth_device")))
+          camera.depthDevice = c.string(QStringLiteral("depth_device"));
+        camera.calibration = path("calibration");
+        camera.frameRate = c.optionalNumber(QStringLiteral("frame_rate"), 1.0, 120.0, 30.0);
+      } else if (camera.kind == "folder") {
+        camera.folder = path("folder");
+        camera.paced = c.optionalBoolean(QStringLiteral("paced"), true);
+      }
+      if (camera.kind != "none") {
+        camera.target = path("target");
+        camera.staleAfter = c.optionalNumber(QStringLiteral("stale_after"), 0.01, 5.0, 0.2);
+        if (i != 0 || !needsCamera) {
+          c.fail(QStringLiteral("kind"),
+                 QStringLiteral("is \"") + QString::fromStdString(camera.kind) +
+                     QStringLiteral("\", but only robots[0] servos by camera, and only in \"h2r\" "
+                                    "and as the r2r receiver; use \"none\""));
+        }
+      }
+    } else if (r.has(QStringLiteral("camera"))) {
+      choice(r, QStringLiteral("camera"), {"none"});  // the short form
+    }
+    if (needsCamera && robot.camera.kind == "none") {
       r.fail(QStringLiteral("camera"),
              QStringLiteral("is \"none\", but robot ") + QString::number(i) +
                  QStringLiteral(" servos to its grasp by camera in task \"") +
                  QString::fromStdString(profile.task) +
-                 QStringLiteral("\": this build has no RGB-D camera driver yet (issue 14), so "
-                                "only \"r2h\" and the r2r giver run on hardware"));
+                 QStringLiteral("\": give {\"kind\": \"uvc\", …} or {\"kind\": \"folder\", …} "
+                                "with the grasp's target image"));
     }
 
     const JsonFields a = r.child(QStringLiteral("arm"));

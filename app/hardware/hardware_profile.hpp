@@ -30,6 +30,19 @@ struct HardwareFingertipsProfile {
   std::array<std::string, 2> calibrations;  // calibration file per finger (absolute)
 };
 
+struct HardwareCameraProfile {
+  // "none"; "uvc": a V4L2 camera (drivers/camera/uvc_rgbd_camera.hpp); "folder": recorded
+  // frames played back as the camera (drivers/camera/frame_folder.hpp).
+  std::string kind = "none";
+  std::string colorDevice, depthDevice;  // uvc: video nodes (depth "" → no depth)
+  std::string calibration;               // uvc: rgbd_calibration.hpp file (absolute)
+  double frameRate = 30.0;               // uvc: Hz asked of the streams
+  std::string folder;                    // folder: the recorded frames (absolute)
+  bool paced = true;                     // folder: at their recorded times
+  std::string target;       // the grasp's target image (.hvt, absolute): what the servo goes to
+  double staleAfter = 0.2;  // s: an output older than this is not used (the arm stops)
+};
+
 struct HardwareArmProfile {
   // "simulated": a simulated arm at a start pose in the handover plane (no arm driver is in
   // this build yet; the rig tests use one).
@@ -42,7 +55,7 @@ struct HardwareRobotProfile {
   std::string robot;  // "iiwa", "sia5f": the name the telemetry and the sidecar carry
   HardwareGripperProfile gripper;
   HardwareFingertipsProfile fingertips;
-  std::string camera = "none";  // the only kind this build has (no RGB-D driver yet)
+  HardwareCameraProfile camera;  // the eye-in-hand camera of a robot that servos (robots[0])
   HardwareArmProfile arm;
   // Table 1 for this robot's fingertips on the object (what its controller believes).
   double mu = 0.85, delta = 1.83e-3, viscousPerArea = 3.47e8, sigma1 = 0.0;
@@ -54,7 +67,8 @@ struct HardwareProfile {
   QString file;
   std::string name;
   std::string description;
-  std::string task;        // "r2h", "h2r", "r2r" (a camera is needed for h2r and the r2r receiver)
+  std::string task;        // "r2h", "h2r", "r2r" (robots[0] needs a camera in h2r and as the r2r
+                           // receiver)
   double duration = 60.0;  // s
   std::vector<HardwareRobotProfile> robots;
 };

@@ -3,6 +3,11 @@
 
 #include <thread>
 
+#include "drivers/camera/frame_folder.hpp"
+#include "drivers/camera/uvc_rgbd_camera.hpp"
+#include "vision/camera_servo.hpp"
+#include "vision/eye_in_hand.hpp"
+
 namespace handover::app {
 namespace {
 
@@ -108,20 +113,77 @@ HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
     robot.controller = std::make_unique<RobotController>(
         index, curves, parameters, rigControllerConfig(profile, index), *robot.fingertips,
         *robot.gripper, *robot.arm);
+
+    robot.camera = spec.camera;
+    if (spec.camera.kind != "none") {
+      robot.cameraName =
+          "robot " + std::to_string(index) + " camera " +
+          (spec.camera.kind == "uvc" ? spec.camera.colorDevice : "folder " + spec.camera.folder);
+      try {
+        robot.target = core::loadTargetImage(spec.camera.target);
+      } catch (const std::exception& error) {
+        throw ConfigError(profile.file.toStdString() + ": robots[" + std::to_string(index) +
+                          "].camera.target: " + error.what());
+      }
+      robot.gripperFromCamera = gripperFromCamera();
+      cameraPipeline_ = cameraServoPipelineConfig(parameters, robot.gripperFromCamera);
+    }
   }
+}
+
+std::string HardwareRigTask::openCamera(Robot& robot) {
+  std::unique_ptr<drivers::RgbdCameraPort> port;
+  drivers::camera::PinholeIntrinsics size;
+  try {
+    if (robot.camera.kind == "uvc") {
+      drivers::camera::UvcCameraOptions options;
+      options.colorDevice = robot.camera.colorDevice;
+      options.depthDevice = robot.camera.depthDevice;
+      options.calibration = robot.camera.calibration;
+      options.frameRate = robot.camera.frameRate;
+      auto uvc = std::make_unique<drivers::camera::UvcRgbdCamera>(options);
+      if (const std::string problem = uvc->open(); !problem.empty()) return problem;
+      size = drivers::camera::RgbdCalibration::load(options.calibration).color;
+      port = std::move(uvc);
+    } else {
+      auto folder =
+          std::make_unique<drivers::camera::FolderCamera>(robot.camera.folder, robot.camera.paced);
+      if (folder->frameCount() == 0) return robot.camera.folder + ": no frames";
+      size = folder->calibration().color;
+      port = std::move(folder);
+    }
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  const unsigned width = robot.target.color.getWidth(), height = robot.target.color.getHeight();
+  if (static_cast<unsigned>(size.width) != width || static_cast<unsigned>(size.height) != height) {
+    return "its images are " + std::to_string(size.width) + " × " + std::to_string(size.height) +
+           " pixels, the target image " + robot.camera.target + " is " + std::to_string(width) +
+           " × " + std::to_string(height);
+  }
+  robot.vision = std::make_unique<PortVisionThread>(std::move(port), robot.target, cameraPipeline_);
+  robot.vision->start();
+  return {};
 }
 
 HardwareRigTask::~HardwareRigTask() {
   for (Robot& robot : robots_) {
+    if (robot.vision) robot.vision->stop();
     robot.gripper->stop();
     robot.fingertips->stop();
   }
 }
 
 std::vector<std::string> HardwareRigTask::connect(double timeout) {
+  std::vector<std::string> problems;
   for (Robot& robot : robots_) {
     robot.gripper->start();
     robot.fingertips->start();
+    if (robot.camera.kind != "none" && !robot.vision) {
+      if (const std::string problem = openCamera(robot); !problem.empty()) {
+        problems.push_back(robot.cameraName + ": " + problem);
+      }
+    }
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
   const auto allAnswered = [this] {
@@ -134,7 +196,6 @@ std::vector<std::string> HardwareRigTask::connect(double timeout) {
   while (!allAnswered() && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::vector<std::string> problems;
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.1f s", timeout);
   for (const Robot& robot : robots_) {
@@ -180,6 +241,15 @@ std::vector<std::string> HardwareRigTask::deviceReport() const {
                     c.rejected, c.corrupt, c.timeouts);
       lines.emplace_back(text);
     }
+    if (robot.vision) {
+      const PortVisionCounters c = robot.vision->counters();
+      std::snprintf(text, sizeof text, "%s: %s, %llu frames, %llu through the pipeline, %llu failed",
+                    robot.cameraName.c_str(), drivers::deviceStatusName(c.status),
+                    static_cast<unsigned long long>(c.frames),
+                    static_cast<unsigned long long>(c.processed),
+                    static_cast<unsigned long long>(c.failed));
+      lines.emplace_back(std::string(text) + (c.lastError.empty() ? "" : " (" + c.lastError + ")"));
+    }
   }
   return lines;
 }
@@ -212,11 +282,19 @@ void HardwareRigTask::tick(const TickContext& context, TelemetryRecord& record) 
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& robot = robots_[i];
     ControllerTickInputs inputs = ControllerTickInputs::of(time_, context, operatorState_);
+    if (robot.vision) {
+      if (!visionOriginSet_) robot.vision->setOrigin(start_);  // the clock of this run
+      applyCameraServo(robot.vision->latestOutput(), time_, robot.camera.staleAfter,
+                       robot.controller->cameraServoing(), robot.arm->state().pose,
+                       robot.gripperFromCamera, inputs, record.robots[i], robot.visionStaleTicks);
+    }
     ControllerEvents events;
     robot.controller->step(inputs, record.robots[i], events);
     for (int k = 0; k < events.count; ++k) publishEvent(events.events[k]);
+    if (robot.vision) robot.vision->setFramesWanted(robot.controller->cameraServoing());
     robot.arm->step(time_, context.period);
   }
+  visionOriginSet_ = true;
 }
 
 }  // namespace handover::app

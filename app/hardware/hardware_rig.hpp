@@ -1,8 +1,10 @@
 // The hardware rig as a world backend: the devices a hardware profile names (WSG grippers through
-// drivers/wsg, SUNTouch fingertips through drivers/suntouch, a simulated arm until an arm driver
-// exists) behind the ports, one RobotController per robot on them — the class the simulated world
-// runs — ticked in real time by the worker. It has no truth: telemetry holds what the controller
-// measured and decided. Devices are started and checked by name (connect()) before a task runs.
+// drivers/wsg, SUNTouch fingertips through drivers/suntouch, the eye-in-hand RGB-D camera of a
+// robot that servos through drivers/camera with its own vision thread, a simulated arm until an
+// arm driver exists) behind the ports, one RobotController per robot on them — the class the
+// simulated world runs — ticked in real time by the worker. It has no truth: telemetry holds what
+// the controller measured and decided. Devices are started and checked by name (connect()) before a
+// task runs.
 #pragma once
 
 #include <chrono>
@@ -18,6 +20,7 @@
 #include "hardware/hardware_profile.hpp"
 #include "recording/recording_format.hpp"
 #include "runtime/tick_task.hpp"
+#include "vision/port_vision_thread.hpp"
 
 namespace handover::app {
 
@@ -41,8 +44,9 @@ class HardwareRigTask : public TickTask {
   ~HardwareRigTask() override;
 
   // Starts every device's driver and waits up to `timeout` s for each to answer (gripper: its
-  // first fast-mode exchange; fingertips: a frame with the bias taken). One line per device that
-  // did not, naming the robot, the device and why; empty when all answered.
+  // first fast-mode exchange; fingertips: a frame with the bias taken; a camera: opened, its
+  // images the target's size). One line per device that did not, naming the robot, the device
+  // and why; empty when all answered.
   std::vector<std::string> connect(double timeout);
   // One line per device with its state, for the operator ("robot 0 gripper WSG-50 at …: ok").
   std::vector<std::string> deviceReport() const;
@@ -66,13 +70,23 @@ class HardwareRigTask : public TickTask {
     std::unique_ptr<drivers::suntouch::SunTouchFingertips> fingertips;
     std::unique_ptr<drivers::sim::ArmModel> arm;
     std::unique_ptr<RobotController> controller;
+    // robots[0]'s eye-in-hand camera when it servos (H2R, R2R receiver): opened by connect().
+    std::string cameraName;
+    HardwareCameraProfile camera;
+    core::TargetImage target;
+    Eigen::Isometry3d gripperFromCamera = Eigen::Isometry3d::Identity();
+    std::unique_ptr<PortVisionThread> vision;
+    std::uint32_t visionStaleTicks = 0;
   };
+  std::string openCamera(Robot& robot);
 
   HardwareProfile profile_;
   std::vector<Robot> robots_;
   std::uint32_t parameterVersion_ = 0;
   OperatorState operatorState_;
   bool started_ = false;
+  bool visionOriginSet_ = false;
+  core::VisionPipelineConfig cameraPipeline_;
   std::chrono::steady_clock::time_point start_;
   double time_ = 0.0;
 };

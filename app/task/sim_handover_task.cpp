@@ -7,6 +7,7 @@
 #include <string>
 
 #include "build_folders.hpp"
+#include "vision/camera_servo.hpp"
 #include "vision/object_targets.hpp"
 #include "vision/target_image.hpp"
 
@@ -15,12 +16,6 @@ namespace {
 
 using drivers::DeviceStatus;
 namespace sim = drivers::sim;
-
-sim::PlanarPose planarPose(const Eigen::Isometry3d& pose) {
-  const Eigen::Matrix3d r = sim::worldFromPlane().transpose() * pose.linear();
-  const Eigen::Vector3d p = sim::worldFromPlane().transpose() * pose.translation();
-  return {sim::Vector2(p.x(), p.y()), std::atan2(r(1, 0), r(0, 0))};
-}
 
 // robots[0]'s camera (H2R robot, R2R receiver): the object's textured shape, the target image of
 // robots[0]'s grasp (rendered at build time by handover_make_object_targets: each object's default
@@ -33,16 +28,14 @@ std::unique_ptr<SimVisionStage> makeVisionStage(const sim::ScenarioSpec& scenari
       options.targetDirectory.empty() ? std::string(buildTargetDir()) : options.targetDirectory;
   const std::string targetPath = targetImagePathFor(scenario, directory);
   SimVisionOptions vision = options.vision;
-  vision.pipeline.trajectoryDuration = parameters.servoTrajectoryTime;  // t_f, Eq. 5
-  vision.pipeline.gain = parameters.servoGain;                          // λ, Eq. 4
-  vision.pipeline.epsilon = parameters.servoTolerance;                  // ε_v, Eq. 7
+  const core::VisionPipelineConfig servo =
+      cameraServoPipelineConfig(parameters, gripperFromCamera(vision.mount));
+  vision.pipeline.trajectoryDuration = servo.trajectoryDuration;
+  vision.pipeline.gain = servo.gain;
+  vision.pipeline.epsilon = servo.epsilon;
+  vision.pipeline.twistBasis = servo.twistBasis;
+  vision.pipeline.errorNorm = servo.errorNorm;
   vision.camera.seed = static_cast<std::uint32_t>(scenario.seed * 2654435761u + 17u);
-  // The planar arm moves the camera in three directions only: Eq. 4 solves for those (instead
-  // of projecting a six-DoF twist, whose out-of-plane part would pull the in-plane motion off
-  // the grasp), and the grasp guard reads the part of ‖e‖ those motions can reduce — the rest
-  // is the fit's out-of-plane estimation error, which no planar motion removes.
-  vision.pipeline.twistBasis = planarCameraTwistBasis(gripperFromCamera(vision.mount));
-  vision.pipeline.errorNorm = core::ServoErrorNorm::ReachableRms;
   core::TargetExpectation expected;
   expected.width = vision.camera.width;
   expected.height = vision.camera.height;
@@ -206,28 +199,9 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   // (SPEC §4), its Eq. 4 twist turned into the gripper's planar twist; a missing, stale or lost
   // output is no servo (the FSM stops the arm and does not close).
   if (index == visionRobot_) {
-    const core::VisionOutput& vision = vision_->latestOutput();  // triple buffer: no allocation
-    const bool fresh = vision.frameCount > 0 && now - vision.stamp <= visionStaleLimit_;
-    inputs.servoAvailable = fresh && !vision.objectLost;
-    inputs.servoErrorNorm = vision.errorNorm;
-    inputs.servoTrajectoryEnded = vision.trajectoryEnded;
-    if (inputs.servoAvailable) {
-      const sim::PlanarPose pose = planarPose(world_.arm(index).state().pose);
-      const sim::PlanarTwist twist =
-          gripperTwistFromCamera(vision.twist, pose.angle, vision_->gripperFromCamera());
-      inputs.servoTwist << sim::worldFromPlane() *
-                               Eigen::Vector3d(twist.linear.x(), twist.linear.y(), 0.0),
-          sim::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, twist.angular);
-    }
-    out.visionFrames = vision.frameCount;
-    out.visionStamp = vision.stamp;
-    out.visionGraspReached = inputs.servoAvailable && vision.graspReached;
-    // While the servo needs the camera, an output too old to use — or none by the time one is
-    // due — is a counted, visible condition, not a silent stop: a slow vision thread (a loaded
-    // machine in real time) shows here.
-    out.visionStale = controller.cameraServoing() && !fresh && now > visionStaleLimit_;
-    if (out.visionStale) ++visionStaleTicks_;
-    out.visionStaleTicks = visionStaleTicks_;
+    applyCameraServo(vision_->latestOutput(), now, visionStaleLimit_, controller.cameraServoing(),
+                     world_.arm(index).state().pose, vision_->gripperFromCamera(), inputs, out,
+                     visionStaleTicks_);
   }
 
   ControllerEvents events;

@@ -45,7 +45,7 @@ class FolderCamera final : public RgbdCameraPort {
 
   std::size_t frameCount() const { return entries_.size(); }
   const FolderCameraCounters& counters() const { return counters_; }
-  const std::string& lastError() const { return lastError_; }
+  std::string lastError() const override { return lastError_; }
   const RgbdCalibration& calibration() const { return registration_.calibration(); }
 
  private:

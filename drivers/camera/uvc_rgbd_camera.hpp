@@ -49,7 +49,7 @@ class UvcRgbdCamera final : public RgbdCameraPort {
   bool grab(RgbdFrame& frame) override;
 
   const UvcCameraCounters& counters() const { return counters_; }
-  const std::string& lastError() const { return lastError_; }
+  std::string lastError() const override { return lastError_; }
 
  private:
   std::string openDevice(cv::VideoCapture& capture, const std::string& device, bool depth);

@@ -8,6 +8,7 @@
 #include <visp3/core/vpRGBa.h>
 
 #include <cstdint>
+#include <string>
 
 #include "drivers/ports/device_status.hpp"
 
@@ -17,7 +18,7 @@ struct RgbdFrame {
   double stamp = 0.0;  // s
   std::uint32_t sequence = 0;
   vpImage<vpRGBa> color;
-  vpImage<float> depth;  // m along the optical axis, aligned to colour; 0 = no depth
+  vpImage<float> depth;           // m along the optical axis, aligned to colour; 0 = no depth
   vpCameraParameters intrinsics;  // pinhole, no distortion
   DeviceStatus status = DeviceStatus::Ok;
 };
@@ -28,6 +29,9 @@ class RgbdCameraPort {
   // Blocks until the next frame (or the port's timeout) and fills `frame`; false on timeout or
   // a device fault (frame.status says which).
   virtual bool grab(RgbdFrame& frame) = 0;
+  // Why the last grab() failed, naming the device or file ("" when it did not fail or the port
+  // has nothing to say). Read by the thread that calls grab().
+  virtual std::string lastError() const { return {}; }
 };
 
 }  // namespace handover::drivers

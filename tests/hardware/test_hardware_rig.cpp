@@ -17,6 +17,7 @@
 
 #include "allocation_counter.hpp"
 #include "build_paths.hpp"
+#include "drivers/camera/frame_folder.hpp"
 #include "hardware/hardware_command.hpp"
 #include "hardware/hardware_profile.hpp"
 #include "hardware/hardware_rig.hpp"
@@ -24,6 +25,8 @@
 #include "recording/recording_reader.hpp"
 #include "rig_profile_support.hpp"
 #include "scenario_runner_support.hpp"
+#include "vision/eye_in_hand.hpp"
+#include "vision/object_targets.hpp"
 
 namespace handover::app {
 namespace {
@@ -73,6 +76,17 @@ TEST(HardwareProfile, EveryMistakeIsNamedWithWhatIsAllowed) {
   QJsonObject json = good;
   json["task"] = "h2r";
   expectProfileError(json, "servos to its grasp by camera in task \"h2r\"");
+  expectProfileError(
+      withRobot(json, nullptr, "camera",
+                QJsonObject{{"kind", "uvc"}, {"color_device", "/dev/video4"}, {"target", "a.hvt"}}),
+      "robots[0].camera.calibration");
+  expectProfileError(withRobot(json, nullptr, "camera", QJsonObject{{"kind", "kinect"}}),
+                     "robots[0].camera.kind");
+  // In r2h the robot starts holding: no servo, so no camera.
+  expectProfileError(
+      withRobot(good, nullptr, "camera",
+                QJsonObject{{"kind", "folder"}, {"folder", "frames"}, {"target", "a.hvt"}}),
+      "only robots[0] servos by camera, and only in \"h2r\" and as the r2r receiver");
   expectProfileError(withRobot(good, "gripper", "address", ""), "robots[0].gripper.address");
   QJsonObject limits =
       good["robots"].toArray()[0].toObject()["gripper"].toObject()["limits"].toObject();
@@ -102,6 +116,11 @@ TEST(HardwareProfile, AMissingCalibrationFileIsNamedWhenTheRigIsBuilt) {
         << error.what();
   }
 }
+
+// The rig tests run the task on the wall clock beside other tests: a loaded machine misses loop
+// deadlines, and the worker's watchdog (tested in test_worker) would hold the object for it. Here
+// the devices and the controller are under test, so a hold must come from them alone.
+const QString kTolerantLoop = QStringLiteral("1000000");
 
 int runHardware(const QStringList& arguments, std::string& out, std::string& err) {
   std::ostringstream o, e;
@@ -148,10 +167,10 @@ TEST(HardwareCommand, TheControllerRunsOnTheDevicesAndRecordsWhatTheyAnswered) {
       writeProfile(dir, profileJson(gripper.port(), left.device(), right.device(), 1.5));
   const QString csv = dir.filePath(QStringLiteral("rig.csv"));
   std::string out, err;
-  ASSERT_EQ(
-      runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout", "20"},
-                  out, err),
-      0)
+  ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
+                         "20", "--deadline-miss-limit", kTolerantLoop},
+                        out, err),
+            0)
       << err << out;
   EXPECT_NE(
       out.find("robot 0 gripper WSG-50 at 127.0.0.1:" + std::to_string(gripper.port()) + ": ok"),
@@ -186,8 +205,10 @@ TEST(HardwareCommand, ALostGripperIsASafeHoldThatKeepsTheGrip) {
       writeProfile(dir, profileJson(gripper.port(), left.device(), right.device(), 2.0));
   const QString csv = dir.filePath(QStringLiteral("rig.csv"));
   std::string out, err;
-  ASSERT_EQ(
-      runHardware({"--hardware", profile, "--record", csv, "--connect-timeout", "20"}, out, err), 0)
+  ASSERT_EQ(runHardware({"--hardware", profile, "--record", csv, "--connect-timeout", "20",
+                         "--deadline-miss-limit", kTolerantLoop},
+                        out, err),
+            0)
       << err << out;
   EXPECT_NE(out.find("safe hold, robot 0: "), std::string::npos) << out;
   const Recording recording = readRecording(csv);
@@ -321,10 +342,10 @@ TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {
   const QString profile = writeProfile(dir, json);
   const QString csv = dir.filePath(QStringLiteral("world.csv"));
   std::string out, err;
-  ASSERT_EQ(
-      runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout", "20"},
-                  out, err),
-      0)
+  ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
+                         "20", "--deadline-miss-limit", kTolerantLoop},
+                        out, err),
+            0)
       << err << out;
   const Recording recording = readRecording(csv);
   const std::vector<std::string> got = transitionsOf(recording.events());
@@ -335,6 +356,115 @@ TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {
   for (const TelemetryRecord& record : recording.records) {
     ASSERT_EQ(record.robots[0].holdReason, 0) << "safe hold at " << record.time << " s\n" << out;
   }
+}
+
+// An H2R rig whose eye-in-hand camera is a folder of recorded frames (the simulated camera's view
+// of object A from the H2R start): the rig opens it and names it, its vision thread runs the
+// pipeline on the frames, the servo moves the (simulated) arm while the outputs are fresh, and
+// once the folder has ended they go stale: counted and shown, the arm stopped, no safe hold.
+TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
+  const drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
+  const drivers::sim::SimWorld start(spec);
+  const drivers::sim::PlanarPose gripper = start.plant().gripper(0).pose;
+  const drivers::sim::PlanarPose object = start.plant().objectPose();
+  drivers::SimRgbdCamera camera(
+      simulatedObject(spec.object.id, Eigen::Vector3d(spec.object.extent.x(),
+                                                      spec.object.extent.y(), spec.object.width)),
+      eyeInHandCameraConfig());
+  const vpHomogeneousMatrix cMo = cameraFromObject(gripper, object, gripperFromCamera());
+  QTemporaryDir dir;
+  const std::string folder = dir.filePath(QStringLiteral("frames")).toStdString();
+  {
+    drivers::camera::FrameFolderWriter writer(folder);
+    drivers::RgbdFrame frame;
+    for (int k = 0; k < 36; ++k) {  // 1.2 s at 30 Hz
+      camera.render(cMo, frame);
+      frame.stamp = k / 30.0;
+      frame.sequence = static_cast<std::uint32_t>(k);
+      writer.append(frame);
+    }
+  }
+  PeerProcess wsg(handover::testing::buildWsgPeerBinary(), {});
+  PeerProcess left(handover::testing::buildSunTouchPeerBinary(), {});
+  PeerProcess right(handover::testing::buildSunTouchPeerBinary(), {});
+  ASSERT_NE(wsg.port(), 0);
+  QJsonObject json = profileJson(wsg.port(), left.device(), right.device(), 2.5);
+  json["task"] = "h2r";
+  QJsonArray robots = json["robots"].toArray();
+  QJsonObject robot = robots[0].toObject();
+  robot["arm"] = QJsonObject{{"kind", "simulated"},
+                             {"position", QJsonArray{gripper.position.x(), gripper.position.y()}},
+                             {"angle", gripper.angle}};
+  robot["camera"] = QJsonObject{
+      {"kind", "folder"},
+      {"folder", QString::fromStdString(folder)},
+      {"target", QString::fromStdString(targetImagePathFor(spec, HANDOVER_TARGET_DIR))}};
+  robot.remove("initial_grip");
+  robots[0] = robot;
+  json["robots"] = robots;
+  const QString profile = writeProfile(dir, json);
+
+  // A folder that is not there is named, and nothing starts.
+  QJsonObject absent = json;
+  QJsonArray absentRobots = absent["robots"].toArray();
+  QJsonObject absentRobot = absentRobots[0].toObject();
+  QJsonObject absentCamera = absentRobot["camera"].toObject();
+  absentCamera["folder"] = dir.filePath(QStringLiteral("no-frames"));
+  absentRobot["camera"] = absentCamera;
+  absentRobots[0] = absentRobot;
+  absent["robots"] = absentRobots;
+  QTemporaryDir other;
+  std::string out, err;
+  EXPECT_EQ(
+      runHardware({"--hardware", writeProfile(other, absent), "--connect-timeout", "20"}, out, err),
+      2);
+  EXPECT_NE(err.find("robot 0 camera folder " +
+                     dir.filePath(QStringLiteral("no-frames")).toStdString() + ": "),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("camera.cal: cannot open the camera calibration"), std::string::npos) << err;
+
+  const QString csv = dir.filePath(QStringLiteral("h2r.csv"));
+  ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
+                         "20", "--deadline-miss-limit", kTolerantLoop},
+                        out, err),
+            0)
+      << err << out;
+  // Opened at connect (no frame taken before the task starts), played to its end during the run.
+  EXPECT_NE(out.find("robot 0 camera folder " + folder + ": ok, 0 frames"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("robot 0 camera folder " + folder + ": disconnected, 36 frames"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("the end of the recorded frames (36)"), std::string::npos) << out;
+  const Recording recording = readRecording(csv);
+  ASSERT_FALSE(recording.records.empty());
+  const RobotTelemetry& first = recording.records.front().robots[0];
+  std::uint32_t frames = 0;
+  double movedWhileFresh = 0.0, lastFreshX = first.armPosition[0],
+         lastFreshZ = first.armPosition[2];
+  bool staleAtEnd = false;
+  for (const TelemetryRecord& record : recording.records) {
+    const RobotTelemetry& r = record.robots[0];
+    ASSERT_EQ(r.holdReason, 0) << "safe hold at " << record.time << " s";
+    EXPECT_EQ(r.machine, static_cast<std::uint8_t>(MachineKind::H2R));
+    frames = std::max(frames, r.visionFrames);
+    if (!r.visionStale) {
+      movedWhileFresh =
+          std::max(movedWhileFresh, std::hypot(r.armPosition[0] - first.armPosition[0],
+                                               r.armPosition[2] - first.armPosition[2]));
+      lastFreshX = r.armPosition[0];
+      lastFreshZ = r.armPosition[2];
+    }
+    staleAtEnd = r.visionStale;
+  }
+  EXPECT_GE(frames, 20u) << "the pipeline ran on the recorded frames";
+  EXPECT_GT(movedWhileFresh, 1e-3) << "the servo moved the arm";
+  const RobotTelemetry& last = recording.records.back().robots[0];
+  EXPECT_TRUE(staleAtEnd) << "the folder ended: its outputs went stale";
+  EXPECT_GT(last.visionStaleTicks, 100u);
+  EXPECT_NEAR(last.armPosition[0], lastFreshX, 2e-3) << "the arm stops without vision";
+  EXPECT_NEAR(last.armPosition[2], lastFreshZ, 2e-3);
 }
 }  // namespace
 }  // namespace handover::app

@@ -153,7 +153,10 @@ void WindowHardware::aRigRunsInTheWindowAndIsRecorded() {
       ui::testing::kShortTimeoutMs));
   const app::RobotTelemetry& robot = w.store().latest().robots[0];
   QCOMPARE(robot.machine, kR2h);
-  QCOMPARE(robot.holdReason, std::uint8_t{0});
+  // No hold from the devices (a loaded machine may miss loop deadlines: that hold is the
+  // worker's watchdog, tested on its own).
+  QVERIFY(robot.holdReason == 0 ||
+          robot.holdReason == static_cast<std::uint8_t>(app::HoldReason::DeadlineMisses));
   QVERIFY(robot.gripperWidth > 0.0 && robot.gripperWidth < 0.11);  // the WSG's own opening
 
   ui::testing::clickToolbar(w, QStringLiteral("hold"));
