@@ -5,6 +5,8 @@
 #include <QFileInfo>
 #include <cmath>
 
+#include "build_folders.hpp"
+
 namespace handover::app {
 namespace {
 
@@ -138,7 +140,19 @@ HardwareProfile parseHardwareProfile(const QJsonObject& json, const QString& fil
         camera.paced = c.optionalBoolean(QStringLiteral("paced"), true);
       }
       if (camera.kind != "none") {
-        camera.target = path("target");
+        // A path (from the profile's folder), or the name of one of the build's target images
+        // (handover_make_object_targets: object_A.hvt, …).
+        const std::string target = c.string(QStringLiteral("target"));
+        if (target.empty())
+          c.fail(QStringLiteral("target"),
+                 QStringLiteral("is empty; give the grasp's target image"));
+        const QString relative = folder.absoluteFilePath(QString::fromStdString(target));
+        const bool bareName = target.find('/') == std::string::npos;
+        camera.target = !QFileInfo::exists(relative) && bareName
+                            ? QDir(QString::fromUtf8(buildTargetDir()))
+                                  .filePath(QString::fromStdString(target))
+                                  .toStdString()
+                            : QDir::cleanPath(relative).toStdString();
         camera.staleAfter = c.optionalNumber(QStringLiteral("stale_after"), 0.01, 5.0, 0.2);
         if (i != 0 || !needsCamera) {
           c.fail(QStringLiteral("kind"),

@@ -70,6 +70,21 @@ TEST(HardwareProfile, TheShippedExampleLoads) {
   EXPECT_TRUE(QFile::exists(QString::fromStdString(profile.robots[0].fingertips.calibrations[1])));
 }
 
+TEST(HardwareProfile, TheShippedH2rExampleNamesItsCameraAndTarget) {
+  const HardwareProfile profile =
+      loadHardwareProfile(QString::fromUtf8(HANDOVER_SOURCE_DIR) +
+                          QStringLiteral("/resources/hardware/lab_h2r_iiwa_d435.json"));
+  ASSERT_EQ(profile.robots.size(), 1u);
+  const HardwareCameraProfile& camera = profile.robots[0].camera;
+  EXPECT_EQ(camera.kind, "uvc");
+  EXPECT_EQ(camera.depthDevice, "/dev/video2");
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(camera.calibration))) << camera.calibration;
+  // A bare name is one of the build's target images.
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(camera.target))) << camera.target;
+  // The rig loads them (the calibration file and the target image) without opening a device.
+  EXPECT_NO_THROW(HardwareRigTask(profile, core::ControlParameters{}));
+}
+
 TEST(HardwareProfile, EveryMistakeIsNamedWithWhatIsAllowed) {
   const QJsonObject good = profileJson(1000, "/dev/ttyUSB0", "/dev/ttyUSB1");
   EXPECT_NO_THROW(parseHardwareProfile(good, QStringLiteral("rig.json")));
