@@ -24,7 +24,8 @@ constexpr const char* kUsage =
     "  --hardware PROFILE  hardware profile (resources/hardware/*.json): the devices, their\n"
     "                      addresses and limits, Table 1 per robot\n"
     "  --set key=value     override a parameter of resources/parameters.json\n"
-    "  --record FILE       record the run (CSV + JSON sidecar)\n"
+    "  --record FILE       record the run (CSV + JSON sidecar; a camera's frames in\n"
+    "                      FILE without .csv + .frames/, which a folder camera replays)\n"
     "  --connect-timeout S seconds to wait for every device before giving up (default 5)\n"
     "  --deadline-miss-limit N  missed loop deadlines in a row that put the task in its safe\n"
     "                      hold (default 5)\n"
@@ -94,6 +95,14 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
   } catch (const std::exception& error) {
     err << "handover-studio: " << error.what() << "\n";
     return 2;
+  }
+  if (!recordPath.isEmpty()) {
+    try {
+      rig->recordCameraFrames(cameraFramesFolderFor(recordPath.toStdString()));
+    } catch (const std::exception& error) {
+      err << "handover-studio: --record: " << error.what() << "\n";
+      return 2;
+    }
   }
   out << "hardware profile " << profile.name << " (" << profile.task << "): connecting to "
       << profile.robots.size() * 3 << " devices…\n";

@@ -162,6 +162,10 @@ std::string HardwareRigTask::openCamera(Robot& robot) {
            " × " + std::to_string(height);
   }
   robot.vision = std::make_unique<PortVisionThread>(std::move(port), robot.target, cameraPipeline_);
+  if (robot.frames) {
+    CameraFrameRecorder* frames = robot.frames.get();
+    robot.vision->setFrameSink([frames](const drivers::RgbdFrame& frame) { frames->offer(frame); });
+  }
   robot.vision->start();
   return {};
 }
@@ -219,6 +223,12 @@ std::vector<std::string> HardwareRigTask::connect(double timeout) {
   return problems;
 }
 
+void HardwareRigTask::recordCameraFrames(const std::string& folder) {
+  for (Robot& robot : robots_) {
+    if (robot.camera.kind != "none") robot.frames = std::make_unique<CameraFrameRecorder>(folder);
+  }
+}
+
 std::vector<std::string> HardwareRigTask::deviceReport() const {
   std::vector<std::string> lines;
   for (const Robot& robot : robots_) {
@@ -243,12 +253,19 @@ std::vector<std::string> HardwareRigTask::deviceReport() const {
     }
     if (robot.vision) {
       const PortVisionCounters c = robot.vision->counters();
-      std::snprintf(text, sizeof text, "%s: %s, %llu frames, %llu through the pipeline, %llu failed",
-                    robot.cameraName.c_str(), drivers::deviceStatusName(c.status),
-                    static_cast<unsigned long long>(c.frames),
-                    static_cast<unsigned long long>(c.processed),
-                    static_cast<unsigned long long>(c.failed));
+      std::snprintf(
+          text, sizeof text, "%s: %s, %llu frames, %llu through the pipeline, %llu failed",
+          robot.cameraName.c_str(), drivers::deviceStatusName(c.status),
+          static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.processed),
+          static_cast<unsigned long long>(c.failed));
       lines.emplace_back(std::string(text) + (c.lastError.empty() ? "" : " (" + c.lastError + ")"));
+    }
+    if (robot.frames) {
+      const std::string error = robot.frames->error();
+      lines.push_back(robot.cameraName + ": frames recorded to " + robot.frames->folder() + ": " +
+                      std::to_string(robot.frames->written()) + " written, " +
+                      std::to_string(robot.frames->dropped()) + " dropped" +
+                      (error.empty() ? "" : " (stopped: " + error + ")"));
     }
   }
   return lines;

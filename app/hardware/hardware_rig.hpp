@@ -18,6 +18,7 @@
 #include "drivers/suntouch/suntouch_fingertips.hpp"
 #include "drivers/wsg/wsg_gripper.hpp"
 #include "hardware/hardware_profile.hpp"
+#include "recording/camera_frame_recorder.hpp"
 #include "recording/recording_format.hpp"
 #include "runtime/tick_task.hpp"
 #include "vision/port_vision_thread.hpp"
@@ -48,6 +49,10 @@ class HardwareRigTask : public TickTask {
   // images the target's size). One line per device that did not, naming the robot, the device
   // and why; empty when all answered.
   std::vector<std::string> connect(double timeout);
+  // Records robots[0]'s camera frames into `folder` (recording/camera_frame_recorder.hpp) from
+  // the run's start; call before connect(). Throws std::runtime_error naming the folder when it
+  // cannot be written. Nothing without a camera.
+  void recordCameraFrames(const std::string& folder);
   // One line per device with its state, for the operator ("robot 0 gripper WSG-50 at …: ok").
   std::vector<std::string> deviceReport() const;
 
@@ -75,6 +80,7 @@ class HardwareRigTask : public TickTask {
     HardwareCameraProfile camera;
     core::TargetImage target;
     Eigen::Isometry3d gripperFromCamera = Eigen::Isometry3d::Identity();
+    std::unique_ptr<CameraFrameRecorder> frames;  // before vision: destroyed after it
     std::unique_ptr<PortVisionThread> vision;
     std::uint32_t visionStaleTicks = 0;
   };

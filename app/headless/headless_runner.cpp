@@ -105,14 +105,18 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
       },
       &sink);
   if (observer != nullptr) observer->onRunStart(scenario, parameters);
-  bool abandoned = false;
+  // Abandoned before the first tick: no tick at all; after one: before the next.
+  bool abandoned = abandon != nullptr && abandon->load(std::memory_order_relaxed);
   LockstepLoop loop(task, 1.0 / parameters.loopRate);
-  loop.run([&](const TelemetryRecord& record) {
-    metrics.onRecord(record);
-    if (observer != nullptr) observer->onRecord(record);
-    abandoned = abandon != nullptr && abandon->load(std::memory_order_relaxed) && !task.finished();
-    return !abandoned;
-  });
+  if (!abandoned) {
+    loop.run([&](const TelemetryRecord& record) {
+      metrics.onRecord(record);
+      if (observer != nullptr) observer->onRecord(record);
+      abandoned =
+          abandon != nullptr && abandon->load(std::memory_order_relaxed) && !task.finished();
+      return !abandoned;
+    });
+  }
   metrics.finish();
   if (observer != nullptr) observer->onRunEnd(metrics);
 

@@ -6,9 +6,10 @@ add_library(handover_recording STATIC
   recorder.cpp
   recording_reader.cpp
   replay.cpp
+  camera_frame_recorder.cpp
 )
 target_include_directories(handover_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(handover_recording PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
-target_link_libraries(handover_recording PUBLIC handover_app handover_fsm Qt6::Core
+target_link_libraries(handover_recording PUBLIC handover_app handover_fsm handover_camera Qt6::Core
   PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_recording)

@@ -58,6 +58,10 @@ void PortVisionThread::run() {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       continue;
     }
+    if (sink_) {
+      frame.stamp = now;
+      sink_(frame);
+    }
     bool processed = false;
     if (framesWanted_.load(std::memory_order_relaxed)) {
       try {

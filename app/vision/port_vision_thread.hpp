@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -37,6 +38,12 @@ class PortVisionThread {
   PortVisionThread(const PortVisionThread&) = delete;
   PortVisionThread& operator=(const PortVisionThread&) = delete;
 
+  // Where each delivered frame goes too (stamped on the task's clock), e.g. a recorder of the
+  // run's frames; called on the vision thread. Set before start().
+  void setFrameSink(std::function<void(const drivers::RgbdFrame&)> sink) {
+    sink_ = std::move(sink);
+  }
+
   void start();
   void stop();  // joins (a grab in progress ends at the port's own timeout)
 
@@ -58,6 +65,7 @@ class PortVisionThread {
   void run();
 
   std::unique_ptr<drivers::RgbdCameraPort> camera_;
+  std::function<void(const drivers::RgbdFrame&)> sink_;
   core::VisionPipeline pipeline_;
   std::atomic<std::chrono::steady_clock::rep> originNs_{0};  // 0: the task has not started
   core::VisionOutputBuffer outputs_;

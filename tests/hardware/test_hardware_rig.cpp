@@ -376,7 +376,8 @@ TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {
 // An H2R rig whose eye-in-hand camera is a folder of recorded frames (the simulated camera's view
 // of object A from the H2R start): the rig opens it and names it, its vision thread runs the
 // pipeline on the frames, the servo moves the (simulated) arm while the outputs are fresh, and
-// once the folder has ended they go stale: counted and shown, the arm stopped, no safe hold.
+// once the folder has ended they go stale: counted and shown, the arm stopped, no safe hold; the
+// run's --record keeps the camera's frames in a folder a folder camera replays.
 TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   const drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
   const drivers::sim::SimWorld start(spec);
@@ -452,24 +453,36 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("the end of the recorded frames (36)"), std::string::npos) << out;
+  // The run's camera frames were recorded beside it, and a folder camera plays them back.
+  const std::string recordedFrames = dir.filePath(QStringLiteral("h2r.frames")).toStdString();
+  EXPECT_NE(out.find("frames recorded to " + recordedFrames + ": "), std::string::npos) << out;
+  drivers::camera::FolderCamera replayed(recordedFrames, /*paced=*/false);
+  EXPECT_GE(replayed.frameCount() + replayed.counters().dropped, 30u);
+  EXPECT_GE(replayed.frameCount(), 20u);
+  drivers::RgbdFrame again;
+  ASSERT_TRUE(replayed.grab(again)) << replayed.lastError();
+  EXPECT_EQ(again.color.getWidth(), 640u);
   const Recording recording = readRecording(csv);
   ASSERT_FALSE(recording.records.empty());
   const RobotTelemetry& first = recording.records.front().robots[0];
   std::uint32_t frames = 0;
-  double movedWhileFresh = 0.0, lastFreshX = first.armPosition[0],
-         lastFreshZ = first.armPosition[2];
+  double movedWhileFresh = 0.0, firstStale = -1.0;
+  double settledX = NAN, settledZ = NAN;  // 0.3 s after the outputs went stale
   bool staleAtEnd = false;
   for (const TelemetryRecord& record : recording.records) {
     const RobotTelemetry& r = record.robots[0];
     ASSERT_EQ(r.holdReason, 0) << "safe hold at " << record.time << " s";
     EXPECT_EQ(r.machine, static_cast<std::uint8_t>(MachineKind::H2R));
     frames = std::max(frames, r.visionFrames);
-    if (!r.visionStale) {
+    if (!r.visionStale && firstStale < 0.0) {
       movedWhileFresh =
           std::max(movedWhileFresh, std::hypot(r.armPosition[0] - first.armPosition[0],
                                                r.armPosition[2] - first.armPosition[2]));
-      lastFreshX = r.armPosition[0];
-      lastFreshZ = r.armPosition[2];
+    }
+    if (r.visionStale && firstStale < 0.0) firstStale = record.time;
+    if (firstStale >= 0.0 && std::isnan(settledX) && record.time >= firstStale + 0.3) {
+      settledX = r.armPosition[0];
+      settledZ = r.armPosition[2];
     }
     staleAtEnd = r.visionStale;
   }
@@ -478,8 +491,9 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   const RobotTelemetry& last = recording.records.back().robots[0];
   EXPECT_TRUE(staleAtEnd) << "the folder ended: its outputs went stale";
   EXPECT_GT(last.visionStaleTicks, 100u);
-  EXPECT_NEAR(last.armPosition[0], lastFreshX, 2e-3) << "the arm stops without vision";
-  EXPECT_NEAR(last.armPosition[2], lastFreshZ, 2e-3);
+  ASSERT_FALSE(std::isnan(settledX)) << "stale from " << firstStale << " s";
+  EXPECT_NEAR(last.armPosition[0], settledX, 2e-4) << "the arm stops without vision";
+  EXPECT_NEAR(last.armPosition[2], settledZ, 2e-4);
 }
 }  // namespace
 }  // namespace handover::app

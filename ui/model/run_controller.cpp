@@ -82,6 +82,9 @@ std::optional<QString> RunController::startHardware(const app::HardwareProfile& 
       curvesExponent_ = parameters.pressureExponent;
     }
     pendingRig_ = std::make_unique<app::HardwareRigTask>(profile, parameters, curves_);
+    if (!options.recordPath.isEmpty()) {
+      pendingRig_->recordCameraFrames(app::cameraFramesFolderFor(options.recordPath.toStdString()));
+    }
   } catch (const std::exception& error) {
     return QString::fromUtf8(error.what());
   }
