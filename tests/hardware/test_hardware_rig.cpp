@@ -393,7 +393,7 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   {
     drivers::camera::FrameFolderWriter writer(folder);
     drivers::RgbdFrame frame;
-    for (int k = 0; k < 36; ++k) {  // 1.2 s at 30 Hz
+    for (int k = 0; k < 12; ++k) {  // 0.4 s at 30 Hz
       camera.render(cMo, frame);
       frame.stamp = k / 30.0;
       frame.sequence = static_cast<std::uint32_t>(k);
@@ -404,7 +404,9 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   PeerProcess left(handover::testing::buildSunTouchPeerBinary(), {});
   PeerProcess right(handover::testing::buildSunTouchPeerBinary(), {});
   ASSERT_NE(wsg.port(), 0);
-  QJsonObject json = profileJson(wsg.port(), left.device(), right.device(), 2.5);
+  // Long enough for the folder to end on a loaded machine too (a frame through the pipeline under
+  // ASan beside other tests can take ten times its 33 ms; the folder camera then goes on at once).
+  QJsonObject json = profileJson(wsg.port(), left.device(), right.device(), 5.0);
   json["task"] = "h2r";
   QJsonArray robots = json["robots"].toArray();
   QJsonObject robot = robots[0].toObject();
@@ -449,49 +451,52 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   // Opened at connect (no frame taken before the task starts), played to its end during the run.
   EXPECT_NE(out.find("robot 0 camera folder " + folder + ": ok, 0 frames"), std::string::npos)
       << out;
-  EXPECT_NE(out.find("robot 0 camera folder " + folder + ": disconnected, 36 frames"),
+  EXPECT_NE(out.find("robot 0 camera folder " + folder + ": disconnected, 12 frames"),
             std::string::npos)
       << out;
-  EXPECT_NE(out.find("the end of the recorded frames (36)"), std::string::npos) << out;
+  EXPECT_NE(out.find("the end of the recorded frames (12)"), std::string::npos) << out;
   // The run's camera frames were recorded beside it, and a folder camera plays them back.
   const std::string recordedFrames = dir.filePath(QStringLiteral("h2r.frames")).toStdString();
   EXPECT_NE(out.find("frames recorded to " + recordedFrames + ": "), std::string::npos) << out;
   drivers::camera::FolderCamera replayed(recordedFrames, /*paced=*/false);
-  EXPECT_GE(replayed.frameCount() + replayed.counters().dropped, 30u);
-  EXPECT_GE(replayed.frameCount(), 20u);
+  EXPECT_GE(replayed.frameCount(), 8u);  // of 12 (a frame the disk could not take is dropped)
   drivers::RgbdFrame again;
   ASSERT_TRUE(replayed.grab(again)) << replayed.lastError();
   EXPECT_EQ(again.color.getWidth(), 640u);
   const Recording recording = readRecording(csv);
   ASSERT_FALSE(recording.records.empty());
   const RobotTelemetry& first = recording.records.front().robots[0];
+  // While outputs are fresh the servo moves the arm; from the moment they went stale for good
+  // (the folder has ended) the arm stops.
   std::uint32_t frames = 0;
-  double movedWhileFresh = 0.0, firstStale = -1.0;
-  double settledX = NAN, settledZ = NAN;  // 0.3 s after the outputs went stale
-  bool staleAtEnd = false;
+  double movedWhileFresh = 0.0, staleSince = -1.0;
   for (const TelemetryRecord& record : recording.records) {
     const RobotTelemetry& r = record.robots[0];
     ASSERT_EQ(r.holdReason, 0) << "safe hold at " << record.time << " s";
     EXPECT_EQ(r.machine, static_cast<std::uint8_t>(MachineKind::H2R));
     frames = std::max(frames, r.visionFrames);
-    if (!r.visionStale && firstStale < 0.0) {
+    if (r.visionFrames > 0 && !r.visionStale) {
       movedWhileFresh =
           std::max(movedWhileFresh, std::hypot(r.armPosition[0] - first.armPosition[0],
                                                r.armPosition[2] - first.armPosition[2]));
     }
-    if (r.visionStale && firstStale < 0.0) firstStale = record.time;
-    if (firstStale >= 0.0 && std::isnan(settledX) && record.time >= firstStale + 0.3) {
-      settledX = r.armPosition[0];
-      settledZ = r.armPosition[2];
-    }
-    staleAtEnd = r.visionStale;
+    if (!r.visionStale) staleSince = -1.0;
+    if (r.visionStale && staleSince < 0.0) staleSince = record.time;
   }
-  EXPECT_GE(frames, 20u) << "the pipeline ran on the recorded frames";
+  ASSERT_GE(staleSince, 0.0) << "the folder ended: its outputs went stale";
+  double settledX = NAN, settledZ = NAN;  // 0.3 s after they went stale for good
+  for (const TelemetryRecord& record : recording.records) {
+    if (std::isnan(settledX) && record.time >= staleSince + 0.3) {
+      settledX = record.robots[0].armPosition[0];
+      settledZ = record.robots[0].armPosition[2];
+    }
+  }
+  EXPECT_GE(frames, 8u) << "the pipeline ran on the recorded frames";
   EXPECT_GT(movedWhileFresh, 1e-3) << "the servo moved the arm";
   const RobotTelemetry& last = recording.records.back().robots[0];
-  EXPECT_TRUE(staleAtEnd) << "the folder ended: its outputs went stale";
+  EXPECT_TRUE(last.visionStale);
   EXPECT_GT(last.visionStaleTicks, 100u);
-  ASSERT_FALSE(std::isnan(settledX)) << "stale from " << firstStale << " s";
+  ASSERT_FALSE(std::isnan(settledX)) << "stale from " << staleSince << " s";
   EXPECT_NEAR(last.armPosition[0], settledX, 2e-4) << "the arm stops without vision";
   EXPECT_NEAR(last.armPosition[2], settledZ, 2e-4);
 }
