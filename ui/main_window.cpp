@@ -725,14 +725,20 @@ void MainWindow::showHardwareProfile() {
     titles << QStringLiteral("robot %1 — %2, %3")
                   .arg(r)
                   .arg(QString::fromStdString(robot.robot), roles.join(QStringLiteral(", then ")));
-    devices << QStringLiteral("%1: %2 at %3:%4, fingertips on %5 and %6, %7 arm")
+    const QString camera =
+        robot.camera.kind == "none"
+            ? QString()
+            : QStringLiteral(", camera %1")
+                  .arg(QString::fromStdString(robot.camera.kind == "uvc" ? robot.camera.colorDevice
+                                                                         : robot.camera.folder));
+    devices << QStringLiteral("%1: %2 at %3:%4, fingertips on %5 and %6%8, %7 arm")
                    .arg(QString::fromStdString(robot.robot),
                         QString::fromStdString(robot.gripper.model),
                         QString::fromStdString(robot.gripper.address))
                    .arg(robot.gripper.port)
                    .arg(QString::fromStdString(robot.fingertips.devices[0]),
                         QString::fromStdString(robot.fingertips.devices[1]),
-                        QString::fromStdString(robot.arm.kind));
+                        QString::fromStdString(robot.arm.kind), camera);
   }
   store_.reset(robots);
   log_->clear();
