@@ -576,6 +576,20 @@ bool MainWindow::openScenarioFile(const QString& path) {
   }
 }
 
+void MainWindow::resetRunViews(int robots,
+                               const std::vector<std::vector<app::MachineKind>>& machines,
+                               const QStringList& titles) {
+  store_.reset(robots);
+  log_->clear();
+  plots_->configure(machines, titles);
+  plots_->setParameters(parameters_->values());
+  overlay_.reset();
+  compare_->setStatus(QStringLiteral("No overlay."));
+  limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
+                                       parameters_->values().pressureExponent));
+  cursor_->configure(robots);
+}
+
 void MainWindow::applySelection(ScenarioSelection selection) {
   if (session_->isOpen()) session_->close();  // back to the simulated world
   hardware_.reset();
@@ -598,15 +612,7 @@ void MainWindow::applySelection(ScenarioSelection selection) {
                     .arg(QString::fromStdString(spec.robots[static_cast<std::size_t>(r)].robot),
                          roles.join(QStringLiteral(", then ")));
     }
-    store_.reset(robots);
-    log_->clear();
-    plots_->configure(machines, titles);
-    plots_->setParameters(parameters_->values());
-    overlay_.reset();
-    compare_->setStatus(QStringLiteral("No overlay."));
-    limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
-                                         parameters_->values().pressureExponent));
-    cursor_->configure(robots);
+    resetRunViews(robots, machines, titles);
     // robots[0] servos through its eye-in-hand camera as the H2R robot and the R2R receiver.
     if (app::taskServosThroughCamera(spec.task)) {
       camera_->clear();
@@ -639,6 +645,18 @@ QString MainWindow::recordPathFor(const QString& label) const {
   return QDir(recordFolder_).filePath(QStringLiteral("%1_%2.csv").arg(label, stamp));
 }
 
+bool MainWindow::prepareRecording(const QString& label, QString& path) {
+  if (!QDir().mkpath(recordFolder_)) {
+    showBanner(QStringLiteral("recording folder %1 cannot be created; choose another with "
+                              "File ▸ Recording folder")
+                   .arg(recordFolder_),
+               true);
+    return false;
+  }
+  path = recordPathFor(label);
+  return true;
+}
+
 bool MainWindow::startRun() {
   if (controller_->running() || controller_->connecting()) return false;
   if (hardware_) return startHardwareRun();
@@ -654,16 +672,7 @@ bool MainWindow::startRun() {
   options.scenarioFile = selection_.file.isEmpty() ? selection_.origin : selection_.file;
   options.targetDirectory = options_.targetDirectory.toStdString();
   options.realtimePriority = options_.realtimePriority;
-  if (recording_) {
-    if (!QDir().mkpath(recordFolder_)) {
-      showBanner(QStringLiteral("recording folder %1 cannot be created; choose another with "
-                                "File ▸ Recording folder")
-                     .arg(recordFolder_),
-                 true);
-      return false;
-    }
-    options.recordPath = recordPathFor(selection_.label);
-  }
+  if (recording_ && !prepareRecording(selection_.label, options.recordPath)) return false;
   applySelection(selection_);  // fresh columns, store and log for this run
   if (const std::optional<QString> refusal = controller_->start(spec, selection_.label, options)) {
     showBanner(*refusal, true);
@@ -740,15 +749,7 @@ void MainWindow::showHardwareProfile() {
                         QString::fromStdString(robot.fingertips.devices[1]),
                         QString::fromStdString(robot.arm.kind), camera);
   }
-  store_.reset(robots);
-  log_->clear();
-  plots_->configure(machines, titles);
-  plots_->setParameters(parameters_->values());
-  overlay_.reset();
-  compare_->setStatus(QStringLiteral("No overlay."));
-  limitSurface_->configure(robots, std::make_shared<const core::LimitSurfaceCurves>(
-                                       parameters_->values().pressureExponent));
-  cursor_->configure(robots);
+  resetRunViews(robots, machines, titles);
   const app::HardwareCameraProfile& rigCamera = profile.robots.front().camera;
   camera_->setNoCamera(
       rigCamera.kind == "none"
@@ -771,16 +772,7 @@ bool MainWindow::startHardwareRun() {
   options.scenarioFile = hardware_->file;
   options.realtimePriority = options_.realtimePriority;
   const QString label = QString::fromStdString(hardware_->name);
-  if (recording_) {
-    if (!QDir().mkpath(recordFolder_)) {
-      showBanner(QStringLiteral("recording folder %1 cannot be created; choose another with "
-                                "File ▸ Recording folder")
-                     .arg(recordFolder_),
-                 true);
-      return false;
-    }
-    options.recordPath = recordPathFor(label);
-  }
+  if (recording_ && !prepareRecording(label, options.recordPath)) return false;
   showHardwareProfile();  // fresh columns, store and log for this run
   if (const std::optional<QString> refusal =
           controller_->startHardware(*hardware_, label, options, options_.connectTimeout)) {

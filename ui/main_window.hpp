@@ -156,6 +156,9 @@ class MainWindow : public QMainWindow {
   void saveSettings();
   void applySelection(ScenarioSelection selection);
   void showSelectionInChoosers();
+  // Fresh columns, store, log, limit-surface plot and cursor for a run of `robots` robots.
+  void resetRunViews(int robots, const std::vector<std::vector<app::MachineKind>>& machines,
+                     const QStringList& titles);
   void showHardwareProfile();
   bool startHardwareRun();
   int currentSourceIndex() const;
@@ -166,6 +169,8 @@ class MainWindow : public QMainWindow {
   void showShortcuts();
   void showAbout();
   QString recordPathFor(const QString& label) const;
+  // The recording folder exists (else a banner says so: false) and `path` is the run's file in it.
+  bool prepareRecording(const QString& label, QString& path);
   QDockWidget* addDock(QWidget* widget, const QString& title, const QString& name,
                        Qt::DockWidgetArea area, bool closable = true);
   // main_window_studies.cpp

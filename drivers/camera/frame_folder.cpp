@@ -22,6 +22,14 @@ std::string joinPath(const std::string& folder, const std::string& name) {
   return (std::filesystem::path(folder) / name).string();
 }
 
+// "FILE: W × H pixels; camera.cal says W' × H'".
+std::string sizeMismatch(const std::string& file, const cv::Mat& image,
+                         const PinholeIntrinsics& expected) {
+  return file + ": " + std::to_string(image.cols) + " × " + std::to_string(image.rows) +
+         " pixels; camera.cal says " + std::to_string(expected.width) + " × " +
+         std::to_string(expected.height);
+}
+
 }  // namespace
 
 FolderCamera::FolderCamera(const std::string& folder, bool paced)
@@ -121,11 +129,7 @@ bool FolderCamera::grab(RgbdFrame& frame) {
   }
   if (color.cols != calibration.color.width || color.rows != calibration.color.height) {
     ++counters_.corrupt;
-    return fail(frame, DeviceStatus::Fault,
-                entry.color + ": " + std::to_string(color.cols) + " × " +
-                    std::to_string(color.rows) + " pixels; camera.cal says " +
-                    std::to_string(calibration.color.width) + " × " +
-                    std::to_string(calibration.color.height));
+    return fail(frame, DeviceStatus::Fault, sizeMismatch(entry.color, color, calibration.color));
   }
   const cv::Mat depth = cv::imread(entry.depth, cv::IMREAD_ANYDEPTH);
   if (depth.empty() || depth.type() != CV_16UC1) {
@@ -136,11 +140,7 @@ bool FolderCamera::grab(RgbdFrame& frame) {
   }
   if (depth.cols != calibration.depth.width || depth.rows != calibration.depth.height) {
     ++counters_.corrupt;
-    return fail(frame, DeviceStatus::Fault,
-                entry.depth + ": " + std::to_string(depth.cols) + " × " +
-                    std::to_string(depth.rows) + " pixels; camera.cal says " +
-                    std::to_string(calibration.depth.width) + " × " +
-                    std::to_string(calibration.depth.height));
+    return fail(frame, DeviceStatus::Fault, sizeMismatch(entry.depth, depth, calibration.depth));
   }
   bgrToRgba(color, frame.color);
   const cv::Mat continuous = depth.isContinuous() ? depth : depth.clone();

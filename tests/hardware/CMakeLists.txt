@@ -14,6 +14,7 @@ add_dependencies(test_wsg_driver wsg-peer)
 
 # The stand-in SUNTouch fingertip on a pseudo-terminal.
 add_executable(suntouch-peer suntouch_peer.cpp)
+target_include_directories(suntouch-peer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(suntouch-peer PRIVATE handover_warnings)
 
 handover_add_gtest(test_suntouch_driver SOURCES test_suntouch_driver.cpp

@@ -22,6 +22,8 @@
 #include <cstring>
 #include <string>
 
+#include "pseudo_terminal.hpp"
+
 namespace {
 
 struct Options {
@@ -57,29 +59,14 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
-  if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
-    std::fprintf(stderr, "suntouch-peer: no pseudo-terminal: %s\n", std::strerror(errno));
-    return 2;
-  }
-  // Raw on our side too, so that the frame's bytes pass unchanged whatever the driver sets.
-  termios settings{};
-  ::tcgetattr(master, &settings);
-  ::cfmakeraw(&settings);
-  ::tcsetattr(master, TCSANOW, &settings);
+  const int master = peer_terminal::openRaw("suntouch-peer");
   std::printf("suntouch-peer device %s\n", ::ptsname(master));
   std::fflush(stdout);
   long polls = 0;
   while (true) {
-    pollfd waiting{master, POLLIN, 0};
-    if (::poll(&waiting, 1, 1000) <= 0) continue;
     std::uint8_t incoming[64];
-    const ssize_t n = ::read(master, incoming, sizeof incoming);
-    if (n <= 0) {
-      ::usleep(1000);  // no slave open yet (EIO): wait for the driver
-      continue;
-    }
-    for (ssize_t k = 0; k < n; ++k) {
+    const long n = peer_terminal::readSome(master, incoming, sizeof incoming);
+    for (long k = 0; k < n; ++k) {
       if (incoming[k] != 'a') continue;
       ++polls;
       if (options.unplugAfter >= 0 && polls > options.unplugAfter) {

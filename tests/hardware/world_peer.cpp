@@ -30,6 +30,7 @@
 #include "config/object_database.hpp"
 #include "config/scenario_file.hpp"
 #include "drivers/sim/sim_world.hpp"
+#include "pseudo_terminal.hpp"
 #include "wsg_peer_core.hpp"
 
 namespace {
@@ -121,15 +122,9 @@ class WorldWsgPeer final : public wsg_peer::Peer {
 // One fingertip: answers each poll 'a' with the frame of the world's load on it.
 void serveFingertip(int master, int finger, const InverseCalibration& inverse, Shared& shared) {
   while (true) {
-    pollfd waiting{master, POLLIN, 0};
-    if (::poll(&waiting, 1, 1000) <= 0) continue;
     std::uint8_t incoming[64];
-    const ssize_t n = ::read(master, incoming, sizeof incoming);
-    if (n <= 0) {
-      ::usleep(1000);  // no slave open yet
-      continue;
-    }
-    for (ssize_t k = 0; k < n; ++k) {
+    const long n = peer_terminal::readSome(master, incoming, sizeof incoming);
+    for (long k = 0; k < n; ++k) {
       if (incoming[k] != 'a') continue;
       shared.polls[static_cast<std::size_t>(finger)].fetch_add(1);
       Wrench6 wrench;
@@ -149,18 +144,6 @@ void serveFingertip(int master, int finger, const InverseCalibration& inverse, S
       if (::write(master, frame, sizeof frame) < 0) return;
     }
   }
-}
-
-int openTerminal() {
-  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
-  if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
-    fail(std::string("no pseudo-terminal: ") + std::strerror(errno));
-  }
-  termios settings{};
-  ::tcgetattr(master, &settings);
-  ::cfmakeraw(&settings);
-  ::tcsetattr(master, TCSANOW, &settings);
-  return master;
 }
 
 Wrench6 asVector(const handover::core::Wrench& w) {
@@ -223,7 +206,8 @@ int main(int argc, char** argv) {
                                                   InverseCalibration::load(calibrations[1])};
 
   Shared shared;
-  std::array<int, 2> terminals{openTerminal(), openTerminal()};
+  std::array<int, 2> terminals{peer_terminal::openRaw("world-peer"),
+                               peer_terminal::openRaw("world-peer")};
   wsg_peer::Options options;
   WorldWsgPeer gripper(options, shared);
   const std::uint16_t port = gripper.listen();

@@ -48,25 +48,24 @@ TEST(RgbdCalibration, EveryMistakeIsNamedWithItsLine) {
   expectError("", "cam.cal:1: empty");
   expectError("handover-studio rgbd-calibration 2\n",
               "cam.cal:1: 'handover-studio rgbd-calibration 2' is not");
-  std::string text = kGood;
-  expectError(text.replace(text.find("color 64"), 8, "color 6x"),
+  // kGood with `length` characters at the first `at` replaced by `with`.
+  const auto edited = [](const char* at, std::size_t length, const char* with) {
+    std::string text = kGood;
+    return text.replace(text.find(at), length, with);
+  };
+  expectError(edited("color 64", 8, "color 6x"),
               "cam.cal:3: '6x' in 'color' is not a finite number");
-  text = kGood;
-  expectError(text.replace(text.find("50 50"), 2, "-5"),
-              "cam.cal:4: 'depth': the focal lengths must be > 0");
-  text = kGood;
-  expectError(text.replace(text.find("0.001"), 5, "2.000"),
+  expectError(edited("50 50", 2, "-5"), "cam.cal:4: 'depth': the focal lengths must be > 0");
+  expectError(edited("0.001", 5, "2.000"),
               "cam.cal:5: depth_unit is metres per raw step in (0, 0.1]");
-  text = kGood;
-  expectError(text.replace(text.find("1 0 0 0 1"), 9, "2 0 0 0 1"),
+  expectError(edited("1 0 0 0 1", 9, "2 0 0 0 1"),
               "cam.cal:6: depth_to_color: the 3 × 3 part is not a rotation");
-  text = kGood;
-  expectError(text.replace(text.find("0.015 0 0"), 9, "0.015 0"),
+  expectError(edited("0.015 0 0", 9, "0.015 0"),
               "cam.cal:6: 'depth_to_color' takes 12 numbers, found 11");
   expectError(
       std::string(kGood) + "exposure 3\n",
       "cam.cal:7: unknown item 'exposure' (allowed: color, depth, depth_unit, depth_to_color)");
-  text = kGood;
+  const std::string text = kGood;
   expectError(text.substr(0, text.find("depth_to_color")),
               "no 'depth_to_color' line (needed unless 'depth aligned')");
 }
