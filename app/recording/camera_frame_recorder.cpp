@@ -1,6 +1,9 @@
 // Recording the camera's frames beside a run (camera_frame_recorder.hpp).
 #include "recording/camera_frame_recorder.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <exception>
 
 namespace handover::app {
@@ -50,6 +53,8 @@ void CameraFrameRecorder::offer(const drivers::RgbdFrame& frame) {
 }
 
 void CameraFrameRecorder::run() {
+  // The lowest of the run's threads: encoding PNGs must not delay a sample or a frame.
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     wake_.wait(lock, [&] { return stopping_ || full_[next_]; });

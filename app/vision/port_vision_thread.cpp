@@ -1,9 +1,17 @@
 // The vision thread of a camera port (port_vision_thread.hpp).
 #include "vision/port_vision_thread.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <exception>
 
 namespace handover::app {
+namespace {
+
+constexpr int kVisionNiceness = 5;  // nice(1): lower priority than the process's other threads
+
+}  // namespace
 
 PortVisionThread::PortVisionThread(std::unique_ptr<drivers::RgbdCameraPort> camera,
                                    const core::TargetImage& target,
@@ -33,6 +41,9 @@ PortVisionCounters PortVisionThread::counters() const {
 }
 
 void PortVisionThread::run() {
+  // Below the fingertips' and the gripper's driver threads and the worker: a frame through the
+  // pipeline takes tens of milliseconds of CPU, a late fingertip sample is a safe hold.
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kVisionNiceness);
   drivers::RgbdFrame frame;
   while (running_.load()) {
     // Frames from the task's first tick on: a recorded folder plays from the run's start, a live
