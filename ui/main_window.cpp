@@ -275,8 +275,9 @@ void MainWindow::buildToolBar() {
                                 "parameter on it (what-if), compare runs"));
   setItemEnabled(source_, 2, true,
                  QStringLiteral("A hardware profile (resources/hardware/*.json): the WSG grippers, "
-                                "SUNTouch fingertips and arm it names; Start connects them and "
-                                "runs in real time (README, \"Real devices\")"));
+                                "SUNTouch fingertips and RGB-D camera it names (the arm is "
+                                "simulated); Start connects them and runs in real time (README, "
+                                "\"Real devices\")"));
   source_->setToolTip(QStringLiteral("Where the run's data come from"));
   connect(source_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     if (index == 1 && !session_->isOpen()) {
@@ -758,12 +759,13 @@ void MainWindow::showHardwareProfile() {
                            "this view yet — the servo error plot shows what it does")
                 .arg(QString::fromStdString(rigCamera.kind == "uvc" ? rigCamera.colorDevice
                                                                     : rigCamera.folder)));
-  showBanner(QStringLiteral(
-                 "Hardware profile %1 (%2): %3. Start connects every device (up to "
-                 "%4 s each) and runs in real time; Source ▸ Simulated goes back to the scenarios.")
-                 .arg(name, taskLabel(profile.task), devices.join(QStringLiteral("; ")))
-                 .arg(options_.connectTimeout, 0, 'g', 3),
-             false);
+  showBanner(
+      QStringLiteral(
+          "Hardware profile %1 (%2): %3. Start connects every device (up to "
+          "%4 s in all) and runs in real time; Source ▸ Simulated goes back to the scenarios.")
+          .arg(name, taskLabel(profile.task), devices.join(QStringLiteral("; ")))
+          .arg(options_.connectTimeout, 0, 'g', 3),
+      false);
 }
 
 bool MainWindow::startHardwareRun() {

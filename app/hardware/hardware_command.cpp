@@ -105,7 +105,7 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
     }
   }
   out << "hardware profile " << profile.name << " (" << profile.task << "): connecting to "
-      << profile.robots.size() * 3 << " devices…\n";
+      << deviceCount(profile) << " devices…\n";
   const std::vector<std::string> problems = rig->connect(connectTimeout);
   if (!problems.empty()) {
     err << "handover-studio: the rig is not ready, the task does not start:\n";
@@ -164,6 +164,7 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
   }
   worker.stop();
   drain();
+  rig->stopDevices();  // the camera's recorded frames written to the end before the report
   const LoopStatistics statistics = worker.statistics();
   if (writer && recordError.empty()) {
     try {

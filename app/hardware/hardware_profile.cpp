@@ -26,6 +26,14 @@ std::string choice(const JsonFields& fields, const QString& key,
 
 }  // namespace
 
+int deviceCount(const HardwareProfile& profile) {
+  int count = 0;
+  for (const HardwareRobotProfile& robot : profile.robots) {
+    count += 3 + (robot.camera.kind != "none" ? 1 : 0);
+  }
+  return count;
+}
+
 HardwareProfile loadHardwareProfile(const QString& path) {
   return parseHardwareProfile(readJsonObjectFile(path), path);
 }

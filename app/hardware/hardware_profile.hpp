@@ -73,6 +73,9 @@ struct HardwareProfile {
   std::vector<HardwareRobotProfile> robots;
 };
 
+// The devices a rig of this profile connects: per robot a gripper, two fingertips and its camera.
+int deviceCount(const HardwareProfile& profile);
+
 // Throws ConfigError. Relative calibration paths are taken from the profile's folder.
 HardwareProfile loadHardwareProfile(const QString& path);
 HardwareProfile parseHardwareProfile(const QJsonObject& json, const QString& file);

@@ -171,20 +171,38 @@ std::string HardwareRigTask::openCamera(Robot& robot) {
 }
 
 HardwareRigTask::~HardwareRigTask() {
+  stopDevices();
+}
+
+void HardwareRigTask::stopDevices() {
   for (Robot& robot : robots_) {
-    if (robot.vision) robot.vision->stop();
+    if (robot.vision) robot.vision->stopAndReleaseCamera();
+    if (robot.frames) robot.frames->finish();
     robot.gripper->stop();
     robot.fingertips->stop();
   }
 }
 
-std::vector<std::string> HardwareRigTask::connect(double timeout) {
+std::vector<std::string> HardwareRigTask::connect(double timeout, const std::atomic<bool>* cancel) {
   std::vector<std::string> problems;
   for (Robot& robot : robots_) {
-    robot.gripper->start();
-    robot.fingertips->start();
+    try {
+      robot.gripper->start();
+      robot.fingertips->start();
+    } catch (const std::exception& error) {  // a driver thread that cannot start
+      problems.push_back(robot.gripperName + ": " + error.what());
+    }
     if (robot.camera.kind != "none" && !robot.vision) {
-      if (const std::string problem = openCamera(robot); !problem.empty()) {
+      std::string problem;
+      try {
+        problem = openCamera(robot);
+      } catch (const std::exception& error) {
+        problem = error.what();
+      }
+      if (!problem.empty()) {
+        // The driver's message names the device already ("camera /dev/video4: …").
+        const std::string named = "camera " + robot.camera.colorDevice + ": ";
+        if (problem.rfind(named, 0) == 0) problem.erase(0, named.size());
         problems.push_back(robot.cameraName + ": " + problem);
       }
     }
@@ -198,6 +216,7 @@ std::vector<std::string> HardwareRigTask::connect(double timeout) {
     return true;
   };
   while (!allAnswered() && std::chrono::steady_clock::now() < deadline) {
+    if (cancel != nullptr && cancel->load()) return {};
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   char seconds[32];

@@ -7,6 +7,7 @@
 // task runs.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -48,7 +49,12 @@ class HardwareRigTask : public TickTask {
   // first fast-mode exchange; fingertips: a frame with the bias taken; a camera: opened, its
   // images the target's size). One line per device that did not, naming the robot, the device
   // and why; empty when all answered.
-  std::vector<std::string> connect(double timeout);
+  // `cancel` (optional): set by another thread, ends the wait at once (no problems reported for
+  // what had not answered yet; the caller knows it cancelled).
+  std::vector<std::string> connect(double timeout, const std::atomic<bool>* cancel = nullptr);
+  // Stops every device's thread and closes it (the camera released, its recorded frames written
+  // to the end); the counters stay for deviceReport(). The end of a run; idempotent.
+  void stopDevices();
   // Records robots[0]'s camera frames into `folder` (recording/camera_frame_recorder.hpp) from
   // the run's start; call before connect(). Throws std::runtime_error naming the folder when it
   // cannot be written. Nothing without a camera.

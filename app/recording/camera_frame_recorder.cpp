@@ -21,6 +21,10 @@ CameraFrameRecorder::CameraFrameRecorder(const std::string& folder)
 }
 
 CameraFrameRecorder::~CameraFrameRecorder() {
+  finish();
+}
+
+void CameraFrameRecorder::finish() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -32,7 +36,6 @@ CameraFrameRecorder::~CameraFrameRecorder() {
 void CameraFrameRecorder::offer(const drivers::RgbdFrame& frame) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    ++offered_;
     // The free slot after the full ones (they are written oldest first).
     std::size_t slot = kSlots;
     for (std::size_t k = 0; k < kSlots; ++k) {
@@ -42,7 +45,7 @@ void CameraFrameRecorder::offer(const drivers::RgbdFrame& frame) {
         break;
       }
     }
-    if (slot == kSlots || !error_.empty()) {
+    if (slot == kSlots || !error_.empty() || stopping_) {
       ++dropped_;
       return;
     }

@@ -2,7 +2,7 @@
 // drivers/camera/frame_folder.hpp, so that a folder camera replays them): the vision thread
 // offers each frame it got, which is copied into one of a few slots; a thread of its own encodes
 // and writes them. When every slot is still being written a frame is dropped and counted — the
-// folder's sequence numbers keep the gap, and a folder camera reports it on playback. Nothing
+// folder's sequence numbers keep the gap, which a folder camera counts on playback. Nothing
 // here waits on the disk in the vision thread.
 #pragma once
 
@@ -26,7 +26,9 @@ class CameraFrameRecorder {
   // Creates the folder (std::runtime_error naming it when it cannot be written) and starts the
   // writer thread.
   explicit CameraFrameRecorder(const std::string& folder);
-  ~CameraFrameRecorder();  // writes what was offered, then stops
+  ~CameraFrameRecorder();  // finish()
+  // Writes what was offered, then stops the writer (later offers are dropped); idempotent.
+  void finish();
   CameraFrameRecorder(const CameraFrameRecorder&) = delete;
   CameraFrameRecorder& operator=(const CameraFrameRecorder&) = delete;
 
@@ -48,7 +50,7 @@ class CameraFrameRecorder {
   std::array<drivers::RgbdFrame, kSlots> slots_;
   std::array<bool, kSlots> full_{};
   std::size_t next_ = 0;  // the oldest full slot the writer takes next
-  std::uint64_t offered_ = 0, written_ = 0, dropped_ = 0;
+  std::uint64_t written_ = 0, dropped_ = 0;
   std::string error_;
   bool stopping_ = false;
   std::thread thread_;

@@ -141,6 +141,7 @@ std::optional<std::string> LiveRun::finish(bool endedNormally) {
   }
   worker_->stop();
   if (sim_ != nullptr && sim_->visionThread() != nullptr) sim_->visionThread()->stop();
+  if (rig_ != nullptr) rig_->stopDevices();  // free for the next run; its frames written
   if (recorder_ != nullptr) {
     try {
       recorder_->stop(endedNormally);

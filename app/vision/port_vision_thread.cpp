@@ -25,7 +25,7 @@ PortVisionThread::~PortVisionThread() {
 }
 
 void PortVisionThread::start() {
-  if (thread_.joinable()) return;
+  if (thread_.joinable() || !camera_) return;
   running_.store(true);
   thread_ = std::thread([this] { run(); });
 }
@@ -33,6 +33,11 @@ void PortVisionThread::start() {
 void PortVisionThread::stop() {
   running_.store(false);
   if (thread_.joinable()) thread_.join();
+}
+
+void PortVisionThread::stopAndReleaseCamera() {
+  stop();
+  camera_.reset();
 }
 
 PortVisionCounters PortVisionThread::counters() const {
@@ -53,42 +58,52 @@ void PortVisionThread::run() {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       continue;
     }
-    const bool delivered = camera_->grab(frame);
-    const std::chrono::steady_clock::time_point origin{
-        std::chrono::steady_clock::duration(originNs)};
+    bool delivered = false;
+    std::string grabError;
+    try {
+      delivered = camera_->grab(frame);
+      if (!delivered) grabError = camera_->lastError();
+    } catch (const std::exception& error) {  // OpenCV, an image too large to hold
+      frame.status = drivers::DeviceStatus::Fault;
+      grabError = error.what();
+    }
     const double now =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count();
+        std::chrono::duration<double>(
+            std::chrono::steady_clock::now() -
+            std::chrono::steady_clock::time_point{std::chrono::steady_clock::duration(originNs)})
+            .count();
     if (!delivered) {
       {
         const std::lock_guard<std::mutex> lock(countersMutex_);
         ++counters_.failed;
         counters_.status = frame.status;
-        counters_.lastError = camera_->lastError();
+        counters_.lastError = grabError;
       }
       // A port at its end or unplugged answers at once: do not spin on it.
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       continue;
     }
-    if (sink_) {
-      frame.stamp = now;
-      sink_(frame);
-    }
+    std::string failure;
     bool processed = false;
-    if (framesWanted_.load(std::memory_order_relaxed)) {
-      try {
+    try {
+      if (sink_) {
+        frame.stamp = now;
+        sink_(frame);
+      }
+      if (framesWanted_.load(std::memory_order_relaxed)) {
         core::VisionOutput output = pipeline_.processFrame(frame, now);
         output.stamp = now;  // the task's clock, when the frame was delivered
         outputs_.publish(output);
         processed = true;
-      } catch (const std::exception& error) {
-        const std::lock_guard<std::mutex> lock(countersMutex_);
-        counters_.lastError = std::string("vision pipeline: ") + error.what();
       }
+    } catch (const std::exception& error) {
+      failure = std::string("vision pipeline: ") + error.what();
     }
     const std::lock_guard<std::mutex> lock(countersMutex_);
     ++counters_.frames;
     if (processed) ++counters_.processed;
     counters_.status = drivers::DeviceStatus::Ok;
+    counters_.lastError = failure;  // the newest frame's: "" once the pipeline runs again
   }
 }
 

@@ -46,6 +46,8 @@ class PortVisionThread {
 
   void start();
   void stop();  // joins (a grab in progress ends at the port's own timeout)
+  // stop(), then closes the camera (the device free for the next run); counters stay.
+  void stopAndReleaseCamera();
 
   // --- task side (the worker's tick): wait-free, no allocation ---------------------------
   const core::VisionOutput& latestOutput() noexcept { return outputs_.readLatest(); }

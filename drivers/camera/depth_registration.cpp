@@ -45,9 +45,14 @@ void DepthRegistration::apply(const std::uint16_t* raw, vpImage<float>& out) con
       const Eigen::Vector3f p =
           R * Eigen::Vector3f(rayX_[static_cast<std::size_t>(u)] * z, y * z, z) + t;
       if (!(p.z() > 0.0f)) continue;
-      const int cu = static_cast<int>(std::lround(fx * p.x() / p.z() + cx));
-      const int cv = static_cast<int>(std::lround(fy * p.y() / p.z() + cy));
-      if (cu < 0 || cv < 0 || cu >= c.width || cv >= c.height) continue;
+      // Bounds in floating point first: a point just in front of the camera projects far out.
+      const float fu = std::round(fx * p.x() / p.z() + cx);
+      const float fv = std::round(fy * p.y() / p.z() + cy);
+      if (!(fu >= 0.0f) || !(fv >= 0.0f) || fu >= static_cast<float>(c.width) ||
+          fv >= static_cast<float>(c.height)) {
+        continue;
+      }
+      const int cu = static_cast<int>(fu), cv = static_cast<int>(fv);
       float& cell = target[static_cast<std::size_t>(cv) * static_cast<std::size_t>(c.width) +
                            static_cast<std::size_t>(cu)];
       if (cell == 0.0f || p.z() < cell) cell = p.z();

@@ -193,7 +193,8 @@ void FrameFolderWriter::append(const RgbdFrame& frame) {
   for (unsigned v = 0; v < height; ++v) {
     auto* row = depth.ptr<std::uint16_t>(static_cast<int>(v));
     for (unsigned u = 0; u < width; ++u) {
-      const double metres = frame.depth.getWidth() == width ? frame.depth[v][u] : 0.0;
+      const bool sized = frame.depth.getWidth() == width && frame.depth.getHeight() == height;
+      const double metres = sized ? frame.depth[v][u] : 0.0;
       const double steps =
           std::isfinite(metres) && metres > 0.0 ? std::round(metres / depthUnit_) : 0.0;
       row[u] = static_cast<std::uint16_t>(std::min(steps, 65535.0));

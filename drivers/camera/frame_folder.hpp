@@ -8,8 +8,9 @@
 // colour as 8-bit images (PNG, or any format OpenCV reads), depth as 16-bit single-channel PNG
 // in the calibration's depth_unit, registered to colour by the port when the calibration says it
 // is not. FolderCamera plays the frames back — paced at their recorded stamps, or as fast as
-// grab() is called — with the drops of the recording (gaps in the sequence), a frame that does not
-// read, and the end of the folder reported as the port's status with a message naming the file.
+// grab() is called; the drops of the recording (gaps in the sequence) are counted (counters()), a
+// frame that does not read and the end of the folder are the port's status with a message naming
+// the file.
 // FrameFolderWriter writes what a camera port delivered (depth already registered).
 #pragma once
 

@@ -176,8 +176,9 @@ void SunTouchFingertips::run(int index) {
     // A rejected frame holds the last accepted one (the spike filter's output), published as
     // this frame's sample: the finger is alive, and a load step the filter holds for its five
     // frames (10 ms at 500 Hz) must not look like a silent sensor to the controller's watchdog.
-    if (outcome == TaxelConditioner::Outcome::Biasing) {
-      publishStatus(DeviceStatus::Stale);  // not usable until the bias is taken
+    // Not usable until the bias is taken (a spike while biasing is rejected, not accepted).
+    if (outcome == TaxelConditioner::Outcome::Biasing || !conditioner.biased()) {
+      publishStatus(DeviceStatus::Stale);
       continue;
     }
     const core::Wrench measured = calibration.evaluate(conditioner.output());

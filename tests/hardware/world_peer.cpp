@@ -1,7 +1,8 @@
 // world-peer: one robot's stand-in devices — a WSG gripper on loopback (wsg_peer_core.hpp) and two
 // SUNTouch fingertips on pseudo-terminals — whose answers come from the simulated world, run in
-// real time: the fast-mode finger speed the host sends moves the simulated gripper, the width,
-// speed and force it reports are the simulated gripper's, and each fingertip's taxel frame is the
+// real time: the fast-mode finger speed the host sends moves the simulated gripper, the width and
+// force it reports are the simulated gripper's (the speed the commanded one), and each fingertip's
+// taxel frame is the
 // world's true load on that fingertip turned into taxel counts through the inverse of the finger's
 // linear calibration (the minimum-norm taxel voltages that the calibration maps to that wrench).
 // The world is the scenario's R2H part from the robot already holding the object; it starts once
@@ -85,9 +86,8 @@ struct InverseCalibration {
 // fingertips read it; the WSG writes the finger speed).
 struct Shared {
   std::mutex mutex;
-  double widthMm = 0.0, speedMmPerS = 0.0, forceN = 0.0;
+  double widthMm = 0.0, forceN = 0.0;
   double commandedSpeedMmPerS = 0.0;
-  bool speedMode = false;
   std::array<Wrench6, 2> wrench{Wrench6::Zero(), Wrench6::Zero()};
   std::array<std::atomic<long>, 2> polls{};
   std::atomic<bool> worldStarted{false};
@@ -109,7 +109,6 @@ class WorldWsgPeer final : public wsg_peer::Peer {
       axis_.speedMode = false;
     }
     std::lock_guard lock(shared_.mutex);
-    shared_.speedMode = axis_.speedMode;
     shared_.commandedSpeedMmPerS = axis_.speedMode ? axis_.speed : 0.0;
     axis_.width = shared_.widthMm;
     axis_.blocked = false;
@@ -226,7 +225,6 @@ int main(int argc, char** argv) {
     const handover::drivers::GripperState state = world.gripper(0).state();
     std::lock_guard lock(shared.mutex);
     shared.widthMm = state.width * 1000.0;
-    shared.speedMmPerS = state.speed * 1000.0;
     shared.forceN = state.measuredForce;
     for (std::size_t k = 0; k < 2; ++k) {
       shared.wrench[k] = asVector(world.truth().robots[0].fingertipWrench[k]);

@@ -24,6 +24,7 @@ class WindowHardware : public QObject {
  private slots:
   void aRefusedProfileChangesNothing();
   void absentDevicesAreNamedAndNothingRuns();
+  void stopCancelsConnectingAtOnce();
   void aRigRunsInTheWindowAndIsRecorded();
 };
 
@@ -121,6 +122,25 @@ void WindowHardware::absentDevicesAreNamedAndNothingRuns() {
   QCOMPARE(sourceIndex(w), 0);
   QVERIFY(w.findChild<QComboBox*>(QStringLiteral("scenario"))->isEnabled());
   QVERIFY(!w.windowTitle().contains(QStringLiteral("hardware")));
+}
+
+// Devices that never answer and a connect timeout of ten minutes: Stop ends the wait at once (the
+// wait below is far shorter than the timeout), nothing starts, the log says so.
+void WindowHardware::stopCancelsConnectingAtOnce() {
+  WindowFixture f;
+  MainWindow& w = openWindow(f, 600.0);
+  QTemporaryDir dir;
+  const QString path = handover::testing::writeProfile(
+      dir, handover::testing::profileJson(1, "/dev/handover-absent-0", "/dev/handover-absent-1"));
+  QVERIFY(w.openHardwareProfile(path));
+  ui::testing::clickToolbar(w, QStringLiteral("start"));
+  QVERIFY(w.controller().connecting());
+  ui::testing::clickToolbar(w, QStringLiteral("stop"));
+  QVERIFY(
+      QTest::qWaitFor([&] { return !w.controller().connecting(); }, ui::testing::kShortTimeoutMs));
+  QCOMPARE(w.controller().state(), RunController::State::Idle);
+  QCOMPARE(w.controller().run(), nullptr);
+  QVERIFY(logContains(w.log(), QStringLiteral("connecting cancelled by the operator")));
 }
 
 void WindowHardware::aRigRunsInTheWindowAndIsRecorded() {

@@ -45,7 +45,8 @@ RunController::RunController(SignalStore& store, EventLog& log, ParameterSet& pa
 }
 
 RunController::~RunController() {
-  if (connectThread_.joinable()) connectThread_.join();  // connect() returns within its timeout
+  connectCancel_.store(true);
+  if (connectThread_.joinable()) connectThread_.join();  // connect() returns at once
   if (state_ == State::Running) finishRun(false);
 }
 
@@ -73,8 +74,9 @@ std::optional<QString> RunController::startHardware(const app::HardwareProfile& 
                                                     const QString& label,
                                                     const app::LiveRunOptions& options,
                                                     double connectTimeout) {
-  if (state_ == State::Running || state_ == State::Connecting)
-    return QStringLiteral("a run is going: stop it first");
+  if (state_ == State::Running) return QStringLiteral("a run is going: stop it first");
+  if (state_ == State::Connecting) return QStringLiteral("the rig is still connecting");
+  if (connectThread_.joinable()) connectThread_.join();
   const core::ControlParameters parameters = parameters_.values();
   try {
     if (!curves_ || curvesExponent_ != parameters.pressureExponent) {
@@ -88,23 +90,28 @@ std::optional<QString> RunController::startHardware(const app::HardwareProfile& 
   } catch (const std::exception& error) {
     return QString::fromUtf8(error.what());
   }
-  if (connectThread_.joinable()) connectThread_.join();
   pendingProfile_ = profile;
   pendingOptions_ = options;
   pendingLabel_ = label;
   connectCancelled_ = false;
   LogEntry connecting;
-  connecting.text = QStringLiteral("connecting to the rig %1: %2 device(s), up to %3 s each")
+  connecting.text = QStringLiteral("connecting to the rig %1: %2 device(s), up to %3 s in all")
                         .arg(label)
-                        .arg(profile.robots.size() * 3)
+                        .arg(app::deviceCount(profile))
                         .arg(connectTimeout, 0, 'g', 3);
   log_.clear();
   log_.add(connecting);
   state_ = State::Connecting;
   emit stateChanged();
   app::HardwareRigTask* rig = pendingRig_.get();
+  connectCancel_.store(false);
   connectThread_ = std::thread([this, rig, connectTimeout] {
-    std::vector<std::string> problems = rig->connect(connectTimeout);
+    std::vector<std::string> problems;
+    try {
+      problems = rig->connect(connectTimeout, &connectCancel_);
+    } catch (const std::exception& error) {
+      problems.push_back(std::string("the rig: ") + error.what());
+    }
     QMetaObject::invokeMethod(
         this, [this, problems = std::move(problems)] { onRigConnected(problems); },
         Qt::QueuedConnection);
@@ -199,7 +206,8 @@ void RunController::begin(std::unique_ptr<app::LiveRun> run, drivers::sim::TaskK
 
 void RunController::stop() {
   if (state_ == State::Connecting) {
-    connectCancelled_ = true;  // the devices answer within the timeout; then nothing starts
+    connectCancelled_ = true;    // nothing starts once connect() has returned
+    connectCancel_.store(true);  // and it returns at once
     return;
   }
   if (state_ != State::Running) return;

@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -111,6 +112,7 @@ class RunController : public QObject {
   QString pendingLabel_;
   std::thread connectThread_;
   bool connectCancelled_ = false;
+  std::atomic<bool> connectCancel_{false};  // read by connect() on the helper thread
   std::unique_ptr<app::RunMetrics> score_;
   std::shared_ptr<const core::LimitSurfaceCurves> curves_;
   double curvesExponent_ = 0.0;

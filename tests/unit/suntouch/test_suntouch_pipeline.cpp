@@ -79,6 +79,19 @@ TEST(TaxelConditioner, ASpikeIsDroppedAndAStepIsTakenAfterFiveRejections) {
   EXPECT_EQ(conditioner.acceptedAfterRejections(), 1);
 }
 
+// A spike while the bias is being taken is rejected — not a usable frame: the bias is not taken
+// yet, and the driver publishes nothing but Stale until it is (suntouch_fingertips.cpp).
+TEST(TaxelConditioner, ASpikeWhileBiasingIsNoUsableFrame) {
+  TaxelConditioner conditioner;  // 10 discarded, 100 averaged
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_EQ(conditioner.step(uniform(1.0)), TaxelConditioner::Outcome::Biasing) << i;
+  }
+  TaxelVolts spike = uniform(1.0);
+  spike[3] = 1.4;
+  EXPECT_EQ(conditioner.step(spike), TaxelConditioner::Outcome::Rejected);
+  EXPECT_FALSE(conditioner.biased());
+}
+
 std::string linearFile(const std::string& fzRow = "") {
   std::string text =
       "# a hand-made linear calibration\n"
