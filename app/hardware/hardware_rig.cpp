@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "drivers/camera/frame_folder.hpp"
+#include "drivers/camera/image_conversion.hpp"
 #include "drivers/camera/uvc_rgbd_camera.hpp"
 #include "vision/camera_servo.hpp"
 #include "vision/eye_in_hand.hpp"
@@ -143,7 +144,7 @@ std::string HardwareRigTask::openCamera(Robot& robot) {
       options.frameRate = robot.camera.frameRate;
       auto uvc = std::make_unique<drivers::camera::UvcRgbdCamera>(options);
       if (const std::string problem = uvc->open(); !problem.empty()) return problem;
-      size = drivers::camera::RgbdCalibration::load(options.calibration).color;
+      size = uvc->calibration().color;
       port = std::move(uvc);
     } else {
       auto folder =
@@ -155,11 +156,16 @@ std::string HardwareRigTask::openCamera(Robot& robot) {
   } catch (const std::exception& error) {
     return error.what();
   }
-  const unsigned width = robot.target.color.getWidth(), height = robot.target.color.getHeight();
-  if (static_cast<unsigned>(size.width) != width || static_cast<unsigned>(size.height) != height) {
-    return "its images are " + std::to_string(size.width) + " × " + std::to_string(size.height) +
-           " pixels, the target image " + robot.camera.target + " is " + std::to_string(width) +
-           " × " + std::to_string(height);
+  // The target must be a view through this camera: its size and intrinsics (the loader names
+  // what differs and what was expected).
+  core::TargetExpectation expected;
+  expected.width = static_cast<unsigned>(size.width);
+  expected.height = static_cast<unsigned>(size.height);
+  expected.intrinsics = drivers::camera::intrinsicsOf(size);
+  try {
+    robot.target = core::loadTargetImage(robot.camera.target, expected);
+  } catch (const std::exception& error) {
+    return std::string("the target does not fit this camera: ") + error.what();
   }
   robot.vision = std::make_unique<PortVisionThread>(std::move(port), robot.target, cameraPipeline_);
   if (robot.frames) {

@@ -49,6 +49,7 @@ class UvcRgbdCamera final : public RgbdCameraPort {
   bool grab(RgbdFrame& frame) override;
 
   const UvcCameraCounters& counters() const { return counters_; }
+  const RgbdCalibration& calibration() const { return registration_.calibration(); }
   std::string lastError() const override { return lastError_; }
 
  private:

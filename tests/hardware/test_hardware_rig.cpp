@@ -13,6 +13,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "allocation_counter.hpp"
@@ -441,6 +443,26 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
             std::string::npos)
       << err;
   EXPECT_NE(err.find("camera.cal: cannot open the camera calibration"), std::string::npos) << err;
+
+  // Frames through another lens than the target's (focal length 10 % longer): refused by name.
+  const std::string otherLens = dir.filePath(QStringLiteral("other-lens")).toStdString();
+  std::filesystem::copy(folder, otherLens);
+  drivers::camera::RgbdCalibration lens =
+      drivers::camera::RgbdCalibration::load(otherLens + "/camera.cal");
+  lens.color.fx *= 1.1;
+  lens.depth = lens.color;
+  std::ofstream(otherLens + "/camera.cal", std::ios::trunc) << lens.format();
+  absentCamera["folder"] = QString::fromStdString(otherLens);
+  absentRobot["camera"] = absentCamera;
+  absentRobots[0] = absentRobot;
+  absent["robots"] = absentRobots;
+  EXPECT_EQ(
+      runHardware({"--hardware", writeProfile(other, absent), "--connect-timeout", "20"}, out, err),
+      2);
+  EXPECT_NE(
+      err.find("robot 0 camera folder " + otherLens + ": the target does not fit this camera"),
+      std::string::npos)
+      << err;
 
   const QString csv = dir.filePath(QStringLiteral("h2r.csv"));
   ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
