@@ -279,10 +279,11 @@ std::vector<std::string> HardwareRigTask::deviceReport() const {
     if (robot.vision) {
       const PortVisionCounters c = robot.vision->counters();
       std::snprintf(
-          text, sizeof text, "%s: %s, %llu frames, %llu through the pipeline, %llu failed",
+          text, sizeof text,
+          "%s: %s, %llu frames, %llu dropped, %llu through the pipeline, %llu failed",
           robot.cameraName.c_str(), drivers::deviceStatusName(c.status),
-          static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.processed),
-          static_cast<unsigned long long>(c.failed));
+          static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.dropped),
+          static_cast<unsigned long long>(c.processed), static_cast<unsigned long long>(c.failed));
       lines.emplace_back(std::string(text) + (c.lastError.empty() ? "" : " (" + c.lastError + ")"));
     }
     if (robot.frames) {

@@ -232,9 +232,11 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
   }
   err << ", on " << jobs << (jobs == 1 ? " thread\n" : " threads\n") << std::flush;
 
-  // Shared by the runs whose k is the default; a point with another contact.pressure_exponent
-  // builds its own (SimHandoverTask).
-  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);
+  // Shared by the runs whose k is the first point's; a point with another
+  // contact.pressure_exponent builds its own (RobotController).
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(
+      study.points.empty() ? core::ControlParameters{}.pressureExponent
+                           : study.points.front().parameters.pressureExponent);
   ProgressLine line(err, total, terminal);
   StudyResult result;
   {

@@ -99,7 +99,9 @@ void PortVisionThread::run() {
     } catch (const std::exception& error) {
       failure = std::string("vision pipeline: ") + error.what();
     }
+    const std::uint64_t dropped = camera_->droppedFrames();
     const std::lock_guard<std::mutex> lock(countersMutex_);
+    counters_.dropped = dropped;
     ++counters_.frames;
     if (processed) ++counters_.processed;
     counters_.status = drivers::DeviceStatus::Ok;

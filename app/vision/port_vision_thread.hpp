@@ -26,6 +26,7 @@ struct PortVisionCounters {
   std::uint64_t frames = 0;     // delivered by the port
   std::uint64_t processed = 0;  // through the pipeline (while the servo wanted them)
   std::uint64_t failed = 0;     // grabs that delivered nothing
+  std::uint64_t dropped = 0;    // lost before the port (RgbdCameraPort::droppedFrames)
   drivers::DeviceStatus status = drivers::DeviceStatus::Ok;  // of the last grab
   std::string lastError;                                     // of the last failed grab
 };

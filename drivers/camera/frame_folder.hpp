@@ -47,6 +47,7 @@ class FolderCamera final : public RgbdCameraPort {
   std::size_t frameCount() const { return entries_.size(); }
   const FolderCameraCounters& counters() const { return counters_; }
   std::string lastError() const override { return lastError_; }
+  std::uint64_t droppedFrames() const override { return counters_.dropped; }
   const RgbdCalibration& calibration() const { return registration_.calibration(); }
 
  private:

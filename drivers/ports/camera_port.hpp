@@ -32,6 +32,9 @@ class RgbdCameraPort {
   // Why the last grab() failed, naming the device or file ("" when it did not fail or the port
   // has nothing to say). Read by the thread that calls grab().
   virtual std::string lastError() const { return {}; }
+  // Frames the source lost before they reached the port (a recording's sequence gaps); 0 where
+  // the port cannot tell.
+  virtual std::uint64_t droppedFrames() const { return 0; }
 };
 
 }  // namespace handover::drivers

@@ -473,7 +473,7 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   // Opened at connect (no frame taken before the task starts), played to its end during the run.
   EXPECT_NE(out.find("robot 0 camera folder " + folder + ": ok, 0 frames"), std::string::npos)
       << out;
-  EXPECT_NE(out.find("robot 0 camera folder " + folder + ": disconnected, 12 frames"),
+  EXPECT_NE(out.find("robot 0 camera folder " + folder + ": disconnected, 12 frames, 0 dropped"),
             std::string::npos)
       << out;
   EXPECT_NE(out.find("the end of the recorded frames (12)"), std::string::npos) << out;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "params/control_parameters.hpp"
 #include "plots/plot_style.hpp"
 
 namespace handover::ui {
@@ -29,7 +30,9 @@ LimitSurfacePlot::LimitSurfacePlot(const SignalStore& store, QWidget* parent)
   setNotAntialiasedElements(QCP::aeScatters);
   setAutoAddPlottableToLegend(false);
   setMinimumSize(260, 200);
-  configure(1, std::make_shared<const core::LimitSurfaceCurves>(4.0));
+  // Until a run configures it: the default k.
+  configure(1, std::make_shared<const core::LimitSurfaceCurves>(
+                   core::ControlParameters{}.pressureExponent));
 }
 
 void LimitSurfacePlot::configure(int robots,
