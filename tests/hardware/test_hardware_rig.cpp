@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "allocation_counter.hpp"
 #include "build_paths.hpp"
@@ -379,7 +380,8 @@ TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {
 // of object A from the H2R start): the rig opens it and names it, its vision thread runs the
 // pipeline on the frames, the servo moves the (simulated) arm while the outputs are fresh, and
 // once the folder has ended they go stale: counted and shown, the arm stopped, no safe hold; the
-// run's --record keeps the camera's frames in a folder a folder camera replays.
+// run's --record keeps the camera's frames in a folder a folder camera replays; the rig's tick
+// allocates nothing with the camera on its path.
 TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   const drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
   const drivers::sim::SimWorld start(spec);
@@ -423,6 +425,23 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
   robots[0] = robot;
   json["robots"] = robots;
   const QString profile = writeProfile(dir, json);
+
+  // The tick allocates nothing with the camera on the path either (the frames and the pipeline
+  // live on the vision thread): ticks until the servo has read camera outputs.
+  {
+    HardwareRigTask rig(loadHardwareProfile(profile), core::ControlParameters{});
+    ASSERT_TRUE(rig.connect(20.0).empty());
+    TelemetryRecord record;
+    TickContext context;
+    const long before = handover::testing::allocationCountOnThisThread();
+    for (int i = 0; i < 15000 && record.robots[0].visionFrames < 3; ++i) {
+      context.tick = static_cast<std::uint64_t>(i);
+      rig.tick(context, record);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    EXPECT_EQ(handover::testing::allocationCountOnThisThread(), before);
+    EXPECT_GE(record.robots[0].visionFrames, 3u) << "the tick read the camera's outputs";
+  }
 
   // A folder that is not there is named, and nothing starts.
   QJsonObject absent = json;
