@@ -131,12 +131,19 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   result.droppedTransitions = metrics.droppedTransitions();
   result.simulatedTime = task.time();
   result.abandoned = abandoned;
-  if (const std::uint64_t unconverged = task.world().plant().unconvergedSteps(); unconverged > 0) {
-    // The simulated world's own health: an implicit step that stopped at the iteration limit.
+  const drivers::sim::GraspPlant& plant = task.world().plant();
+  if (const std::uint64_t unconverged = plant.unconvergedSteps(); unconverged > 0) {
+    // The simulated world's own health: an implicit step that stopped at the iteration limit,
+    // with how far from converged (the last update of the object's velocity).
+    char largest[96];
+    std::snprintf(largest, sizeof largest, "%.2g m/s and %.2g rad/s",
+                  plant.largestUnconvergedLinearUpdate(), plant.largestUnconvergedAngularUpdate());
     result.notes.push_back("the simulated plant's Newton iteration stopped unconverged in " +
                            std::to_string(unconverged) + " step(s) (at " +
                            std::to_string(drivers::sim::GraspPlant::kMaxNewtonIterations) +
-                           " iterations; the run went on with the last iterate)");
+                           " iterations; the run went on with the last iterate, whose last "
+                           "updates were at most " +
+                           largest + ")");
   }
   for (int r = 0; r < static_cast<int>(scenario.robots.size()); ++r) {
     for (std::string note : {task.forceNoiseMessage(r), task.unsettledInitMessage(r)}) {

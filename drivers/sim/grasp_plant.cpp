@@ -297,6 +297,8 @@ void GraspPlant::step(double h) {
   // (dropped) object is held at rest: its rows become V = 0.
   lastIterations_ = 0;
   lastConverged_ = false;
+  double lastLinearUpdate = 0.0;
+  double lastAngularUpdate = 0.0;
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
     evaluate(velocity, h, evaluation_);
     StateVector residual = mass.cwiseProduct(velocity - previous) / h - evaluation_.force;
@@ -310,14 +312,20 @@ void GraspPlant::step(double h) {
     const StateVector delta = derivative.partialPivLu().solve(residual);
     velocity -= delta;
     lastIterations_ = iteration + 1;
-    bool converged = std::abs(delta(0)) + std::abs(delta(1)) < 1e-12 && std::abs(delta(2)) < 1e-10;
+    lastLinearUpdate = std::abs(delta(0)) + std::abs(delta(1));
+    lastAngularUpdate = std::abs(delta(2));
+    bool converged = lastLinearUpdate < 1e-12 && lastAngularUpdate < 1e-10;
     for (int c = 3; c < n; ++c) converged = converged && std::abs(delta(c)) < 1e-9;
     if (converged) {
       lastConverged_ = true;
       break;
     }
   }
-  if (!lastConverged_) ++unconvergedSteps_;
+  if (!lastConverged_) {
+    ++unconvergedSteps_;
+    largestUnconvergedLinear_ = std::max(largestUnconvergedLinear_, lastLinearUpdate);
+    largestUnconvergedAngular_ = std::max(largestUnconvergedAngular_, lastAngularUpdate);
+  }
   commit(velocity, h);
   twist_.linear = velocity.head<2>();
   twist_.angular = velocity(2);

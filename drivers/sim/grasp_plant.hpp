@@ -114,6 +114,10 @@ class GraspPlant {
   // Steps whose Newton iteration stopped at kMaxNewtonIterations without converging (the run
   // goes on with the last iterate; a report says how many).
   std::uint64_t unconvergedSteps() const { return unconvergedSteps_; }
+  // The largest last Newton update of the object's velocity over those steps (m/s for the
+  // linear part, |δv_x| + |δv_y|; rad/s for the angular part): how far from converged they were.
+  double largestUnconvergedLinearUpdate() const { return largestUnconvergedLinear_; }
+  double largestUnconvergedAngularUpdate() const { return largestUnconvergedAngular_; }
   // Makes gripper `index` a body of its own on a compliant arm. Throws std::invalid_argument for
   // a third one: the implicit step has unknowns for two (it would silently stay rigid).
   void setCompliance(int index, const ArmCompliance& compliance);
@@ -172,6 +176,8 @@ class GraspPlant {
   int lastIterations_ = 0;
   bool lastConverged_ = true;
   std::uint64_t unconvergedSteps_ = 0;
+  double largestUnconvergedLinear_ = 0.0;
+  double largestUnconvergedAngular_ = 0.0;
   bool frozen_ = false;
 };
 
