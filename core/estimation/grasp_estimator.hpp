@@ -15,7 +15,7 @@ namespace handover::core {
 
 struct GraspEstimatorParameters {
   ContactFriction friction;           // μ, δ, γ, β_a of the fingertip–object pair
-  double staticMargin = 1.0;          // m_s: f_nLS = m_s·(f_nLS,0 + f_nLS,1)
+  double staticMargin = 1.1;          // m_s: f_nLS = m_s·(f_nLS,0 + f_nLS,1) (the authors' 1.1)
   double virtualFrictionScale = 0.9;  // κ: μ_virtual = κ·μ (R2R giver, Eq. 18)
   double fingerOffset = 0.05;         // distance between the contact centres (m)
   double guardFilterTime = 0.025;     // s, first-order low-pass of f_z^w and f_pull for the guards

@@ -15,7 +15,7 @@ struct ControlParameters {
   // contact model (SPEC §1)
   double pressureExponent = 4.0;   // k
   double radiusExponent = 0.254;   // γ
-  double staticMargin = 1.0;       // m_s
+  double staticMargin = 1.1;       // m_s (the authors' 1.1; SPEC §1)
   double contactThreshold = 0.03;  // N
   // observer (SPEC §2)
   double observerGain = 4000.0;       // l

@@ -222,9 +222,15 @@ TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
 // abort comes a fraction of a second into the release, from the receiver's cue itself (its 1 cm
 // between two stiff arms pulls several newtons), not 1–4 s into the ramp; and the second release
 // aborts too, because the load has not moved to the receiver before it.
+// At the static margin m_s = 1.0: with the default 1.1 (the authors') the giver's SA sits 10 %
+// above its LS in Wait and the first abort comes 11–13 s into the release (8 seeds; issue 11).
 TEST(EndToEnd, RobotToRobotGiverAbortsOnItsVirtualObserverAndTheReceiverRegrasps) {
   // T_share (20 s) after the grasp at ≈ 7 s, the release, its abort, the 4 s regrasp.
-  const ScenarioRun run = runShipped("r2r_object_C.json", 34.0);
+  sim::ScenarioSpec spec = testing::shippedScenario("r2r_object_C.json");
+  spec.duration = 34.0;
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.staticMargin = 1.0;
+  const ScenarioRun run = testing::runScenario(spec, parameters, 1);
   const std::vector<std::string> giver = transitionsOf(run, 1);
   const std::vector<std::string> receiver = transitionsOf(run, 0);
   ASSERT_GE(giver.size(), 3u);
