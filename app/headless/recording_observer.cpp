@@ -49,6 +49,7 @@ RunMetadata recordingMetadata(const drivers::sim::ScenarioSpec& scenario,
     robot.plantDelta = spec.pad.radiusScale;
     robot.plantViscousPerArea = spec.pad.viscousPerArea;
     robot.plantViscousSaturation = spec.pad.viscousSaturation;
+    robot.plantBristleStiffnessPerArea = spec.pad.bristleStiffnessPerArea;
     const RobotControllerConfig controller = simControllerConfig(scenario, i);
     robot.fingerOffset = controller.objectWidth;
     robot.initialGripReference = controller.initialGrip;

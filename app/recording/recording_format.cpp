@@ -249,12 +249,13 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
                             robot.centreOfGravityInGrasp[2]});
     if (std::isfinite(robot.plantMu)) {
       // What the world's pad really was (the controller's belief is above).
-      entry.insert(
-          QStringLiteral("plant"),
-          QJsonObject{{QStringLiteral("mu"), robot.plantMu},
-                      {QStringLiteral("delta"), robot.plantDelta},
-                      {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
-                      {QStringLiteral("viscous_saturation"), robot.plantViscousSaturation}});
+      entry.insert(QStringLiteral("plant"),
+                   QJsonObject{{QStringLiteral("mu"), robot.plantMu},
+                               {QStringLiteral("delta"), robot.plantDelta},
+                               {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
+                               {QStringLiteral("viscous_saturation"), robot.plantViscousSaturation},
+                               {QStringLiteral("bristle_stiffness_per_area"),
+                                robot.plantBristleStiffnessPerArea}});
     }
     robots.append(entry);
   }
@@ -351,6 +352,10 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
             plant.number(QStringLiteral("viscous_per_area"), 0.0, kAnyNumber);
         info.plantViscousSaturation =
             plant.number(QStringLiteral("viscous_saturation"), 0.0, kAnyNumber);
+        // Not in sidecars before 2026-12-22.
+        info.plantBristleStiffnessPerArea =
+            plant.optionalNumber(QStringLiteral("bristle_stiffness_per_area"), 0.0, kAnyNumber,
+                                 std::numeric_limits<double>::quiet_NaN());
       }
       info.fingerOffset = r.number(QStringLiteral("finger_offset"), 0.0, kAnyNumber);
       info.initialGripReference =

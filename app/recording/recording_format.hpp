@@ -68,6 +68,7 @@ struct RobotRunInfo {
   double plantDelta = std::numeric_limits<double>::quiet_NaN();
   double plantViscousPerArea = std::numeric_limits<double>::quiet_NaN();
   double plantViscousSaturation = std::numeric_limits<double>::quiet_NaN();
+  double plantBristleStiffnessPerArea = std::numeric_limits<double>::quiet_NaN();  // N/m³
   double initialGripReference = 0.0;  // N, GripController::reset() value at the start
   // The device's force limit the controller clamped its reference to (infinite: none, or a
   // sidecar from before it was recorded).

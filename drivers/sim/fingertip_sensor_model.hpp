@@ -12,9 +12,11 @@
 namespace handover::drivers::sim {
 
 struct FingertipSensorParameters {
-  double rate = 500.0;              // Hz
-  double delay = 0.002;             // s from contact to sample
-  double forceNoise = 0.2;          // N, standard deviation per force component
+  double rate = 500.0;   // Hz
+  double delay = 0.002;  // s from contact to sample
+  // N, standard deviation per force component: 0.125 makes the mean error of the force vector
+  // 1.596·σ = 0.2 N, the paper's "mean error on the measured force" (§4.1).
+  double forceNoise = 0.125;
   double torqueNoise = 2e-4;        // N·m, per torque component
   double forceBias = 0.0;           // N, standard deviation of a constant bias drawn per component
   double torqueBias = 0.0;          // N·m

@@ -126,9 +126,11 @@ TEST(ForceNoise, AnR2hInitThatNeverSettlesIsReported) {
 }
 
 TEST(ForceNoise, TheShippedNoiseIsMeasuredAndRefusesNothing) {
-  // The same R2H of the lightest object (the smallest band) with the shipped 0.2 N: the partner's
-  // pull releases it.
+  // The same R2H of the lightest object (the smallest band) with the shipped noise (0.125 N per
+  // component: the paper's 0.2 N mean error): the partner's pull releases it.
   drivers::sim::ScenarioSpec spec = r2hOfBoxC(14.0);
+  const double shippedNoise = spec.robots[0].sensor.forceNoise;
+  ASSERT_NEAR(shippedNoise, 0.125, 1e-12);
   const testing::ScenarioRun run = testing::runScenario(spec, testing::defaultParameters());
   EXPECT_TRUE(run.forceNoiseMessages.at(0).empty()) << run.forceNoiseMessages.at(0);
   EXPECT_TRUE(run.unsettledMessages.at(0).empty()) << run.unsettledMessages.at(0);
@@ -140,7 +142,7 @@ TEST(ForceNoise, TheShippedNoiseIsMeasuredAndRefusesNothing) {
     waited = waited || robot.fsmState == static_cast<std::uint8_t>(R2hState::Wait);
     released = released || robot.fsmState >= static_cast<std::uint8_t>(R2hState::Release);
     if (r.time > 0.25) {
-      EXPECT_NEAR(robot.guardNoise, 0.2 * std::sqrt(2.0) * 0.196, 0.015);
+      EXPECT_NEAR(robot.guardNoise, shippedNoise * std::sqrt(2.0) * 0.196, 0.01);
     }
   }
   EXPECT_TRUE(waited);  // past the band check

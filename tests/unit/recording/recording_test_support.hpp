@@ -37,6 +37,7 @@ inline RunMetadata testMetadata(int robotCount = 1) {
     robot.plantDelta = 2.0e-3;
     robot.plantViscousPerArea = 3.0e8;
     robot.plantViscousSaturation = 1.2;
+    robot.plantBristleStiffnessPerArea = 1.06e8;
     robot.initialGripReference = 2.5;
     robot.gripperMaxForce = 20.0 + 60.0 * i;
     robot.centreOfGravityInGrasp = {0.0, -0.045 + 0.01 * i, 0.002};

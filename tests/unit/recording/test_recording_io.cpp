@@ -206,6 +206,7 @@ TEST(RecordingFormat, SidecarHoldsVersionScenarioTaskParametersEventsAndEnd) {
   ASSERT_EQ(recording.metadata().robots.size(), 1u);
   EXPECT_DOUBLE_EQ(recording.metadata().robots[0].plantMu, 0.8);
   EXPECT_DOUBLE_EQ(recording.metadata().robots[0].plantViscousPerArea, 3.0e8);
+  EXPECT_DOUBLE_EQ(recording.metadata().robots[0].plantBristleStiffnessPerArea, 1.06e8);
   EXPECT_DOUBLE_EQ(recording.metadata().robots[0].mu, 0.85);
   ASSERT_EQ(recording.events().size(), 3u);
   EXPECT_EQ(recording.events()[1].kind, RuntimeEvent::Kind::HoldEntered);
