@@ -142,7 +142,7 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
                            std::to_string(unconverged) + " step(s) (at " +
                            std::to_string(drivers::sim::GraspPlant::kMaxNewtonIterations) +
                            " iterations; the run went on with the last iterate, whose last "
-                           "updates were at most " +
+                           "updates of the object's velocity were at most " +
                            largest + ")");
   }
   for (int r = 0; r < static_cast<int>(scenario.robots.size()); ++r) {

@@ -249,13 +249,15 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
                             robot.centreOfGravityInGrasp[2]});
     if (std::isfinite(robot.plantMu)) {
       // What the world's pad really was (the controller's belief is above).
-      entry.insert(QStringLiteral("plant"),
-                   QJsonObject{{QStringLiteral("mu"), robot.plantMu},
-                               {QStringLiteral("delta"), robot.plantDelta},
-                               {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
-                               {QStringLiteral("viscous_saturation"), robot.plantViscousSaturation},
-                               {QStringLiteral("bristle_stiffness_per_area"),
-                                robot.plantBristleStiffnessPerArea}});
+      QJsonObject plant{{QStringLiteral("mu"), robot.plantMu},
+                        {QStringLiteral("delta"), robot.plantDelta},
+                        {QStringLiteral("viscous_per_area"), robot.plantViscousPerArea},
+                        {QStringLiteral("viscous_saturation"), robot.plantViscousSaturation}};
+      if (std::isfinite(robot.plantBristleStiffnessPerArea)) {
+        plant.insert(QStringLiteral("bristle_stiffness_per_area"),
+                     robot.plantBristleStiffnessPerArea);
+      }
+      entry.insert(QStringLiteral("plant"), plant);
     }
     robots.append(entry);
   }

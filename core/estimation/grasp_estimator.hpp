@@ -19,7 +19,7 @@ struct GraspEstimatorParameters {
   double virtualFrictionScale = 0.9;  // κ: μ_virtual = κ·μ (R2R giver, Eq. 18)
   double fingerOffset = 0.05;         // distance between the contact centres (m)
   double guardFilterTime = 0.025;     // s, first-order low-pass of f_z^w and f_pull for the guards
-                                      // (0: none): 0.2 N sensor noise must not fire Eqs. 14–20
+                                   // (0: none): a 0.2 N mean sensor error must not fire Eqs. 14–20
   SlipObserverParameters observer;
 };
 

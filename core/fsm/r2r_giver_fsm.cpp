@@ -109,7 +109,7 @@ void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
       virtualAngle_.step(in.virtualSlipVelocity, in.period);
       // Grip at 0 first → success; ϑ_g over ψ_ϑ with grip left → abort. A measured grip under the
       // contact threshold counts once it has lasted contactConfirmTime: at ≈ 0.5 N per finger and
-      // 0.2 N noise both fingers read "no contact" on some single tick of a release.
+      // a 0.2 N mean sensor error both fingers read "no contact" on some single tick of a release.
       if (!(in.gripForceReference > 0.0) ||
           releaseConfirm_.update(
               gripReleased(in.gripForce, in.gripForceReference, p.contactThreshold), in.period,

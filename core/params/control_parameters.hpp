@@ -62,13 +62,13 @@ struct ControlParameters {
                                      // lets go of the preload between the grasps (0: no unloading)
   double unloadTime = 5.0;           // s, the longest the unloading lasts
   double contactConfirmTime = 0.03;  // s, a grasp contact (and the R2R giver's released grip)
-                                     // must hold this long to count: with 0.2 N sensor noise one
-                                     // sample over 0.5 N is no contact
-  double releaseArmTime = 0.5;       // s, R2H: least time in Sharing before Eq. 16 is armed
-  double releaseCueTime = 0.0;       // s, R2H: how long Eq. 16 must hold before Release
-  double releaseOnsetTime = 0.35;    // s, R2H: T_on, least duration of the partner's taking
-                                     // action (load off the robot or a pull) when Eq. 16 fires
-  double pivotMinDuration = 1.0;     // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
+                                     // must hold this long to count: with a 0.2 N mean sensor error
+                                     // one sample over 0.5 N is no contact
+  double releaseArmTime = 0.5;     // s, R2H: least time in Sharing before Eq. 16 is armed
+  double releaseCueTime = 0.0;     // s, R2H: how long Eq. 16 must hold before Release
+  double releaseOnsetTime = 0.35;  // s, R2H: T_on, least duration of the partner's taking
+                                   // action (load off the robot or a pull) when Eq. 16 fires
+  double pivotMinDuration = 1.0;   // s, R2H Init pivoting (≈ 3 time constants of Eq. 13)
   // sensing
   double forceNoise = 0.2;         // N, fingertip force error (for the ν_w − ν_s check)
   double guardFilterTime = 0.025;  // s, low-pass of f_z^w and f_pull read by the guards

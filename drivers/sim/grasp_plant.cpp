@@ -323,8 +323,12 @@ void GraspPlant::step(double h) {
   }
   if (!lastConverged_) {
     ++unconvergedSteps_;
-    largestUnconvergedLinear_ = std::max(largestUnconvergedLinear_, lastLinearUpdate);
-    largestUnconvergedAngular_ = std::max(largestUnconvergedAngular_, lastAngularUpdate);
+    // NaN-aware: a diverged step must not read as a small update.
+    if (!(lastLinearUpdate <= largestUnconvergedLinear_))
+      largestUnconvergedLinear_ = lastLinearUpdate;
+    if (!(lastAngularUpdate <= largestUnconvergedAngular_)) {
+      largestUnconvergedAngular_ = lastAngularUpdate;
+    }
   }
   commit(velocity, h);
   twist_.linear = velocity.head<2>();

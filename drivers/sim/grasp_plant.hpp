@@ -115,7 +115,9 @@ class GraspPlant {
   // goes on with the last iterate; a report says how many).
   std::uint64_t unconvergedSteps() const { return unconvergedSteps_; }
   // The largest last Newton update of the object's velocity over those steps (m/s for the
-  // linear part, |δv_x| + |δv_y|; rad/s for the angular part): how far from converged they were.
+  // linear part, |δv_x| + |δv_y|; rad/s for the angular part; NaN if a step diverged). The
+  // remaining error of a linearly converging step is of that order (r/(1 − r) times it, r its
+  // rate); the compliant grippers' own unknowns are not in it.
   double largestUnconvergedLinearUpdate() const { return largestUnconvergedLinear_; }
   double largestUnconvergedAngularUpdate() const { return largestUnconvergedAngular_; }
   // Makes gripper `index` a body of its own on a compliant arm. Throws std::invalid_argument for

@@ -279,6 +279,7 @@ TEST(EndToEnd, RobotToRobotAbortsRegraspsAndSucceedsOnTheSecondRelease) {
   EXPECT_LT(fni, 11.0);  // below the ≈ 11 N it held the box alone with
   // The abort with grip left on the box; today well into the ramp (see above).
   EXPECT_GT(abort->time - release->time, 1.0);
+  EXPECT_LT(abort->time - release->time, 30.0);  // 50 seeds: 25.4–27.2 s (paper: 2 s)
   EXPECT_GT(abort->transition.value("f_n"), 0.5);
   EXPECT_GT(std::abs(abort->transition.value("theta_g")), 0.087);
   // During its abort cue the giver's grip reference is back at f_n,i; afterwards SA again.
@@ -305,7 +306,7 @@ TEST(EndToEnd, RobotToRobotAbortsRegraspsAndSucceedsOnTheSecondRelease) {
   const TelemetryRecord& last = run.records.back();
   EXPECT_TRUE(last.robots[0].trueContact);
   EXPECT_LT(last.robots[1].trueGripForce, 0.03);  // the giver has let go
-  EXPECT_GT(last.robots[0].gripForce, 12.5 * 0.7);
+  EXPECT_GT(last.robots[0].gripForce, 14.5);  // the plant's need at 2 cm (50 seeds: 16.8–17.9)
   EXPECT_LT(last.robots[0].gripForce, 20.0);
   EXPECT_GT(last.robots[0].trueGripForce, last.robots[0].trueMinGripForce);  // it holds
   // The box's turn in the receiver's fingers from the second release on: ∫ of the plant's true

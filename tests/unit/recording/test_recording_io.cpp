@@ -201,6 +201,7 @@ TEST(RecordingFormat, SidecarHoldsVersionScenarioTaskParametersEventsAndEnd) {
   EXPECT_DOUBLE_EQ(plant.value("delta").toDouble(), 2.0e-3);
   EXPECT_DOUBLE_EQ(plant.value("viscous_per_area").toDouble(), 3.0e8);
   EXPECT_DOUBLE_EQ(plant.value("viscous_saturation").toDouble(), 1.2);
+  EXPECT_DOUBLE_EQ(plant.value("bristle_stiffness_per_area").toDouble(), 1.06e8);
 
   const Recording recording = readRecording(csv);
   ASSERT_EQ(recording.metadata().robots.size(), 1u);
@@ -469,10 +470,16 @@ TEST(RecordingReader, ASidecarWithoutTheControllersConfigurationReadsItsDefaults
   ASSERT_TRUE(robot.contains("gripper_max_force"));
   robot.remove("gripper_max_force");
   robot.remove("centre_of_gravity_in_grasp");
+  QJsonObject plant = robot.value("plant").toObject();
+  ASSERT_TRUE(plant.contains("bristle_stiffness_per_area"));
+  plant.remove("bristle_stiffness_per_area");  // not recorded before 2026-12-22
+  robot.insert("plant", plant);
   robots[0] = robot;
   json.insert("robots", robots);
   writeFile(sidecar, QJsonDocument(json).toJson());
   const RunMetadata m = readRecording(csv).metadata();
+  EXPECT_TRUE(std::isnan(m.robots[0].plantBristleStiffnessPerArea));
+  EXPECT_DOUBLE_EQ(m.robots[0].plantViscousSaturation, 1.2);
   EXPECT_DOUBLE_EQ(m.carryPause, 2.0);
   EXPECT_TRUE(std::isinf(m.robots[0].gripperMaxForce));
   EXPECT_EQ(m.robots[0].centreOfGravityInGrasp, (std::array<double, 3>{0.0, 0.0, 0.0}));

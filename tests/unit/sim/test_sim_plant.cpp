@@ -183,9 +183,9 @@ TEST(SimPlant, NewtonConvergesInFewIterations) {
 
 // The saturating viscous law (SPEC §9.2), linearised with its secant, converges only linearly
 // where the elements saturate, and some steps end at the iteration limit (in the R2R run about
-// 6 %). How far from converged they are is kept: a light grip on a box sliding at 6 mm/s and
-// spinning with the law on ends every step within 0.1 mm/s (measured: 3e-5) of the solution
-// (tolerance 1e-12 m/s), i.e. the positions within 0.1 µm of it per 1 ms step.
+// 6 %). The size of their last update is kept: a light grip on a box sliding at 6 mm/s and
+// spinning with the law on ends every step with a last update under 0.1 mm/s (measured: 3e-5;
+// tolerance 1e-12 m/s), i.e. the positions within ≈ 0.1 µm per 1 ms step.
 TEST(SimPlant, StepsOfTheSaturatingViscousLawEndCloseToConverged) {
   ScenarioSpec spec = heldObject(1.0, Vector2(0.0, 0.03));
   spec.robots[0].pad.viscousSaturation = 1.2;
@@ -193,10 +193,6 @@ TEST(SimPlant, StepsOfTheSaturatingViscousLawEndCloseToConverged) {
   world.plant().objectTwist().linear = Vector2(0.0, -0.006);
   world.plant().objectTwist().angular = 0.3;
   runFor(world, 4.0);
-  std::printf("unconverged steps %llu, largest last update %.3g m/s, %.3g rad/s\n",
-              static_cast<unsigned long long>(world.plant().unconvergedSteps()),
-              world.plant().largestUnconvergedLinearUpdate(),
-              world.plant().largestUnconvergedAngularUpdate());
   EXPECT_GT(world.plant().unconvergedSteps(), 0u);  // the case this test is about
   EXPECT_LT(world.plant().largestUnconvergedLinearUpdate(), 1e-4);
   EXPECT_LT(world.plant().largestUnconvergedAngularUpdate(), 1e-4);
@@ -212,9 +208,7 @@ TEST(SimPlant, AnUnconvergedStepIsCounted) {
   world.plant().step(0.5);
   EXPECT_EQ(world.plant().lastNewtonIterations(), GraspPlant::kMaxNewtonIterations);
   EXPECT_EQ(world.plant().unconvergedSteps(), 1u);
-  EXPECT_GT(world.plant().largestUnconvergedLinearUpdate() +
-                world.plant().largestUnconvergedAngularUpdate(),
-            1e-10);  // how far it was from converged is kept
+  EXPECT_GT(world.plant().largestUnconvergedLinearUpdate(), 0.0);  // its last update is kept
 }
 
 // The implicit step has unknowns for two compliant arms; a third is refused, not made rigid.
