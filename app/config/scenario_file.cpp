@@ -116,6 +116,10 @@ sim::RobotSpec readRobot(const JsonFields& f, const ObjectSpec& object) {
   robot.belief.delta = friction->delta;
   robot.belief.viscousPerArea = friction->viscousPerArea;
   robot.belief.sigma1 = friction->sigma1;
+  // The pad's stiffness follows its softness, the δ of its fingertip entry (a scenario's pad may
+  // set another; its δ override models a contact size the controller does not expect, not a
+  // different pad, and leaves the stiffness).
+  robot.pad.bristleStiffnessPerArea = sim::thinLayerBristleStiffness(friction->delta);
   const Vector2 defaultGrasp(-object.graspToCog[0], -object.graspToCog[1]);
   robot.graspPoint = pointOnObject(f, QStringLiteral("grasp_point"), object, defaultGrasp);
   robot.graspAngle = f.optionalNumber(QStringLiteral("grasp_angle"), -7.0, 7.0, robot.graspAngle);

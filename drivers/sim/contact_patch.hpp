@@ -31,6 +31,17 @@ struct PadProperties {
   int sectors = 16;                      // angular divisions
 };
 
+// The bristle stiffness per area of a pad whose contact radius grows as ρ = δ·f_n^γ with
+// γ ≈ 1/4: the law of a thin elastic layer (Winkler: ρ = (4R·f_n/(πK))^¼ for a fingertip of
+// radius R on a layer of stiffness K per unit depth), so K = 4R/(πδ⁴) and, at the same fingertip
+// radius, the stiffness goes as δ⁻⁴ from the default pad's (k_b 5e9 N/m³ at δ 1.83 mm, the iiwa
+// fingertips of Table 1): the SIA5F pads (δ 4.8 mm) are ≈ 47 times softer per unit area.
+inline double thinLayerBristleStiffness(double delta) {
+  const PadProperties reference;
+  const double ratio = reference.radiusScale / delta;
+  return reference.bristleStiffnessPerArea * ratio * ratio * ratio * ratio;
+}
+
 // The planar load of a contact on the fingertip, in the pad frame (grasp x, y) and about the
 // contact centre (torsion about the grasp axis).
 struct PadLoad {

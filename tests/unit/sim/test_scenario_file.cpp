@@ -110,9 +110,10 @@ TEST(ScenarioFile, PlantFrictionIsTheWorldsOwnAndMayDifferFromTheBelief) {
   EXPECT_NEAR(sia5f.pad.viscousPerArea, 0.02 / (0.5 * M_PI * std::pow(rho, 4.0)), 1.0);
   EXPECT_NEAR(sia5f.pad.viscousPerArea, 4.3e6, 0.2e6);
   EXPECT_DOUBLE_EQ(sia5f.pad.viscousSaturation, 1.2);
-  // The SIA5F pad's own stiffness per area (thin layer: K ∝ R/δ⁴, (4.8/1.83)⁴ ≈ 47 times softer
-  // than the iiwa's, whose pad keeps the plant's default).
-  EXPECT_DOUBLE_EQ(sia5f.pad.bristleStiffnessPerArea, 1.06e8);
+  // The SIA5F pad's own stiffness per area, from its δ (thin layer: K ∝ R/δ⁴, (4.8/1.83)⁴ ≈ 47
+  // times softer than the iiwa's, whose pad keeps the plant's default).
+  EXPECT_NEAR(sia5f.pad.bristleStiffnessPerArea, 5e9 / std::pow(4.8 / 1.83, 4.0), 1.0);
+  EXPECT_NEAR(sia5f.pad.bristleStiffnessPerArea, 1.06e8, 0.01e8);
   EXPECT_DOUBLE_EQ(iiwa.pad.bristleStiffnessPerArea,
                    drivers::sim::PadProperties{}.bristleStiffnessPerArea);
 
