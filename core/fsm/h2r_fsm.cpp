@@ -1,5 +1,5 @@
 // H2R: Init → Grasp ("grasp reached") → MoveBack ("contact at min grip force") → Holding
-// ("move back done, load stable").
+// ("move back done, load stable"); k_cue's floor (ours) from the cue through the hand-off.
 #include "fsm/h2r_fsm.hpp"
 
 #include <algorithm>
@@ -23,6 +23,33 @@ const char* stateName(H2rState state) {
   return "unknown";
 }
 
+void CueGripFloor::start(double floor, double carriedLoad) {
+  clear();
+  if (floor > 0.0 && std::isfinite(floor) && std::isfinite(carriedLoad)) {
+    floor_ = floor;
+    baseLoad_ = carriedLoad;
+  }
+}
+
+double CueGripFloor::update(double carriedLoad, bool moving, double period,
+                            const ControlParameters& p) {
+  if (floor_ <= 0.0) return 0.0;
+  sinceCue_ += period;
+  if (moving) {
+    if (std::isfinite(carriedLoad)) baseLoad_ = std::max(baseLoad_, carriedLoad);
+  } else if (handOffFelt_) {
+    sinceHandOff_ += period;
+  } else {
+    const bool risen = std::isfinite(carriedLoad) && carriedLoad - baseLoad_ > p.cueHandOffLoad;
+    handOffFelt_ = rise_.update(risen, period, p.contactConfirmTime);
+  }
+  if ((handOffFelt_ && sinceHandOff_ >= p.cueHoldTime - 1e-9) ||
+      sinceCue_ >= p.cueWaitTime - 1e-9) {
+    floor_ = 0.0;
+  }
+  return floor_;
+}
+
 H2rFsm::H2rFsm(const ControlParameters& parameters) : parameters_(parameters) {}
 
 void H2rFsm::reset() {
@@ -30,7 +57,7 @@ void H2rFsm::reset() {
   moveBack_.clear();
   settle_.reset();
   contact_.reset();
-  cueGripFloor_ = 0.0;
+  cueFloor_.clear();
 }
 
 void H2rFsm::enter(H2rState next, const FsmInputs& in, FsmOutput& out, const char* guard,
@@ -43,11 +70,10 @@ void H2rFsm::enter(H2rState next, const FsmInputs& in, FsmOutput& out, const cha
   settle_.reset();
   contact_.reset();
   // k_cue (ours): the shared load's minimum extrapolated to the whole weight, held while the
-  // giver lets go.
-  cueGripFloor_ = next == H2rState::MoveBack && parameters_.cueLoadFactor > 0.0 &&
-                          std::isfinite(in.minGripForce)
-                      ? parameters_.cueLoadFactor * in.minGripForce
-                      : 0.0;
+  // giver lets go (into Holding; CueGripFloor says how long).
+  if (next == H2rState::MoveBack) {
+    cueFloor_.start(parameters_.cueLoadFactor * in.minGripForce, -in.verticalForce);
+  }
 }
 
 FsmOutput H2rFsm::step(const FsmInputs& in) noexcept {
@@ -120,7 +146,8 @@ void H2rFsm::command(const FsmInputs& in, FsmOutput& out) {
       break;
     case H2rState::MoveBack: {
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
-      out.grip.floor = cueGripFloor_;
+      out.grip.floor =
+          cueFloor_.update(-in.verticalForce, !moveBack_.done(), in.period, parameters_);
       // Away from the giver along the retreat direction (the haptic cue of §3.1).
       out.arm = moveBack_.driveAlong(ArmMotionKind::MoveBack, in.retreatDirection,
                                      parameters_.moveBackDistance, parameters_.moveBackDuration,
@@ -129,6 +156,7 @@ void H2rFsm::command(const FsmInputs& in, FsmOutput& out) {
     }
     case H2rState::Holding:
       out.grip = detail::gripMode(GripMode::SlippingAvoidanceDynamic);
+      out.grip.floor = cueFloor_.update(-in.verticalForce, false, in.period, parameters_);
       out.arm = detail::armStop();
       break;
   }

@@ -19,6 +19,30 @@ enum class H2rState : std::uint8_t {
 
 const char* stateName(H2rState state);
 
+// k_cue's floor (ours): k_cue·f_nLS of the load felt when the MoveBack cue begins, kept through
+// the giver's hand-off — until the carried load −f_z^w has risen by Δ_h (for the contact confirm
+// time) over the most it carried while the MoveBack moved (the move's own couple changes it by up
+// to ≈ 0.4 N), and T_h more have passed; or T_w after the cue, whichever comes first. It outlives
+// the MoveBack: SPEC §5's "load stable" (|ω| < ψ_ω) holds while the giver's hand keeps the object
+// still, so Holding can come before the giver lets go.
+class CueGripFloor {
+ public:
+  void clear() { *this = CueGripFloor{}; }
+  void start(double floor, double carriedLoad);
+  // One tick (moving: the MoveBack motion is not done yet): the floor, 0 when off or over.
+  double update(double carriedLoad, bool moving, double period,
+                const ControlParameters& parameters);
+  bool handOffFelt() const { return handOffFelt_; }
+
+ private:
+  double floor_ = 0.0;         // N
+  double baseLoad_ = 0.0;      // N, the most −f_z^w while the MoveBack moved
+  double sinceCue_ = 0.0;      // s
+  double sinceHandOff_ = 0.0;  // s
+  bool handOffFelt_ = false;
+  detail::SettleTimer rise_;  // −f_z^w over the cue's by Δ_h, held for the contact confirm time
+};
+
 class H2rFsm {
  public:
   static constexpr const char* kMachineName = "H2R";
@@ -46,7 +70,7 @@ class H2rFsm {
   ControlParameters parameters_;
   H2rState state_ = H2rState::Init;
   detail::RelativeMotionTracker moveBack_;
-  double cueGripFloor_ = 0.0;  // N, k_cue·f_nLS when the MoveBack began (0: off)
+  CueGripFloor cueFloor_;
   detail::SettleTimer settle_;
   detail::SettleTimer contact_;  // the grasp contact held for contactConfirmTime
 };

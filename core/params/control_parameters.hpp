@@ -32,8 +32,12 @@ struct ControlParameters {
   double slidingForce = 1.0;       // N
   // k_cue (ours, 0 = off): when the H2R receiver sends its MoveBack cue it knows the giver will
   // let go, so SA keeps the grip at least k_cue·f_nLS of the shared load it feels then — the whole
-  // weight's minimum if it carries 1/k_cue of it — until the load is stable again (Holding).
+  // weight's minimum if it carries 1/k_cue of it — through the giver's hand-off: until its carried
+  // load −f_z^w has risen by Δ_h over the cue's and T_h more have passed, or T_w after the cue.
   double cueLoadFactor = 0.0;
+  double cueHandOffLoad = 0.3;  // N, Δ_h: the rise of −f_z^w that is the giver's hand-off
+  double cueHoldTime = 0.5;     // s, T_h: the floor's time after the hand-off (the swing)
+  double cueWaitTime = 1.5;     // s, T_w: the floor's longest time after the cue
   // τ_relax (ours, 0 = off): SA dynamic's reference rises with Eq. 12 at once and falls with this
   // time constant (a load that swings faster than the 50 Hz gripper loop is held at its peaks).
   double gripRelaxTime = 0.0;

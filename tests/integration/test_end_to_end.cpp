@@ -243,6 +243,57 @@ INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rGiverWaitsForTheCue,
                          ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
                                            "h2r_r2h_object_C.json"));
 
+// k_cue (ours, issue 13) in the world: the floor set at the MoveBack cue lasts through the
+// giver's hand-off — though Holding ("load stable") comes before it — because the robot feels the
+// hand-off in its own f_z^w, and ends within T_h after it, before the time-out T_w.
+class H2rCueFloor : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(H2rCueFloor, LastsThroughTheGiversHandOffAndEndsAfterIt) {
+  sim::ScenarioSpec spec = testing::shippedScenario(GetParam());
+  spec.duration = 11.0;
+  core::ControlParameters parameters = testing::defaultParameters();
+  // The robot carries 1/8 or less of the weight at the cue (seed 10: f_nLS 1.3 N of A's 5 N).
+  parameters.cueLoadFactor = 8.0;
+  const ScenarioRun run = testing::runScenario(spec, parameters, 10);
+  const HandoverFacts f = factsOf(run);
+  const double holding = transitionTime(run, "H2R", "Holding");
+  ASSERT_FALSE(std::isnan(f.cue));
+  ASSERT_FALSE(std::isnan(f.giverReleased));
+  ASSERT_FALSE(std::isnan(holding));
+  EXPECT_LT(holding, f.giverReleased);  // what the floor must outlive
+  // The records come at the gripper's 50 Hz, the cue's f_nLS at 500 Hz: the floor is read
+  // off the reference it keeps from the cue until just after the hand is off …
+  double floor = INFINITY;
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time > f.cue + 0.02 && r.time <= f.giverReleased + 0.05) {
+      floor = std::min(floor, r.robots[0].gripReference);
+    }
+  }
+  // … which is well above what the whole weight needs once it has settled (without the floor the
+  // reference follows the shared load's f_nLS and its noise down to ≈ that).
+  const double settled =
+      meanOver(run, f.giverReleased + 1.0, f.giverReleased + 1.5,
+               [](const TelemetryRecord& r) { return r.robots[0].gripReference; });
+  std::printf("%s: floor %.2f N (settled %.2f N), cue %.3f s, Holding %.3f s, hand off %.3f s\n",
+              GetParam(), floor, settled, f.cue, holding, f.giverReleased);
+  EXPECT_GT(floor, 1.5 * settled);
+  double floorEnd = NAN;
+  for (const TelemetryRecord& r : run.records) {
+    if (r.time > f.giverReleased + 0.05 && r.robots[0].gripReference < 0.8 * floor) {
+      floorEnd = r.time;
+      break;
+    }
+  }
+  ASSERT_FALSE(std::isnan(floorEnd)) << "the floor never ended";
+  EXPECT_LT(floorEnd, f.giverReleased + parameters.cueHoldTime + 0.1);
+  EXPECT_LT(floorEnd, f.cue + parameters.cueWaitTime);  // ended by the hand-off, not the time-out
+  EXPECT_FALSE(run.dropped);
+}
+
+INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rCueFloor,
+                         ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
+                                           "h2r_r2h_object_C.json"));
+
 TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
   // The holding figures are read from 2.5 s to 0.5 s before R2H starts (≈ 12.8 s for A and B):
   // the runs end shortly after it (the shipped files' handovers go on to ≈ 26 s).

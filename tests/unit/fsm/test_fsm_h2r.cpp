@@ -3,6 +3,8 @@
 // motion's id handling.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "fsm_test_support.hpp"
 
 namespace handover::core::fsm {
@@ -131,23 +133,52 @@ TEST(H2rFsm, HoldingNeedsTheMoveBackDoneEvenWithAStableLoad) {
 }
 
 // k_cue (ours): the MoveBack's SA keeps at least k_cue·f_nLS of the load felt when the cue
-// began; a later f_nLS does not move it, Holding drops it, and k_cue = 0 is the paper's SA.
-TEST(H2rFsm, TheCueLoadFactorHoldsAFloorFromTheCueUntilHolding) {
+// began; a later f_nLS does not move it; it outlives Holding until the carried load −f_z^w has
+// risen by Δ_h (0.3 N) over the most it was while the MoveBack moved, for the contact confirm
+// time (30 ms) — one noisy sample over it is not the hand-off — and T_h (0.5 s) more have passed.
+// k_cue = 0 is the paper's SA.
+TEST(H2rFsm, TheCueFloorLastsThroughTheGiversHandOff) {
   ControlParameters parameters;
   parameters.cueLoadFactor = 2.5;
   parameters.moveBackDuration = 0.3;  // a move long enough to change the load during it
+  parameters.cueWaitTime = 3.0;       // the time-out is the next test's
   H2rFsm fsm(parameters);
   Driver<H2rFsm> d(fsm);
-  d.in.minGripForce = 1.6;  // f_nLS of the shared load when the MoveBack begins
+  d.in.minGripForce = 1.6;    // f_nLS of the shared load when the MoveBack begins
+  d.in.verticalForce = -0.2;  // the robot carries 0.2 N of it
   ASSERT_TRUE(testing::driveH2r(d, fsm, H2rState::MoveBack));
   EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
   EXPECT_DOUBLE_EQ(d.last.grip.floor, 2.5 * 1.6);
-  d.in.minGripForce = 5.0;  // the giver lets go: the load grows, the floor stays
+  d.in.minGripForce = 5.0;    // the load grows, the floor stays
+  d.in.verticalForce = -0.6;  // the move's own couple: not the hand-off, and the new base
   d.tickFor(0.1);
   ASSERT_EQ(fsm.state(), H2rState::MoveBack);
   EXPECT_DOUBLE_EQ(d.last.grip.floor, 4.0);
+  d.in.verticalForce = -0.4;
+
+  // "Load stable" (|ω| < ψ_ω) while the giver still holds: Holding, and the floor stays.
   d.in.slipVelocity = 0.0;
   ASSERT_TRUE(d.tickUntil([&] { return fsm.state() == H2rState::Holding; }, 1000));
+  EXPECT_DOUBLE_EQ(d.last.grip.floor, 4.0);
+  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);
+
+  // Noise: 20 ms over Δ_h (10 ticks < 15) is not the hand-off — nor is a rise of 0.29 N.
+  d.in.verticalForce = -1.0;
+  d.tickFor(0.02);
+  d.in.verticalForce = -0.89;
+  d.tickFor(0.6);
+  EXPECT_DOUBLE_EQ(d.last.grip.floor, 4.0);
+
+  // The giver lets go: −f_z^w rises by 2 N. Felt after 30 ms, the floor lasts 0.5 s more.
+  d.in.verticalForce = -2.2;
+  d.tickFor(0.03 + 0.49);
+  EXPECT_DOUBLE_EQ(d.last.grip.floor, 4.0);
+  d.tickFor(0.02);
+  EXPECT_DOUBLE_EQ(d.last.grip.floor, 0.0);
+  d.in.verticalForce = -0.2;  // once over, it stays over
+  d.tickFor(0.1);
+  d.in.verticalForce = -2.2;
+  d.tickFor(0.1);
   EXPECT_DOUBLE_EQ(d.last.grip.floor, 0.0);
 
   H2rFsm paper;  // k_cue = 0
@@ -155,6 +186,29 @@ TEST(H2rFsm, TheCueLoadFactorHoldsAFloorFromTheCueUntilHolding) {
   p.in.minGripForce = 1.6;
   ASSERT_TRUE(testing::driveH2r(p, paper, H2rState::MoveBack));
   EXPECT_DOUBLE_EQ(p.last.grip.floor, 0.0);
+}
+
+// A giver who handed everything over before the cue (or never lets go): no rise, so the floor
+// ends T_w after the cue; a floor that would not be finite is never set.
+TEST(H2rFsm, TheCueFloorEndsAtTheWaitTimeWithoutAHandOff) {
+  ControlParameters parameters;
+  parameters.cueLoadFactor = 4.0;
+  parameters.cueWaitTime = 0.8;
+  H2rFsm fsm(parameters);
+  Driver<H2rFsm> d(fsm);
+  d.in.minGripForce = 1.0;
+  d.in.verticalForce = -2.5;  // the robot already carries the whole weight
+  ASSERT_TRUE(testing::driveH2r(d, fsm, H2rState::MoveBack));
+  const double cue = d.now() - testing::kPeriod;
+  ASSERT_TRUE(d.tickUntil([&] { return d.last.grip.floor == 0.0; }, 1000));
+  EXPECT_NEAR(d.now() - testing::kPeriod - cue, 0.8, 2.5 * testing::kPeriod);
+  EXPECT_EQ(fsm.state(), H2rState::Holding);
+
+  H2rFsm unknown(parameters);
+  Driver<H2rFsm> u(unknown);
+  u.in.minGripForce = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(testing::driveH2r(u, unknown, H2rState::MoveBack));
+  EXPECT_DOUBLE_EQ(u.last.grip.floor, 0.0);
 }
 
 TEST(H2rFsm, MoveBackWaitsForAUsableRetreatDirection) {
