@@ -97,6 +97,10 @@ void HumanGiver::update(double t, double h, GraspPlant& plant, double robotGrip)
     case Phase::Reacting:
       if (t >= cueTime_ + reaction_) {
         releaseTime_ = t;
+        openingImpedance_[0] = hand.stiffness;
+        openingImpedance_[1] = hand.damping;
+        openingImpedance_[2] = hand.rotationalStiffness;
+        openingImpedance_[3] = hand.rotationalDamping;
         phase_ = Phase::Releasing;
       }
       break;
@@ -104,6 +108,16 @@ void HumanGiver::update(double t, double h, GraspPlant& plant, double robotGrip)
       const double left = 1.0 - ramp(t, releaseTime_, spec_.releaseDuration);
       hand.gripForce = left * spec_.gripForce;
       hand.feedforward = left * Vector2(0.0, spec_.shareAfterGrasp * weight_);
+      // A hand's stiffness is its muscles' and grows linearly with its grip, through the origin
+      // (Höppner et al. 2013 PLoS ONE 8:e80889; Van Doren 1998 Motor Control 2:352; the arm's
+      // endpoint stiffness with the grasp force, Takagi et al. 2020 Sci Rep,
+      // doi:10.1038/s41598-019-57267-0): as the fingers open the hand lets go of its spring and
+      // damping too, so it does not keep pulling the object back towards its rest pose with a force
+      // its opening grip can no longer hold.
+      hand.stiffness = left * openingImpedance_[0];
+      hand.damping = left * openingImpedance_[1];
+      hand.rotationalStiffness = left * openingImpedance_[2];
+      hand.rotationalDamping = left * openingImpedance_[3];
       if (left <= 0.0) {
         hand.active = false;
         phase_ = Phase::Gone;

@@ -36,6 +36,9 @@ class HumanGiver {
   double graspSeenAt_ = -1.0;
   double cueTime_ = -1.0;
   double releaseTime_ = -1.0;
+  // The hand's impedance when it began to open (stiffness, damping, rotational stiffness and
+  // damping); it falls with the grip while the hand opens.
+  double openingImpedance_[4] = {0.0, 0.0, 0.0, 0.0};
   double reaction_ = 0.25;
   double tremorPhase_ = 0.0;
 };

@@ -8,7 +8,7 @@ target_link_libraries(explore_e2e PRIVATE handover_app handover_build_paths hand
 handover_use_precompiled_headers(explore_e2e)
 
 # Each shipped scenario's sequence runs once per process and is shared by the cases that read it.
-handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app
+handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app handover_headless
   LABELS slow TIMEOUT 600)
 
 # The SPEC §8 score on synthetic record streams.

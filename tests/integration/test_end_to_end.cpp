@@ -7,9 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
+#include "app/headless/headless_runner.hpp"
 #include "scenario_runner_support.hpp"
 
 namespace handover::app {
@@ -293,6 +296,65 @@ TEST_P(H2rCueFloor, LastsThroughTheGiversHandOffAndEndsAfterIt) {
 INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rCueFloor,
                          ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
                                            "h2r_r2h_object_C.json"));
+
+// Issue 13's goal with our two steps beyond the paper, both off by default — k_cue 4 with its
+// floor through the hand-off and τ_relax 0.3 s: the receiver is never under the plant's true
+// minimum while it holds the object alone, the object turns less than 0.05 rad in its fingers,
+// and the passing stays within the 0.6 s of the defaults' test above. Seeds 2 and 3: with the
+// giver's hand keeping its arm's stiffness while it opened (before 2026-12-22) the last share's
+// swing left 2–4 ms under the minimum in A's seed 2, B's 2 and 3 and C's 3.
+struct ObjectAndSeed {
+  const char* scenario;
+  std::uint64_t seed;
+};
+
+void PrintTo(const ObjectAndSeed& p, std::ostream* os) {
+  *os << p.scenario << " seed " << p.seed;
+}
+
+class H2rBeyondThePaper : public ::testing::TestWithParam<ObjectAndSeed> {};
+
+double metricOf(const RunResult& run, const std::string& key) {
+  for (const MetricValue& m : run.metrics) {
+    if (m.key == key) return m.value;
+  }
+  return NAN;
+}
+
+TEST_P(H2rBeyondThePaper, NeverUnderTheTrueMinimumAndTurnsUnderTheGoal) {
+  sim::ScenarioSpec spec = testing::shippedScenario(GetParam().scenario);
+  spec.seed = GetParam().seed;
+  spec.duration = 13.5;  // H2R and the carry; R2H's Init starts ≈ 11.5 s
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.cueLoadFactor = 4.0;
+  parameters.gripRelaxTime = 0.3;
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
+  const RunResult run = runScenarioOnce(spec, parameters, curves);
+  const double below = metricOf(run, "h2r.receiver.time_below_min_grip_s");
+  const double turn = metricOf(run, "h2r.receiver.peak_slip_angle_rad");
+  const double passing = metricOf(run, "h2r.release_latency_s");
+  std::printf("%s seed %d: under the true minimum %.3f s, peak turn %.4f rad, passing %.3f s\n",
+              GetParam().scenario, static_cast<int>(GetParam().seed), below, turn, passing);
+  ASSERT_FALSE(run.phases.empty());
+  EXPECT_TRUE(run.phases[0].success);
+  EXPECT_EQ(below, 0.0);
+  EXPECT_LT(turn, 0.05);
+  EXPECT_LT(passing, 0.6);
+}
+
+INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rBeyondThePaper,
+                         ::testing::Values(ObjectAndSeed{"h2r_r2h_object_A.json", 2},
+                                           ObjectAndSeed{"h2r_r2h_object_A.json", 3},
+                                           ObjectAndSeed{"h2r_r2h_object_B.json", 2},
+                                           ObjectAndSeed{"h2r_r2h_object_B.json", 3},
+                                           ObjectAndSeed{"h2r_r2h_object_C.json", 2},
+                                           ObjectAndSeed{"h2r_r2h_object_C.json", 3}),
+                         [](const ::testing::TestParamInfo<ObjectAndSeed>& info) {
+                           // "h2r_r2h_object_A.json", 2 → "A_seed2"
+                           const std::string file = info.param.scenario;
+                           return file.substr(file.rfind('_') + 1, 1) + "_seed" +
+                                  std::to_string(info.param.seed);
+                         });
 
 TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
   // The holding figures are read from 2.5 s to 0.5 s before R2H starts (≈ 12.8 s for A and B):

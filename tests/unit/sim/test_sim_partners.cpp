@@ -61,6 +61,47 @@ TEST(SimHumanGiver, LetsGoAfterFeelingTheMoveBackCue) {
   EXPECT_NEAR(wrench[0].force.x() - wrench[1].force.x(), 0.29 * kGravity, 0.05);
 }
 
+// While its fingers open, the giver's hand lets go of its arm's spring and damping with its grip
+// (a hand's stiffness grows linearly with its grip): halfway through the opening it has half of
+// each; then it is gone and the robot holds the object.
+TEST(SimHumanGiver, LetsGoOfItsStiffnessWithItsGrip) {
+  ScenarioSpec spec;
+  spec.task = TaskKind::H2R;
+  spec.seed = 3;
+  RobotSpec robot;
+  robot.graspPoint = Vector2(0.0, 0.03);
+  spec.robots.push_back(robot);
+  spec.giver.enabled = true;
+  SimWorld world(spec);
+  world.gripper(0).command(gripWith(6.0));
+  runUntil(world, 2.0);
+  const HandGrasp held = world.plant().hand(0);
+  ASSERT_TRUE(held.active);
+  ArmCommand moveBack;
+  moveBack.kind = ArmCommand::Kind::RelativeMotion;
+  moveBack.displacement = Eigen::Vector3d(-0.005, 0.0, 0.0);
+  moveBack.duration = 0.1;
+  moveBack.motionId = 1;
+  world.arm(0).command(moveBack);
+  while (world.giver()->phase() != HumanGiver::Phase::Releasing && world.time() < 4.0) {
+    world.step(kTick);
+  }
+  ASSERT_EQ(world.giver()->phase(), HumanGiver::Phase::Releasing);
+  const double opening = spec.giver.releaseDuration;
+  const double start = world.giver()->releaseTime();
+  runUntil(world, start + 0.5 * opening);
+  const HandGrasp& hand = world.plant().hand(0);
+  const double left = hand.gripForce / spec.giver.gripForce;
+  EXPECT_NEAR(left, 0.5, 2.0 * kTick / opening);
+  EXPECT_NEAR(hand.stiffness, left * held.stiffness, 1e-9);
+  EXPECT_NEAR(hand.damping, left * held.damping, 1e-9);
+  EXPECT_NEAR(hand.rotationalStiffness, left * held.rotationalStiffness, 1e-9);
+  EXPECT_NEAR(hand.rotationalDamping, left * held.rotationalDamping, 1e-9);
+  runUntil(world, start + opening + 2.0 * kTick);
+  EXPECT_EQ(world.giver()->phase(), HumanGiver::Phase::Gone);
+  EXPECT_FALSE(world.truth().dropped);
+}
+
 TEST(SimHumanGiver, NeverLetsGoWithoutACue) {
   ScenarioSpec spec;
   spec.task = TaskKind::H2R;
