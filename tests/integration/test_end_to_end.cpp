@@ -297,12 +297,12 @@ INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rCueFloor,
                          ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
                                            "h2r_r2h_object_C.json"));
 
-// Issue 13's goal with our two steps beyond the paper, both off by default — k_cue 4 with its
-// floor through the hand-off and τ_relax 0.3 s: the receiver is never under the plant's true
-// minimum while it holds the object alone, the object turns less than 0.05 rad in its fingers,
-// and the passing stays within the 0.6 s of the defaults' test above. Seeds 2 and 3: with the
-// giver's hand keeping its arm's stiffness while it opened (before 2026-12-22) the last share's
-// swing left 2–4 ms under the minimum in A's seed 2, B's 2 and 3 and C's 3.
+// Issue 13's goal with our step beyond the paper that meets it, off by default — τ_relax 0.1 s
+// (SA dynamic's reference falls with that time constant): the receiver is never under the
+// plant's true minimum while it holds the object alone, the object turns less than 0.05 rad in its
+// fingers, and the passing stays within the 0.6 s of the defaults' test above. Seeds 2 and 3:
+// with the giver's hand keeping its arm's stiffness while it opened (before 2026-12-22) these runs
+// were under it for 2–14 ms, as the last share's swing met the pads.
 struct ObjectAndSeed {
   const char* scenario;
   std::uint64_t seed;
@@ -326,8 +326,7 @@ TEST_P(H2rBeyondThePaper, NeverUnderTheTrueMinimumAndTurnsUnderTheGoal) {
   spec.seed = GetParam().seed;
   spec.duration = 13.5;  // H2R and the carry; R2H's Init starts ≈ 11.5 s
   core::ControlParameters parameters = testing::defaultParameters();
-  parameters.cueLoadFactor = 4.0;
-  parameters.gripRelaxTime = 0.3;
+  parameters.gripRelaxTime = 0.1;
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
   const RunResult run = runScenarioOnce(spec, parameters, curves);
   const double below = metricOf(run, "h2r.receiver.time_below_min_grip_s");
