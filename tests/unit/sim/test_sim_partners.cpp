@@ -17,6 +17,16 @@ void runUntil(SimWorld& world, double t) {
   while (world.time() < t - 1e-9) world.step(kTick);
 }
 
+// The robot's cue: a relative arm motion away from the giver (plane x).
+ArmCommand moveBackBy(double distance, double duration) {
+  ArmCommand c;
+  c.kind = ArmCommand::Kind::RelativeMotion;
+  c.displacement = Eigen::Vector3d(-distance, 0.0, 0.0);
+  c.duration = duration;
+  c.motionId = 1;
+  return c;
+}
+
 GripperCommand gripWith(double force) {
   GripperCommand c;
   c.kind = GripperCommand::Kind::Force;
@@ -41,12 +51,7 @@ TEST(SimHumanGiver, LetsGoAfterFeelingTheMoveBackCue) {
   ASSERT_EQ(world.giver()->phase(), HumanGiver::Phase::Sharing);  // no cue yet: it waits
   EXPECT_NEAR(world.truth().robots[0].gripForce, 6.0, 0.3);
   // The robot's cue: a short move back, away from the giver.
-  ArmCommand moveBack;
-  moveBack.kind = ArmCommand::Kind::RelativeMotion;
-  moveBack.displacement = Eigen::Vector3d(-0.015, 0.0, 0.0);
-  moveBack.duration = 0.25;
-  moveBack.motionId = 1;
-  world.arm(0).command(moveBack);
+  world.arm(0).command(moveBackBy(0.015, 0.25));
   const double cueSent = world.time();
   runUntil(world, 4.0);
   ASSERT_GT(world.giver()->cueTime(), cueSent);
@@ -77,12 +82,7 @@ TEST(SimHumanGiver, LetsGoOfItsStiffnessWithItsGrip) {
   runUntil(world, 2.0);
   const HandGrasp held = world.plant().hand(0);
   ASSERT_TRUE(held.active);
-  ArmCommand moveBack;
-  moveBack.kind = ArmCommand::Kind::RelativeMotion;
-  moveBack.displacement = Eigen::Vector3d(-0.005, 0.0, 0.0);
-  moveBack.duration = 0.1;
-  moveBack.motionId = 1;
-  world.arm(0).command(moveBack);
+  world.arm(0).command(moveBackBy(0.005, 0.1));
   while (world.giver()->phase() != HumanGiver::Phase::Releasing && world.time() < 4.0) {
     world.step(kTick);
   }
