@@ -32,7 +32,6 @@ class CueGripFloor {
   // One tick (moving: the MoveBack motion is not done yet): the floor, 0 when off or over.
   double update(double carriedLoad, bool moving, double period,
                 const ControlParameters& parameters);
-  bool handOffFelt() const { return handOffFelt_; }
 
  private:
   double floor_ = 0.0;         // N
@@ -40,7 +39,7 @@ class CueGripFloor {
   double sinceCue_ = 0.0;      // s
   double sinceHandOff_ = 0.0;  // s
   bool handOffFelt_ = false;
-  detail::SettleTimer rise_;  // −f_z^w over the cue's by Δ_h, held for the contact confirm time
+  detail::SettleTimer rise_;  // −f_z^w over baseLoad_ by Δ_h, held for the contact confirm time
 };
 
 class H2rFsm {

@@ -33,7 +33,8 @@ struct ControlParameters {
   // k_cue (ours, 0 = off): when the H2R receiver sends its MoveBack cue it knows the giver will
   // let go, so SA keeps the grip at least k_cue·f_nLS of the shared load it feels then — the whole
   // weight's minimum if it carries 1/k_cue of it — through the giver's hand-off: until its carried
-  // load −f_z^w has risen by Δ_h over the cue's and T_h more have passed, or T_w after the cue.
+  // load −f_z^w has risen by Δ_h over the most it carried while the MoveBack moved and T_h more
+  // have passed, or T_w after the cue (fsm::CueGripFloor).
   double cueLoadFactor = 0.0;
   double cueHandOffLoad = 0.3;  // N, Δ_h: the rise of −f_z^w that is the giver's hand-off
   double cueHoldTime = 0.5;     // s, T_h: the floor's time after the hand-off (the swing)

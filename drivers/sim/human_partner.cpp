@@ -97,10 +97,7 @@ void HumanGiver::update(double t, double h, GraspPlant& plant, double robotGrip)
     case Phase::Reacting:
       if (t >= cueTime_ + reaction_) {
         releaseTime_ = t;
-        openingImpedance_[0] = hand.stiffness;
-        openingImpedance_[1] = hand.damping;
-        openingImpedance_[2] = hand.rotationalStiffness;
-        openingImpedance_[3] = hand.rotationalDamping;
+        opening_ = {hand.stiffness, hand.damping, hand.rotationalStiffness, hand.rotationalDamping};
         phase_ = Phase::Releasing;
       }
       break;
@@ -114,10 +111,10 @@ void HumanGiver::update(double t, double h, GraspPlant& plant, double robotGrip)
       // doi:10.1038/s41598-019-57267-0): as the fingers open the hand lets go of its spring and
       // damping too, so it does not keep pulling the object back towards its rest pose with a force
       // its opening grip can no longer hold.
-      hand.stiffness = left * openingImpedance_[0];
-      hand.damping = left * openingImpedance_[1];
-      hand.rotationalStiffness = left * openingImpedance_[2];
-      hand.rotationalDamping = left * openingImpedance_[3];
+      hand.stiffness = left * opening_.stiffness;
+      hand.damping = left * opening_.damping;
+      hand.rotationalStiffness = left * opening_.rotationalStiffness;
+      hand.rotationalDamping = left * opening_.rotationalDamping;
       if (left <= 0.0) {
         hand.active = false;
         phase_ = Phase::Gone;

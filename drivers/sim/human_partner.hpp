@@ -36,9 +36,14 @@ class HumanGiver {
   double graspSeenAt_ = -1.0;
   double cueTime_ = -1.0;
   double releaseTime_ = -1.0;
-  // The hand's impedance when it began to open (stiffness, damping, rotational stiffness and
-  // damping); it falls with the grip while the hand opens.
-  double openingImpedance_[4] = {0.0, 0.0, 0.0, 0.0};
+  // The hand's impedance when it began to open; it falls with the grip while the hand opens.
+  struct Impedance {
+    double stiffness = 0.0;            // N/m
+    double damping = 0.0;              // N·s/m
+    double rotationalStiffness = 0.0;  // N·m/rad
+    double rotationalDamping = 0.0;    // N·m·s/rad
+  };
+  Impedance opening_;
   double reaction_ = 0.25;
   double tremorPhase_ = 0.0;
 };
