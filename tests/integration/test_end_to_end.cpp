@@ -255,7 +255,8 @@ TEST_P(H2rCueFloor, LastsThroughTheGiversHandOffAndEndsAfterIt) {
   sim::ScenarioSpec spec = testing::shippedScenario(GetParam());
   spec.duration = 11.0;
   core::ControlParameters parameters = testing::defaultParameters();
-  // The robot carries 1/8 or less of the weight at the cue (seed 10: f_nLS 1.3 N of A's 5 N).
+  // The robot carries 1/8 or less of the weight at the cue (A: f_nLS 1.3 N of the whole weight's
+  // 5 N).
   parameters.cueLoadFactor = 8.0;
   const ScenarioRun run = testing::runScenario(spec, parameters, 10);
   const HandoverFacts f = factsOf(run);
