@@ -12,6 +12,7 @@ add_library(handover_app STATIC
   runtime/telemetry.cpp
   runtime/tick_task.cpp
   runtime/machine_kind.cpp
+  session/operator_script.cpp
   task/sim_handover_task.cpp
   vision/camera_servo.cpp
   vision/camera_snapshot.cpp

@@ -3,6 +3,7 @@
 # for shared value types.
 add_library(handover_drivers STATIC
   ports/device_status.cpp
+  ports/sample_check.cpp
 )
 target_include_directories(handover_drivers PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_drivers PUBLIC handover_core handover_visp PRIVATE handover_warnings)

@@ -151,7 +151,9 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   statusFactor_->setToolTip(QStringLiteral("real-time factor: task seconds per wall second"));
   statusRobots_->setToolTip(QStringLiteral("each robot's state machine and state"));
   statusHold_->setToolTip(
-      QStringLiteral("why a robot holds the object safely (grip kept, arm stopped)"));
+      QStringLiteral("why a robot holds the object safely (arm stopped, state machine frozen) and "
+                     "what the grip does: slip avoidance stays on while the fingertips are "
+                     "trusted, the reference freezes when they are not"));
   statusVersion_->setToolTip(QStringLiteral("the parameter version the worker runs with"));
   statusBar()->addWidget(statusTime_);
   statusBar()->addWidget(statusFactor_);
@@ -215,10 +217,11 @@ void MainWindow::buildActions() {
            QStringLiteral("End the run: the object is held, the task stops, the "
                           "recording is completed"));
   holdAction_ = make(QStringLiteral("hold"), QStringLiteral("❚❚ Hold"), QKeySequence(Qt::Key_F6),
-                     QStringLiteral("Hold: keep the grip, stop the arm (again to resume)"));
+                     QStringLiteral("Hold: stop the arm and the state machine; the grip keeps "
+                                    "the object, slip avoidance on (again to resume)"));
   estopAction_ = make(QStringLiteral("estop"), QStringLiteral("E-STOP"), QKeySequence(Qt::Key_F12),
-                      QStringLiteral("Emergency stop: grip kept, arm stopped, nothing resumes "
-                                     "until Stop"));
+                      QStringLiteral("Emergency stop: arm stopped, grip kept with slip "
+                                     "avoidance on, nothing resumes until Stop"));
   estopAction_->setShortcutContext(Qt::ApplicationShortcut);
   recordAction_ =
       make(QStringLiteral("record"), QStringLiteral("● Record"), QKeySequence(Qt::CTRL | Qt::Key_R),
@@ -908,6 +911,9 @@ void MainWindow::updateStatus() {
                          .arg(r)
                          .arg(QString::fromUtf8(
                              app::holdReasonName(static_cast<app::HoldReason>(robot.holdReason))));
+      hold += app::holdTrustsFingertips(static_cast<app::HoldReason>(robot.holdReason))
+                  ? QStringLiteral(": slip avoidance on")
+                  : QStringLiteral(": grip frozen");
       if (robot.holdReason == static_cast<std::uint8_t>(app::HoldReason::ForceNoise)) {
         // SPEC §6 live: which force the measured noise hides.
         hold += QStringLiteral(" (σ_g %1 N hides %2)")

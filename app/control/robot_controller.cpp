@@ -3,10 +3,14 @@
 #include "control/robot_controller.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "fsm/estimate_inputs.hpp"
+#include "fsm/fsm_support.hpp"
+#include "fsm/guards.hpp"
 
 namespace handover::app {
 namespace {
@@ -31,6 +35,17 @@ core::GraspEstimatorParameters controllerEstimatorParameters(
     const core::ControlParameters& parameters, const RobotControllerConfig& config) {
   return core::graspEstimatorParameters(parameters, config.mu, config.delta, config.viscousPerArea,
                                         config.sigma1, config.objectWidth);
+}
+
+std::string overdueStateMessage(const RobotController& controller, int robot) {
+  if (!controller.stateWasOverdue()) return {};
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "robot %d stayed %.1f s in %s with both fingers on the object (fsm.state_overdue_"
+                "time %.1f s): the action that state waits for did not complete in time",
+                robot, controller.longestWaitInState(), controller.longestWaitState(),
+                controller.parameters().stateOverdueTime);
+  return text;
 }
 
 RobotController::RobotController(int index, std::shared_ptr<const core::LimitSurfaceCurves> curves,
@@ -88,6 +103,81 @@ bool RobotController::cameraServoing() const noexcept {
   return false;
 }
 
+bool RobotController::closing() const noexcept {
+  switch (machine_) {
+    case MachineKind::H2R:
+      return h2r_.state() == core::fsm::H2rState::Grasp;
+    case MachineKind::R2RReceiver:
+      return receiver_.state() == core::fsm::R2rReceiverState::Init &&
+             receiver_.initPhase() == core::fsm::R2rReceiverInitPhase::Closing;
+    case MachineKind::R2H:
+    case MachineKind::R2RGiver:
+    case MachineKind::None:
+      break;
+  }
+  return false;
+}
+
+std::uint8_t RobotController::machineState() const noexcept {
+  switch (machine_) {
+    case MachineKind::H2R:
+      return static_cast<std::uint8_t>(h2r_.state());
+    case MachineKind::R2H:
+      return static_cast<std::uint8_t>(r2h_.state());
+    case MachineKind::R2RGiver:
+      return static_cast<std::uint8_t>(giver_.state());
+    case MachineKind::R2RReceiver:
+      return static_cast<std::uint8_t>(receiver_.state());
+    case MachineKind::None:
+      break;
+  }
+  return 0;
+}
+
+const char* RobotController::waitingStateName() const noexcept {
+  if (machine_ == MachineKind::H2R) {
+    if (h2r_.state() == core::fsm::H2rState::Grasp) return "H2R Grasp";
+    if (h2r_.state() == core::fsm::H2rState::MoveBack) return "H2R MoveBack";
+  }
+  if (machine_ == MachineKind::R2RReceiver && closing()) return "R2R receiver Init (closing)";
+  return nullptr;
+}
+
+// A state that waits on the robot's own action (the closing, the move back) should end within
+// a second or so once both fingers are on the object; one that lasts fsm.state_overdue_time is
+// logged once per visit (the time counts in contact and outside holds only).
+void RobotController::watchState(bool inContact, bool holding, double gripForce, double period,
+                                 double time, ControllerEvents& events) noexcept {
+  const auto machine = static_cast<std::uint8_t>(machine_);
+  const std::uint8_t state = machineState();
+  const char* name = waitingStateName();
+  if (machine != watchedMachine_ || state != watchedState_) {
+    watchedMachine_ = machine;
+    watchedState_ = state;
+    waitInState_ = 0.0;
+    overdueReported_ = false;
+  }
+  if (name == nullptr || holding || !inContact) return;
+  waitInState_ += period;
+  if (waitInState_ > longestWait_) {
+    longestWait_ = waitInState_;
+    longestWaitState_ = name;
+  }
+  if (overdueReported_ || waitInState_ < parameters_.stateOverdueTime) return;
+  overdueReported_ = true;
+  overdueEver_ = true;
+  RuntimeEvent event;
+  event.kind = RuntimeEvent::Kind::StateOverdue;
+  event.time = time;
+  event.robot = static_cast<std::uint8_t>(index_);
+  event.transition = core::fsm::detail::makeEvent(time, machineKindName(machine_), name, name,
+                                                  state, state, "state overdue",
+                                                  {{"t_in_contact", waitInState_},
+                                                   {"T_overdue", parameters_.stateOverdueTime},
+                                                   {"f_n", gripForce}});
+  events.add(event);
+}
+
 bool RobotController::finished() const noexcept {
   switch (machine_) {
     case MachineKind::H2R:
@@ -112,6 +202,7 @@ void RobotController::setHold(HoldReason reason, double time, ControllerEvents& 
   event.kind = reason == HoldReason::None ? RuntimeEvent::Kind::HoldCleared
                                           : RuntimeEvent::Kind::HoldEntered;
   event.reason = reason == HoldReason::None ? hold_ : reason;
+  if (reason == HoldReason::ImplausibleSample) event.sampleFault = lastSampleFault_;
   hold_ = reason;
   events.add(event);
 }
@@ -156,15 +247,38 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
   const drivers::GripperState gripper = gripper_.state();
   const drivers::ArmState arm = arm_.state();
 
-  // Watchdog: a silent sensor, a device fault, deadline misses, the operator.
+  // The ports' samples against what the devices can produce (docs/safety.md): a rejected sample
+  // reaches no estimator, filter or statistic, and the robot holds until the devices have sent
+  // plausible samples for the staleness limit again.
   const bool freshSample = sample.sequence != lastSequence_;
+  drivers::SampleFault fault;
+  if (freshSample) {
+    fault = drivers::checkFingertipSample(sample, config_.sampleLimits, lastFingertipStamp_);
+  }
+  if (fault.ok())
+    fault = drivers::checkGripperState(gripper, config_.sampleLimits, lastGripperStamp_);
+  if (fault.ok()) fault = drivers::checkArmState(arm, config_.sampleLimits, lastArmStamp_);
+  const bool rejected = !fault.ok();
+  if (rejected) {
+    lastSampleFault_ = fault;
+    plausibleTicks_ = 0;
+    ++rejectedSamples_;
+  } else {
+    if (plausibleTicks_ <= config_.staleTicks) ++plausibleTicks_;
+    if (freshSample && std::isfinite(sample.stamp)) lastFingertipStamp_ = sample.stamp;
+    if (std::isfinite(gripper.stamp)) lastGripperStamp_ = gripper.stamp;
+    if (std::isfinite(arm.stamp)) lastArmStamp_ = arm.stamp;
+  }
+  const bool implausible = rejected || plausibleTicks_ <= config_.staleTicks;
+
+  // Watchdog: a silent sensor, a device fault, deadline misses, the operator.
   staleTicks_ = freshSample ? 0 : staleTicks_ + 1;
   lastSequence_ = sample.sequence;
   const bool finite = finiteWrench(sample.fingers[0]) && finiteWrench(sample.fingers[1]);
   nonFiniteTicks_ = finite ? 0 : nonFiniteTicks_ + 1;
   // SPEC §6 checked live (core::ForceNoiseCheck): the run's first T_n of fresh samples, then
   // ψ_p — and for R2H, once Init has acquired f_z,i^w, the band of Eqs. 14–15 — against k_n·σ_g.
-  const bool countNoise = freshSample && finite;
+  const bool countNoise = freshSample && finite && !rejected;
   noiseCheck_.step(countNoise ? &sample.fingers[0] : nullptr,
                    countNoise ? &sample.fingers[1] : nullptr, parameters_, inputs.period);
   if (machine_ == MachineKind::R2H && r2h_.state() != core::fsm::R2hState::Init) {
@@ -175,8 +289,11 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
     reason = HoldReason::EmergencyStop;
   } else if (inputs.operatorHold) {
     reason = HoldReason::Operator;
-  } else if (gripper.status != DeviceStatus::Ok || arm.status != DeviceStatus::Ok ||
-             (sample.status != DeviceStatus::Ok && sample.status != DeviceStatus::Stale)) {
+  } else if (sample.status != DeviceStatus::Ok && sample.status != DeviceStatus::Stale) {
+    reason = HoldReason::FingertipFault;
+  } else if (implausible) {
+    reason = HoldReason::ImplausibleSample;
+  } else if (gripper.status != DeviceStatus::Ok || arm.status != DeviceStatus::Ok) {
     reason = HoldReason::DeviceFault;
   } else if (staleTicks_ > config_.staleTicks && now > 0.05) {
     reason = HoldReason::SensorSilent;
@@ -190,13 +307,21 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
   setHold(reason, now, events);
   const bool holding = hold_ != HoldReason::None;
 
-  // Estimate (SPEC §1–2): the finger offset is the gripper's measured opening.
-  const Eigen::Matrix3d worldFromGrasp = arm.pose.linear();
-  core::GraspEstimatorParameters estimatorParameters = estimator_->parameters();
-  estimatorParameters.fingerOffset = gripper.width;
-  estimator_->setParameters(estimatorParameters);
-  const core::GraspEstimate& e =
-      estimator_->step(sample.fingers[0], sample.fingers[1], worldFromGrasp, inputs.period);
+  // Estimate (SPEC §1–2): the finger offset is the gripper's measured opening. A rejected tick
+  // leaves the estimator as it was (the last estimate, marked invalid).
+  const Eigen::Matrix3d worldFromGrasp =
+      rejected ? lastWorldFromGrasp_ : Eigen::Matrix3d(arm.pose.linear());
+  core::GraspEstimate e;
+  if (rejected) {
+    e = estimator_->estimate();
+    e.valid = false;
+  } else {
+    lastWorldFromGrasp_ = worldFromGrasp;
+    core::GraspEstimatorParameters estimatorParameters = estimator_->parameters();
+    estimatorParameters.fingerOffset = gripper.width;
+    estimator_->setParameters(estimatorParameters);
+    e = estimator_->step(sample.fingers[0], sample.fingers[1], worldFromGrasp, inputs.period);
+  }
 
   core::fsm::FsmInputs in;
   in.time = now;
@@ -227,11 +352,26 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
     trackRegrasp(*decision_.transition, arm);
   }
 
-  // Act: grip force reference (SPEC §3) and arm motion.
+  // Act: grip force reference (SPEC §3) and arm motion. A hold keeps the object (docs/safety.md):
+  // the reference never falls — a closing goes on at its light closing force and completes
+  // after the hold — and slip avoidance stays on while the fingertips are trusted; when they are
+  // not, the reference is frozen.
+  // Trusted: what the fingertips report, whatever the hold (an operator hold over a faulted
+  // fingertip freezes the grip too).
+  const bool estimateTrusted = e.valid && !implausible && staleTicks_ <= config_.staleTicks &&
+                               finite && sample.status != DeviceStatus::Fault &&
+                               sample.status != DeviceStatus::Disconnected &&
+                               noiseCheck_.refusal() == NoiseRefusal::None;
+  const bool grasping = estimateTrusted && e.contacts >= 2 &&
+                        e.gripForce >= core::fsm::graspContactForce(parameters_.contactForceRatio,
+                                                                    parameters_.closingGripForce);
   const core::GripDirective directive =
       holding ? core::GripDirective{core::GripMode::Hold, 0.0} : decision_.grip;
-  const core::GripCommand grip = grip_.step(
-      directive, {e.minGripForce, e.slipVelocity, e.freePivotForce, in.valid}, inputs.period);
+  const core::GripCommand grip = grip_.step(directive,
+                                            {e.minGripForce, e.slipVelocity, e.freePivotForce,
+                                             holding ? estimateTrusted : in.valid, grasping},
+                                            inputs.period);
+  watchState(estimateTrusted && e.contacts >= 2, holding, e.gripForce, inputs.period, now, events);
   drivers::GripperCommand gripperCommand;
   gripperCommand.kind =
       grip.open ? drivers::GripperCommand::Kind::Open : drivers::GripperCommand::Kind::Force;
@@ -282,7 +422,9 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
   out.sensorStamp = sample.stamp;
   out.sensorSequence = sample.sequence;
   out.sensorStatus = static_cast<std::uint8_t>(sample.status);
-  out.sampleFresh = staleTicks_ == 0 && finite;
+  out.sampleFresh = staleTicks_ == 0 && finite && !rejected;
+  out.rejectedSample = static_cast<std::uint8_t>(fault.kind);
+  out.grasping = grasping;
   out.gripForce = e.gripForce;
   out.tangentialForce = e.tangentialForce;
   out.torsion = e.fingers[0].load.torsion - e.fingers[1].load.torsion;

@@ -9,13 +9,16 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
+#include <string>
 
 #include "contact/limit_surface.hpp"
 #include "control/grip_controller.hpp"
 #include "drivers/ports/arm_port.hpp"
 #include "drivers/ports/fingertip_sensor_port.hpp"
 #include "drivers/ports/gripper_port.hpp"
+#include "drivers/ports/sample_check.hpp"
 #include "estimation/grasp_estimator.hpp"
 #include "estimation/sensor_noise.hpp"
 #include "fsm/handover_fsm.hpp"
@@ -42,6 +45,9 @@ struct RobotControllerConfig {
   // measured motion.
   Eigen::Vector3d centreOfGravityInGrasp = Eigen::Vector3d::Zero();
   int staleTicks = 5;  // no new fingertip sample for this many ticks: the sensor is silent
+  // What the devices can produce: a sample outside is rejected and the robot holds
+  // (drivers/ports/sample_check.hpp; the fingertip range from the gripper's force limit).
+  drivers::SampleLimits sampleLimits = drivers::sampleLimitsForGripper(80.0);
 };
 
 // What the caller adds to the ports each tick: the loop's health, the operator, and the servo's
@@ -73,9 +79,10 @@ struct ControllerTickInputs {
   }
 };
 
-// The events of one tick (a hold entered or cleared, a transition), for the task to publish.
+// The events of one tick (a hold entered or cleared, a transition, a state overdue), for the task
+// to publish.
 struct ControllerEvents {
-  std::array<RuntimeEvent, 2> events;
+  std::array<RuntimeEvent, 4> events;
   int count = 0;
   void add(const RuntimeEvent& event) {
     if (count < static_cast<int>(events.size())) events[count++] = event;
@@ -96,7 +103,11 @@ class RobotController {
                                    ControllerEvents& events) noexcept;
 
   MachineKind machine() const { return machine_; }
+  const core::ControlParameters& parameters() const { return parameters_; }
   HoldReason holdReason() const { return hold_; }
+  // Samples the port checks rejected so far, and the last one's fault.
+  std::uint64_t rejectedSamples() const { return rejectedSamples_; }
+  const drivers::SampleFault& lastSampleFault() const { return lastSampleFault_; }
   const core::GraspEstimator& estimator() const { return *estimator_; }
   const core::GripController& gripController() const { return grip_; }
   const core::ForceNoiseCheck& noiseCheck() const { return noiseCheck_; }
@@ -107,10 +118,24 @@ class RobotController {
   // The phases in which the servo runs on the camera's outputs: H2R Init and Grasp, the R2R
   // receiver's Init while servoing and closing.
   bool cameraServoing() const noexcept;
+  // The phases that close the fingers on the object: H2R Grasp, the R2R receiver's closing.
+  bool closing() const noexcept;
   bool finished() const noexcept;
+  // The longest a state that waits on the robot's own action lasted with both fingers on the
+  // object outside holds (H2R Grasp and MoveBack, the R2R receiver's closing), and which state
+  // ("H2R Grasp"); 0 and "" when none has been entered.
+  double longestWaitInState() const noexcept { return longestWait_; }
+  const char* longestWaitState() const noexcept { return longestWaitState_; }
+  // Some state's wait went past fsm.state_overdue_time (logged once per visit).
+  bool stateWasOverdue() const noexcept { return overdueEver_; }
 
  private:
   core::fsm::FsmOutput stepMachine(const core::fsm::FsmInputs& inputs) noexcept;
+  std::uint8_t machineState() const noexcept;
+  // The state's name when it waits on the robot's own action (see longestWaitInState), or null.
+  const char* waitingStateName() const noexcept;
+  void watchState(bool inContact, bool holding, double gripForce, double period, double time,
+                  ControllerEvents& events) noexcept;
   void setHold(HoldReason reason, double time, ControllerEvents& events) noexcept;
   void trackRegrasp(const core::fsm::TransitionEvent& transition,
                     const drivers::ArmState& arm) noexcept;
@@ -135,10 +160,30 @@ class RobotController {
   int staleTicks_ = 0;
   int nonFiniteTicks_ = 0;
   HoldReason hold_ = HoldReason::None;
+  // The port checks (drivers/ports/sample_check.hpp): the last stamps accepted, the last fault,
+  // plausible ticks since it, and the arm orientation of the last accepted sample.
+  double lastFingertipStamp_ = -std::numeric_limits<double>::infinity();
+  double lastGripperStamp_ = -std::numeric_limits<double>::infinity();
+  double lastArmStamp_ = -std::numeric_limits<double>::infinity();
+  drivers::SampleFault lastSampleFault_;
+  int plausibleTicks_ = 1 << 20;
+  std::uint64_t rejectedSamples_ = 0;
+  Eigen::Matrix3d lastWorldFromGrasp_ = Eigen::Matrix3d::Identity();
   double holdingSince_ = -1.0;
+  // The state watch (longestWaitInState): the state being timed, its time in contact.
+  std::uint8_t watchedMachine_ = 0, watchedState_ = 0xff;
+  double waitInState_ = 0.0;
+  double longestWait_ = 0.0;
+  const char* longestWaitState_ = "";
+  bool overdueReported_ = false;
+  bool overdueEver_ = false;
   Eigen::Vector3d centreOfGravity_;  // in the grasp frame, moved by each regrasp's slide
   Eigen::Vector3d regraspStart_ = Eigen::Vector3d::Zero();  // arm position when Regrasp began
 };
+
+// A state that waited on the robot's own action past fsm.state_overdue_time
+// (RobotController::stateWasOverdue) in words, for a report; empty when none did.
+std::string overdueStateMessage(const RobotController& controller, int robot);
 
 // The estimator's parameters from the run's parameters and the friction the controller
 // believes (used by the controller and by the replay of a recording).

@@ -31,6 +31,7 @@ RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int in
   config.sigma1 = spec.sigma1;
   config.objectWidth = spec.objectWidth;
   config.gripperMaxForce = spec.gripper.limits.maxForce;
+  config.sampleLimits = drivers::sampleLimitsForGripper(spec.gripper.limits.maxForce);
   config.initialGrip = spec.initialGrip;
   return config;
 }

@@ -88,9 +88,10 @@ bool runObserverAvailable() {
 RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
                           const core::ControlParameters& parameters,
                           const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
-                          RunObserver* observer, const std::atomic<bool>* abandon) {
+                          RunObserver* observer, const std::atomic<bool>* abandon,
+                          const OperatorScript* script) {
   const auto wallStart = std::chrono::steady_clock::now();
-  RunMetrics metrics(scenario.task);
+  RunMetrics metrics(scenario.task, scoreThresholdsFor(scenario, parameters));
   SimHandoverTask task(scenario, parameters, curves);
   struct Sink {
     RunMetrics* metrics;
@@ -108,16 +109,24 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   // Abandoned before the first tick: no tick at all; after one: before the next.
   bool abandoned = abandon != nullptr && abandon->load(std::memory_order_relaxed);
   LockstepLoop loop(task, 1.0 / parameters.loopRate);
+  OperatorScriptPlayer player(script);
+  const auto onOperatorEvent = [&sink](const RuntimeEvent& event) {
+    sink.metrics->onEvent(event);
+    if (sink.observer != nullptr) sink.observer->onEvent(event);
+  };
+  if (script != nullptr) player.beforeTick(task, onOperatorEvent);
   if (!abandoned) {
     loop.run([&](const TelemetryRecord& record) {
       metrics.onRecord(record);
       if (observer != nullptr) observer->onRecord(record);
       abandoned =
           abandon != nullptr && abandon->load(std::memory_order_relaxed) && !task.finished();
+      // The next tick's operator actions (the loop ticks at the task's new time).
+      if (script != nullptr) player.beforeTick(task, onOperatorEvent);
       return !abandoned;
     });
   }
-  metrics.finish();
+  metrics.finish(task.stoppedByOperator());
   if (observer != nullptr) observer->onRunEnd(metrics);
 
   RunResult result;
@@ -131,6 +140,7 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
   result.droppedTransitions = metrics.droppedTransitions();
   result.simulatedTime = task.time();
   result.abandoned = abandoned;
+  if (script != nullptr) result.operatorScript = script->text();
   const drivers::sim::GraspPlant& plant = task.world().plant();
   if (const std::uint64_t unconverged = plant.unconvergedSteps(); unconverged > 0) {
     // The simulated world's own health: an implicit step that stopped at the iteration limit,
@@ -146,7 +156,8 @@ RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
                            largest + ")");
   }
   for (int r = 0; r < static_cast<int>(scenario.robots.size()); ++r) {
-    for (std::string note : {task.forceNoiseMessage(r), task.unsettledInitMessage(r)}) {
+    for (std::string note :
+         {task.forceNoiseMessage(r), task.unsettledInitMessage(r), task.overdueStateMessage(r)}) {
       if (!note.empty()) result.notes.push_back(std::move(note));
     }
   }
@@ -180,12 +191,18 @@ std::vector<MetricSummary> summarizeMetrics(const std::vector<RunResult>& runs) 
       s.mean = s.std = s.ci95 = s.min = s.max = kNaN;
       continue;
     }
+    // Scaled by the largest magnitude, so that no sum or square can overflow whatever a run
+    // reported (the figures are finite here).
+    double scale = 0.0;
+    for (const double x : v) scale = std::max(scale, std::abs(x));
+    if (!(scale > 0.0)) scale = 1.0;
     double sum = 0.0;
-    for (const double x : v) sum += x;
-    s.mean = sum / s.n;
+    for (const double x : v) sum += x / scale;
+    const double mean = sum / s.n;
     double squares = 0.0;
-    for (const double x : v) squares += (x - s.mean) * (x - s.mean);
-    s.std = s.n > 1 ? std::sqrt(squares / (s.n - 1)) : 0.0;
+    for (const double x : v) squares += (x / scale - mean) * (x / scale - mean);
+    s.mean = mean * scale;
+    s.std = s.n > 1 ? std::sqrt(squares / (s.n - 1)) * scale : 0.0;
     s.ci95 = s.n > 1 ? studentT975(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n)) : kNaN;
     s.min = *std::min_element(v.begin(), v.end());
     s.max = *std::max_element(v.begin(), v.end());
@@ -210,6 +227,13 @@ void printHeadlessUsage(std::ostream& out) {
          "  --fail-on-failure  exit 1 when any handover failed\n"
          "  --jobs N           runs in parallel (1 or 2; default 1)\n"
          "  --resources DIR    folder with parameters.json, objects.json and scenarios/\n"
+         "  --operator TEXT    an operator's actions at times of the run, comma separated:\n"
+         "                     hold@T, resume@T, estop@T (nothing resumes), stop@T and\n"
+         "                     set:KEY=VALUE@T (a live parameter, as a slider), e.g.\n"
+         "                     \"hold@7.5,resume@11,set:fsm.lift_threshold=1.5@9\"\n"
+         "  --operator-random  a random operator per run, drawn from its seed: holds and\n"
+         "                     resumes, sometimes an e-stop or a stop, threshold sliders\n"
+         "                     moved by up to 25 % (the report gives each run's script)\n"
          "exit status: 0 ran, 1 a handover failed (with --fail-on-failure), 2 usage or\n"
          "configuration error\n";
 }
@@ -240,6 +264,10 @@ HeadlessOptions parseHeadlessArguments(const QStringList& arguments,
       options.jobs = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxJobs));
     } else if (a == QStringLiteral("--resources")) {
       options.resources = optionText(arguments, i, a);
+    } else if (a == QStringLiteral("--operator")) {
+      options.operatorScript = optionText(arguments, i, a);
+    } else if (a == QStringLiteral("--operator-random")) {
+      options.randomOperator = true;
     } else {
       usageError(QStringLiteral("unknown argument \"") + a +
                  QStringLiteral("\" for --headless; try --headless --help"));
@@ -247,6 +275,9 @@ HeadlessOptions parseHeadlessArguments(const QStringList& arguments,
   }
   if (options.scenarioPath.isEmpty()) {
     usageError(QStringLiteral("--headless needs --scenario FILE; try --headless --help"));
+  }
+  if (options.randomOperator && !options.operatorScript.isEmpty()) {
+    usageError(QStringLiteral("--operator and --operator-random exclude each other"));
   }
   return options;
 }
@@ -264,11 +295,14 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
   QJsonObject parameterJson;
   QString scenarioFile;
   std::unique_ptr<QSaveFile> report;
+  std::shared_ptr<const ParameterSchema> schemaShared;
+  std::shared_ptr<const OperatorScript> operatorScript;
   try {
     options = parseHeadlessArguments(arguments, defaultResources);
     const QDir resources(options.resources);
-    const ParameterSchema schema =
-        ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json")));
+    schemaShared = std::make_shared<const ParameterSchema>(
+        ParameterSchema::load(resources.filePath(QStringLiteral("parameters.json"))));
+    const ParameterSchema& schema = *schemaShared;
     const ObjectDatabase objects =
         ObjectDatabase::load(resources.filePath(QStringLiteral("objects.json")));
     scenarioFile = resolveScenario(options.scenarioPath, options.resources);
@@ -276,6 +310,10 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
     parameters = schema.defaults();
     schema.applyAssignments(parameters, options.assignments, QStringLiteral("--set"));
     parameterJson = schema.toJson(parameters);
+    if (!options.operatorScript.isEmpty()) {
+      operatorScript = std::make_shared<const OperatorScript>(
+          OperatorScript::parse(options.operatorScript.toStdString(), schema, parameters));
+    }
     if (!options.recordPath.isEmpty() &&
         !QFileInfo(QFileInfo(options.recordPath).absolutePath()).isDir()) {
       usageError(QStringLiteral("--record: the folder of \"") + options.recordPath +
@@ -302,6 +340,9 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
   batch.firstSeed = options.seed.value_or(base.seed);
   batch.seeds = options.seeds;
   batch.jobs = options.jobs;
+  batch.operatorScript = operatorScript;
+  batch.randomOperator = options.randomOperator;
+  batch.operatorSchema = schemaShared;
   SeedRunObserverFactory observers;
   if (!options.recordPath.isEmpty() && runObserverAvailable()) {
     observers = [&](int index, const drivers::sim::ScenarioSpec& spec) {
@@ -341,7 +382,7 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
   out << "failures:";
   if (result.failures.empty()) out << " none";
   for (const auto& [kind, count] : result.failures) out << " " << kind << " " << count;
-  out << "\n";
+  out << "\n" << objectKeptText(result.objectKept) << "\n";
   std::size_t width = 6;
   for (const MetricSummary& s : result.metrics) width = std::max(width, s.key.size());
   char line[256];

@@ -21,6 +21,7 @@
 #include "params/control_parameters.hpp"
 #include "runtime/telemetry.hpp"
 #include "runtime/tick_task.hpp"
+#include "session/operator_script.hpp"
 
 namespace handover::app {
 
@@ -66,16 +67,19 @@ struct RunResult {
   double wallTime = 0.0;           // s
   bool abandoned = false;          // stopped before its end (runScenarioOnce's abandon)
   std::vector<std::string> notes;  // what the controller refused and why (force noise holds)
+  std::string operatorScript;      // the operator's actions played into the run (their text)
 };
 
-// Runs the scenario to its end (duration or drop) in lockstep and scores it. Once `abandon` (may
-// be null) is set the run stops at the next tick and comes back with abandoned = true (its
-// figures are those of a run cut short: not to be reported).
+// Runs the scenario to its end (duration, drop or the operator's Stop) in lockstep and scores it.
+// Once `abandon` (may be null) is set the run stops at the next tick and comes back with
+// abandoned = true (its figures are those of a run cut short: not to be reported). `script` (may
+// be null): the operator's actions, played in before the ticks they are due at.
 RunResult runScenarioOnce(const drivers::sim::ScenarioSpec& scenario,
                           const core::ControlParameters& parameters,
                           const std::shared_ptr<const core::LimitSurfaceCurves>& curves,
                           RunObserver* observer = nullptr,
-                          const std::atomic<bool>* abandon = nullptr);
+                          const std::atomic<bool>* abandon = nullptr,
+                          const OperatorScript* script = nullptr);
 
 struct MetricSummary {
   std::string key;
@@ -101,6 +105,8 @@ struct HeadlessOptions {
   QString reportPath;
   bool failOnFailure = false;
   int jobs = 1;
+  QString operatorScript;       // --operator TEXT
+  bool randomOperator = false;  // --operator-random
 };
 
 // A scenario argument: FILE as given, or resources/scenarios/FILE when only that exists.

@@ -60,6 +60,8 @@ const char* failureKindName(FailureKind kind) {
       return "premature_release";
     case FailureKind::Fault:
       return "fault";
+    case FailureKind::Stopped:
+      return "stopped";
   }
   return nullptr;
 }
@@ -74,6 +76,19 @@ const char* handoverPhaseName(HandoverPhase phase) {
       return "r2r";
   }
   return "unknown";
+}
+
+ScoreThresholds scoreThresholdsFor(const drivers::sim::ScenarioSpec& scenario,
+                                   const core::ControlParameters& parameters) {
+  ScoreThresholds thresholds;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kMaxRobots); ++i) {
+    thresholds.gripLimit[i] = parameters.maxGripForce;
+    if (i < scenario.robots.size()) {
+      thresholds.gripLimit[i] =
+          std::min(parameters.maxGripForce, scenario.robots[i].gripper.maxForce);
+    }
+  }
+  return thresholds;
 }
 
 RunMetrics::RunMetrics(drivers::sim::TaskKind task, ScoreThresholds thresholds)
@@ -127,6 +142,7 @@ void RunMetrics::reset() {
   haveRecord_ = false;
   lastTime_ = 0.0;
   finished_ = false;
+  stoppedByOperator_ = false;
 }
 
 RunMetrics::PhaseAccumulator* RunMetrics::phaseOfMachine(MachineKind machine) noexcept {
@@ -308,6 +324,7 @@ void RunMetrics::updatePhase(PhaseAccumulator& phase, const TelemetryRecord& r,
     if (robot->robot < 0 || robot->robot >= r.robotCount) continue;
     const std::uint8_t reason = r.robots[robot->robot].holdReason;
     if (reason != 0 && phase.holdReason[robot->robot] == 0) ++s.faultHolds;
+    if (r.robots[robot->robot].rejectedSample != 0) ++s.rejectedSamples;
     phase.holdReason[robot->robot] = reason;
   }
 
@@ -327,6 +344,24 @@ void RunMetrics::updateRobot(PhaseAccumulator& phase, RobotScore& score, const T
   const auto mode = static_cast<GripMode>(t.gripMode);
   // Motions of the object in the fingers that the controller makes on purpose.
   const bool deliberate = mode == GripMode::Pivoting || mode == GripMode::ControlledSliding;
+  // What the grip is doing, through holds: a hold keeps the mode it holds.
+  if (mode != GripMode::Hold) a.lastActiveMode = t.gripMode;
+  const auto active = static_cast<GripMode>(a.lastActiveMode);
+  const bool lettingGo = core::gripModeReleases(active) || core::gripModeSlipsOnPurpose(active) ||
+                         core::gripModeReleases(mode) || core::gripModeSlipsOnPurpose(mode);
+
+  // The grip invariant from the controller's own signals.
+  const double deficit =
+      std::min(t.minGripForce, thresholds_.gripLimit[score.robot]) - t.gripReference;
+  if (t.grasping && !lettingGo && std::isfinite(deficit) && deficit > 1e-9) {
+    a.deficitFor += dt;
+    if (a.deficitFor > kGripLag + 1e-9) {
+      score.gripDeficitTime += dt;
+      score.worstGripDeficit = std::max(score.worstGripDeficit, deficit);
+    }
+  } else {
+    a.deficitFor = 0.0;
+  }
   if (t.trueContact) {
     if (!a.inContact) {  // a new grasp: its slip starts from zero
       a.slipAngle = 0.0;
@@ -339,9 +374,16 @@ void RunMetrics::updateRobot(PhaseAccumulator& phase, RobotScore& score, const T
     score.peakSlipAngle = maxOrFirst(score.peakSlipAngle, std::abs(a.slipAngle));
     score.peakSlipDistance = maxOrFirst(score.peakSlipDistance, a.slipDistance);
     if (t.estimateValid && std::isfinite(t.slipVelocity) && std::isfinite(t.trueSlipRate)) {
-      const double error = t.slipVelocity - t.trueSlipRate;
+      const double error = std::clamp(t.slipVelocity - t.trueSlipRate, -1e6, 1e6);
       a.observerSquares += error * error;
       score.observerSamples += 1.0;
+    }
+    // The object's place in the fingers (truth), outside what the robot does on purpose.
+    if (!a.inContact) a.heldAngle = 0.0;
+    if (!lettingGo && std::isfinite(t.trueSlipRate) && std::isfinite(t.trueSlipSpeed)) {
+      a.heldAngle += t.trueSlipRate * dt;
+      score.slideOutsideRelease += std::abs(t.trueSlipSpeed) * dt;
+      score.turnOutsideRelease = std::max(score.turnOutsideRelease, std::abs(a.heldAngle));
     }
     const bool alone =
         !partnerHolds && !deliberate && mode != GripMode::ReleaseRamp && mode != GripMode::Open;
@@ -371,6 +413,8 @@ void RunMetrics::closePhase(PhaseAccumulator& phase) noexcept {
     s.failure = FailureKind::PrematureRelease;
   } else if (s.dropped) {
     s.failure = FailureKind::Drop;
+  } else if (stoppedByOperator_) {
+    s.failure = FailureKind::Stopped;
   } else if (s.faultHolds > 0) {
     s.failure = FailureKind::Fault;
   } else {
@@ -386,8 +430,9 @@ void RunMetrics::closePhase(PhaseAccumulator& phase) noexcept {
   }
 }
 
-void RunMetrics::finish() noexcept {
+void RunMetrics::finish(bool stoppedByOperator) noexcept {
   if (finished_) return;
+  stoppedByOperator_ = stoppedByOperator;
   for (int i = 0; i < phaseCount_; ++i) {
     if (!phases_[i].closed) closePhase(phases_[i]);
   }
@@ -423,6 +468,7 @@ std::vector<MetricValue> RunMetrics::metrics() const {
     out.push_back({p + ".premature_releases", static_cast<double>(s.prematureReleases)});
     out.push_back({p + ".support_at_release", s.supportAtRelease});
     out.push_back({p + ".fault_holds", static_cast<double>(s.faultHolds)});
+    out.push_back({p + ".rejected_samples", static_cast<double>(s.rejectedSamples)});
     if (s.phase == HandoverPhase::R2R) {
       out.push_back({p + ".aborts", static_cast<double>(s.aborts)});
       out.push_back({p + ".regrasps", static_cast<double>(s.regrasps)});
@@ -439,6 +485,10 @@ std::vector<MetricValue> RunMetrics::metrics() const {
       out.push_back({r + "peak_slip_angle_rad", robot->peakSlipAngle});
       out.push_back({r + "peak_slip_distance_m", robot->peakSlipDistance});
       out.push_back({r + "observer_rms_error_rad_s", robot->observerRmsError});
+      out.push_back({r + "grip_deficit_time_s", robot->gripDeficitTime});
+      out.push_back({r + "worst_grip_deficit_N", robot->worstGripDeficit});
+      out.push_back({r + "slide_outside_release_m", robot->slideOutsideRelease});
+      out.push_back({r + "turn_outside_release_rad", robot->turnOutsideRelease});
     }
   }
   return out;

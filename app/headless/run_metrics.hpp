@@ -8,14 +8,16 @@
 #include <vector>
 
 #include "drivers/sim/scenario_spec.hpp"
+#include "params/control_parameters.hpp"
 #include "runtime/machine_kind.hpp"
 #include "runtime/telemetry.hpp"
 #include "runtime/tick_task.hpp"
 
 namespace handover::app {
 
-enum class FailureKind : std::uint8_t { None, Drop, Timeout, PrematureRelease, Fault };
-// "drop", "timeout", "premature_release", "fault"; nullptr for None.
+// Stopped: the operator stopped the run before the handover completed (nothing failed).
+enum class FailureKind : std::uint8_t { None, Drop, Timeout, PrematureRelease, Fault, Stopped };
+// "drop", "timeout", "premature_release", "fault", "stopped"; nullptr for None.
 const char* failureKindName(FailureKind kind);
 
 // One handover inside a run: H2R (the human gives to robot 0), R2H (robot 0 gives to the human),
@@ -28,7 +30,15 @@ struct ScoreThresholds {
   double contactForce = 0.03;    // N: a grip below this is released (SPEC §1)
   double holdTime = 0.1;         // s the receiver must hold after the giver's full release
   double carriedFraction = 0.9;  // of the weight the partner must carry at a release
+  // N, per robot: the most the grip reference can ask (grip.max_force and the gripper's own
+  // limit). The grip invariant asks for min(f_nLS, this): a gripper cannot grip harder.
+  double gripLimit[kMaxRobots] = {kNoGripLimit, kNoGripLimit};
+  static constexpr double kNoGripLimit = 1e300;
 };
+
+// The thresholds of a run of `scenario` with `parameters` (its robots' grip limits).
+ScoreThresholds scoreThresholdsFor(const drivers::sim::ScenarioSpec& scenario,
+                                   const core::ControlParameters& parameters);
 
 // A robot's figures within one phase. NaN where not defined (e.g. no tick qualified).
 struct RobotScore {
@@ -41,7 +51,21 @@ struct RobotScore {
   double peakSlipDistance = 0.0;  // m, max ∫ true slip speed within one grasp
   double observerRmsError = 0.0;  // rad/s, RMS(ω − true slip rate) in contact
   double observerSamples = 0.0;   // ticks in the RMS
+  // The grip invariant, from the controller's own signals (docs/safety.md): while both fingers
+  // touch, the estimate is trusted and the grip is not let go or slipping on purpose, the
+  // reference f_n,ref is never under f_nLS for longer than the grip loop's lag.
+  double gripDeficitTime = 0.0;   // s, time under f_nLS past the lag (kGripLag) of each episode
+  double worstGripDeficit = 0.0;  // N, the largest f_nLS − f_n,ref past the lag
+  // The truth: the object's slide (path length) and turn (largest net angle) in the fingers while
+  // the robot neither lets it go nor slides or turns it on purpose.
+  double slideOutsideRelease = 0.0;  // m
+  double turnOutsideRelease = 0.0;   // rad
 };
+
+// The grip loop's lag the invariant allows (the gripper's 50 Hz command loop and more).
+inline constexpr double kGripLag = 0.05;  // s
+// A slide in the fingers outside a release that counts as the object lost its place.
+inline constexpr double kSlideLimit = 0.005;  // m
 
 struct PhaseScore {
   HandoverPhase phase = HandoverPhase::H2R;
@@ -59,6 +83,7 @@ struct PhaseScore {
   int prematureReleases = 0;      // releases while the partner carried < 90 % of the weight
   double supportAtRelease = 0.0;  // 1, partner's support / weight at the last release (NaN)
   int faultHolds = 0;             // safe holds entered by a robot of the phase
+  int rejectedSamples = 0;        // ticks a robot of the phase rejected an implausible sample
   int aborts = 0;                 // R2R: giver Release → Wait (Eq. 18)
   int regrasps = 0;               // R2R: receiver Wait → Regrasp (Eq. 19)
   bool dropped = false;
@@ -93,7 +118,9 @@ class RunMetrics {
   void onEvent(const RuntimeEvent& event) noexcept;
   void onRecord(const TelemetryRecord& record) noexcept;
   // Closes the open phase at the last record; idempotent. Call it before reading the results.
-  void finish() noexcept;
+  // `stoppedByOperator`: the operator's Stop ended the run (a phase that did not complete then
+  // fails as "stopped", unless it dropped or released early).
+  void finish(bool stoppedByOperator = false) noexcept;
 
   drivers::sim::TaskKind task() const { return task_; }
   int phaseCount() const { return phaseCount_; }
@@ -118,6 +145,9 @@ class RunMetrics {
     double slipAngle = 0.0;
     double slipDistance = 0.0;
     double observerSquares = 0.0;
+    std::uint8_t lastActiveMode = 0;  // the last grip mode other than Hold
+    double deficitFor = 0.0;          // s, the current episode of f_n,ref < f_nLS
+    double heldAngle = 0.0;           // rad, net turn outside releases within the grasp
   };
 
   struct PhaseAccumulator {
@@ -151,6 +181,7 @@ class RunMetrics {
   std::vector<TransitionEntry> transitions_;
   int droppedTransitions_ = 0;
   bool haveRecord_ = false;
+  bool stoppedByOperator_ = false;
   double lastTime_ = 0.0;
   bool finished_ = false;
 };

@@ -6,6 +6,8 @@
 #include <QJsonArray>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <utility>
@@ -74,6 +76,9 @@ QJsonObject runResultJson(const RunResult& run, bool withTransitions) {
     for (const std::string& note : run.notes) notes.append(QString::fromStdString(note));
     object[QStringLiteral("notes")] = notes;
   }
+  if (!run.operatorScript.empty()) {  // as --operator takes it, to repeat the run by hand
+    object[QStringLiteral("operator")] = QString::fromStdString(run.operatorScript);
+  }
   if (!withTransitions) return object;
   QJsonArray transitions;
   for (const TransitionEntry& t : run.transitions) {
@@ -98,8 +103,9 @@ RunResult runResultFromJson(const QJsonObject& object) {
   run.success = object.value(QStringLiteral("success")).toBool();
   const QString failure = object.value(QStringLiteral("failure")).toString();
   run.failure = FailureKind::None;
-  for (const FailureKind kind : {FailureKind::Drop, FailureKind::Timeout,
-                                 FailureKind::PrematureRelease, FailureKind::Fault}) {
+  for (const FailureKind kind :
+       {FailureKind::Drop, FailureKind::Timeout, FailureKind::PrematureRelease, FailureKind::Fault,
+        FailureKind::Stopped}) {
     if (failure == QLatin1String(failureKindName(kind))) run.failure = kind;
   }
   const QJsonObject metrics = object.value(QStringLiteral("metrics")).toObject();
@@ -199,8 +205,15 @@ SeedBatchResult runSeedBatchWithObservers(
         const auto at = static_cast<std::size_t>(i);
         SeedRunObserver observed;
         if (observers) observed = observers(i, specs[at]);
-        RunResult run =
-            runScenarioOnce(specs[at], options.parameters, curves, observed.observer.get());
+        OperatorScript drawn;
+        const OperatorScript* script = options.operatorScript.get();
+        if (options.randomOperator && options.operatorSchema) {
+          drawn = OperatorScript::random(specs[at].seed, specs[at].duration,
+                                         *options.operatorSchema, options.parameters);
+          script = &drawn;
+        }
+        RunResult run = runScenarioOnce(specs[at], options.parameters, curves,
+                                        observed.observer.get(), nullptr, script);
         if (observed.observer) run.recording = observed.recordingPath.toStdString();
         const std::lock_guard<std::mutex> guard(lock);
         runsBySeed[at] = std::move(run);
@@ -228,7 +241,50 @@ SeedBatchResult runSeedBatchWithObservers(
   result.successRateLow = wilsonLow(result.successes, n);
   result.successRateHigh = wilsonHigh(result.successes, n);
   result.receiverTimingJitter = specs.empty() ? 0.0 : specs.front().receiver.timingJitter;
+  result.objectKept = objectKeptSummary(result.runs);
   return result;
+}
+
+namespace {
+bool endsWith(const std::string& text, const char* suffix) {
+  const std::size_t n = std::strlen(suffix);
+  return text.size() >= n && text.compare(text.size() - n, n, suffix) == 0;
+}
+}  // namespace
+
+ObjectKeptSummary objectKeptSummary(const std::vector<RunResult>& runs) {
+  ObjectKeptSummary summary;
+  for (const RunResult& run : runs) {
+    double deficitTime = 0.0, worstDeficit = 0.0, slide = 0.0;
+    for (const MetricValue& m : run.metrics) {
+      if (!std::isfinite(m.value)) continue;
+      if (endsWith(m.key, ".grip_deficit_time_s")) deficitTime = std::max(deficitTime, m.value);
+      if (endsWith(m.key, ".worst_grip_deficit_N")) worstDeficit = std::max(worstDeficit, m.value);
+      if (endsWith(m.key, ".slide_outside_release_m")) slide = std::max(slide, m.value);
+    }
+    if (deficitTime > 0.0) ++summary.runsWithGripDeficit;
+    summary.gripDeficitTime = std::max(summary.gripDeficitTime, deficitTime);
+    summary.worstGripDeficit = std::max(summary.worstGripDeficit, worstDeficit);
+    if (slide > kSlideLimit) ++summary.runsWithSlide;
+    summary.largestSlide = std::max(summary.largestSlide, slide);
+    if (run.failure == FailureKind::Drop) ++summary.drops;
+  }
+  return summary;
+}
+
+std::string objectKeptText(const ObjectKeptSummary& s) {
+  char deficit[96] = "";
+  if (s.runsWithGripDeficit > 0) {
+    std::snprintf(deficit, sizeof deficit, " (longest %.3f s, worst %.2f N)", s.gripDeficitTime,
+                  s.worstGripDeficit);
+  }
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "object kept: grip under f_nLS past %.0f ms in %d run(s)%s; slid > %.0f mm "
+                "outside a release in %d run(s) (largest %.2f mm); drops %d",
+                1000.0 * kGripLag, s.runsWithGripDeficit, deficit, 1000.0 * kSlideLimit,
+                s.runsWithSlide, 1000.0 * s.largestSlide, s.drops);
+  return text;
 }
 
 QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResult& result,
@@ -259,15 +315,23 @@ QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResu
   for (const MetricSummary& s : result.metrics) {
     metricSummaries[QString::fromStdString(s.key)] = metricSummaryJson(s);
   }
-  root[QStringLiteral("summary")] =
-      QJsonObject{{QStringLiteral("runs"), static_cast<int>(result.runs.size())},
-                  {QStringLiteral("successes"), result.successes},
-                  {QStringLiteral("success_rate"), result.successRate},
-                  {QStringLiteral("success_rate_ci95"),
-                   QJsonArray{result.successRateLow, result.successRateHigh}},
-                  {QStringLiteral("cancelled"), result.cancelled},
-                  {QStringLiteral("failures"), failureCounts},
-                  {QStringLiteral("metrics"), metricSummaries}};
+  root[QStringLiteral("summary")] = QJsonObject{
+      {QStringLiteral("runs"), static_cast<int>(result.runs.size())},
+      {QStringLiteral("successes"), result.successes},
+      {QStringLiteral("success_rate"), result.successRate},
+      {QStringLiteral("success_rate_ci95"),
+       QJsonArray{result.successRateLow, result.successRateHigh}},
+      {QStringLiteral("cancelled"), result.cancelled},
+      {QStringLiteral("failures"), failureCounts},
+      {QStringLiteral("object_kept"),
+       QJsonObject{
+           {QStringLiteral("runs_with_grip_deficit"), result.objectKept.runsWithGripDeficit},
+           {QStringLiteral("longest_grip_deficit_s"), result.objectKept.gripDeficitTime},
+           {QStringLiteral("worst_grip_deficit_N"), result.objectKept.worstGripDeficit},
+           {QStringLiteral("runs_slid_over_5mm"), result.objectKept.runsWithSlide},
+           {QStringLiteral("largest_slide_m"), result.objectKept.largestSlide},
+           {QStringLiteral("drops"), result.objectKept.drops}}},
+      {QStringLiteral("metrics"), metricSummaries}};
   return root;
 }
 

@@ -17,6 +17,7 @@
 #include "drivers/sim/scenario_spec.hpp"
 #include "headless/headless_runner.hpp"
 #include "params/control_parameters.hpp"
+#include "session/operator_script.hpp"
 
 namespace handover::app {
 
@@ -30,6 +31,11 @@ struct SeedBatchOptions {
   // Non-empty: every run recorded there as run_<seed>.csv (+ sidecar) by a RecordingObserver;
   // the folder is created when missing.
   QString recordFolder;
+  // The operator (session/operator_script.hpp): one script for every run, or, with
+  // randomOperator, a random one drawn from each run's seed (operatorSchema must then be set).
+  std::shared_ptr<const OperatorScript> operatorScript;
+  bool randomOperator = false;
+  std::shared_ptr<const ParameterSchema> operatorSchema;
 };
 
 struct SeedBatchProgress {
@@ -37,6 +43,22 @@ struct SeedBatchProgress {
   int total = 0;                    // runs in the batch
   const RunResult* last = nullptr;  // the run just finished (valid during the call only)
 };
+
+// Whether the runs kept the object where it was held (docs/safety.md): the grip invariant from the
+// controller's signals (*.grip_deficit_time_s, *.worst_grip_deficit_N) and the truth's slide in
+// the fingers outside a release (*.slide_outside_release_m), over every phase and robot.
+struct ObjectKeptSummary {
+  int runsWithGripDeficit = 0;    // runs with some time under f_nLS past the grip loop's lag
+  double gripDeficitTime = 0.0;   // s, the longest of one run
+  double worstGripDeficit = 0.0;  // N
+  int runsWithSlide = 0;          // runs that slid more than kSlideLimit outside a release
+  double largestSlide = 0.0;      // m
+  int drops = 0;
+};
+ObjectKeptSummary objectKeptSummary(const std::vector<RunResult>& runs);
+// One line for a summary: "object kept: grip under f_nLS past 50 ms in 0 runs; slid > 5 mm
+// outside a release in 0 runs (largest 0.1 mm); drops 0".
+std::string objectKeptText(const ObjectKeptSummary& summary);
 
 struct SeedBatchResult {
   std::vector<RunResult> runs;  // the finished runs only, in seed order
@@ -48,6 +70,7 @@ struct SeedBatchResult {
   double successRate = 0.0;                            // successes / runs (0 without runs)
   double successRateLow = 0.0, successRateHigh = 0.0;  // Wilson score 95 % interval
   double receiverTimingJitter = 0.0;  // s, the receiver's timing_jitter the runs had
+  ObjectKeptSummary objectKept;       // objectKeptSummary(runs)
 };
 
 // Seed `index` (0-based) of a batch of `seeds` from `base`: seed firstSeed + index and, when

@@ -46,7 +46,7 @@ RuntimeEvent::Kind eventKindFromName(const std::string& name, const JsonFields& 
   for (const RuntimeEvent::Kind kind :
        {RuntimeEvent::Kind::Transition, RuntimeEvent::Kind::HoldEntered,
         RuntimeEvent::Kind::HoldCleared, RuntimeEvent::Kind::ParametersAdopted,
-        RuntimeEvent::Kind::Finished}) {
+        RuntimeEvent::Kind::Finished, RuntimeEvent::Kind::StateOverdue}) {
     if (name == runtimeEventKindName(kind)) return kind;
   }
   fields.fail(QStringLiteral("kind"),
@@ -58,7 +58,8 @@ QJsonObject eventJson(const RecordedEvent& e) {
                    {QStringLiteral("time"), jsonNumber(e.time)},
                    {QStringLiteral("robot"), e.robot}};
   switch (e.kind) {
-    case RuntimeEvent::Kind::Transition: {
+    case RuntimeEvent::Kind::Transition:
+    case RuntimeEvent::Kind::StateOverdue: {
       json.insert(QStringLiteral("machine"), text(e.machine));
       json.insert(QStringLiteral("from"), text(e.from));
       json.insert(QStringLiteral("to"), text(e.to));
@@ -75,6 +76,7 @@ QJsonObject eventJson(const RecordedEvent& e) {
     }
     case RuntimeEvent::Kind::HoldEntered:
       json.insert(QStringLiteral("reason"), text(e.holdReason));
+      if (!e.holdDetail.empty()) json.insert(QStringLiteral("detail"), text(e.holdDetail));
       break;
     case RuntimeEvent::Kind::ParametersAdopted:
       json.insert(QStringLiteral("parameter_version"), static_cast<double>(e.parameterVersion));
@@ -93,7 +95,8 @@ RecordedEvent parseEvent(const JsonFields& f, const QString& file) {
                            f.keyPath(QStringLiteral("time")));
   e.robot = static_cast<int>(f.number(QStringLiteral("robot"), 0, kMaxRobots - 1));
   switch (e.kind) {
-    case RuntimeEvent::Kind::Transition: {
+    case RuntimeEvent::Kind::Transition:
+    case RuntimeEvent::Kind::StateOverdue: {
       e.machine = f.string(QStringLiteral("machine"));
       e.from = f.string(QStringLiteral("from"));
       e.to = f.string(QStringLiteral("to"));
@@ -111,6 +114,9 @@ RecordedEvent parseEvent(const JsonFields& f, const QString& file) {
     }
     case RuntimeEvent::Kind::HoldEntered:
       e.holdReason = f.string(QStringLiteral("reason"));
+      if (f.object().contains(QStringLiteral("detail"))) {
+        e.holdDetail = f.string(QStringLiteral("detail"));
+      }
       break;
     case RuntimeEvent::Kind::ParametersAdopted:
       e.parameterVersion = static_cast<std::uint32_t>(
@@ -145,6 +151,8 @@ const char* runtimeEventKindName(RuntimeEvent::Kind kind) {
       return "parameters_adopted";
     case RuntimeEvent::Kind::Finished:
       return "finished";
+    case RuntimeEvent::Kind::StateOverdue:
+      return "state_overdue";
   }
   return "unknown";
 }
@@ -169,7 +177,8 @@ RecordedEvent recordedTransition(const core::fsm::TransitionEvent& t, int robot)
 
 RecordedEvent recordedEvent(const RuntimeEvent& event) {
   RecordedEvent e;
-  if (event.kind == RuntimeEvent::Kind::Transition) {
+  if (event.kind == RuntimeEvent::Kind::Transition ||
+      event.kind == RuntimeEvent::Kind::StateOverdue) {
     e = recordedTransition(event.transition, event.robot);
   }
   e.kind = event.kind;
@@ -178,6 +187,11 @@ RecordedEvent recordedEvent(const RuntimeEvent& event) {
   if (event.kind == RuntimeEvent::Kind::HoldEntered ||
       event.kind == RuntimeEvent::Kind::HoldCleared) {
     e.holdReason = holdReasonName(event.reason);  // the sidecar keeps it for HoldEntered only
+    if (event.kind == RuntimeEvent::Kind::HoldEntered && !event.sampleFault.ok()) {
+      char detail[160];
+      drivers::formatSampleFault(event.sampleFault, detail, sizeof detail);
+      e.holdDetail = detail;
+    }
   }
   if (event.kind == RuntimeEvent::Kind::ParametersAdopted) {
     e.parameterVersion = event.parameterVersion;

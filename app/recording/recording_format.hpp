@@ -99,7 +99,7 @@ struct RecordedEvent {
   RuntimeEvent::Kind kind = RuntimeEvent::Kind::Transition;
   double time = 0.0;
   int robot = 0;
-  // Kind::Transition
+  // Kind::Transition and Kind::StateOverdue (from = to = the state, guard "state overdue")
   std::string machine;
   std::string from;
   std::string to;
@@ -109,6 +109,7 @@ struct RecordedEvent {
   std::vector<std::pair<std::string, double>> values;
   // Kind::HoldEntered (and HoldCleared from recordedEvent(); the sidecar keeps the former only)
   std::string holdReason;
+  std::string holdDetail;  // Kind::HoldEntered: what was wrong ("fingertip 0: f_z 1e+300 N …")
   // Kind::ParametersAdopted
   std::uint32_t parameterVersion = 0;
 };

@@ -11,7 +11,6 @@
 #include <map>
 #include <tuple>
 
-
 namespace handover::app {
 namespace {
 
@@ -145,6 +144,9 @@ RobotControllerConfig recordedControllerConfig(const RunMetadata& metadata, int 
   config.sigma1 = info.sigma1;
   config.objectWidth = info.fingerOffset;
   config.gripperMaxForce = info.gripperMaxForce;
+  // The fingertips' range from the recorded gripper (WSG's 80 N where a sidecar has none).
+  config.sampleLimits = drivers::sampleLimitsForGripper(
+      std::isfinite(info.gripperMaxForce) ? info.gripperMaxForce : 80.0);
   config.initialGrip = info.initialGripReference;
   config.centreOfGravityInGrasp =
       Eigen::Vector3d(info.centreOfGravityInGrasp[0], info.centreOfGravityInGrasp[1],
@@ -224,8 +226,8 @@ const core::fsm::FsmOutput& RecordedRobot::step(RobotTelemetry& row, double time
   inputs.servoAvailable = recorded.visionValid;
   inputs.servoErrorNorm = recorded.servoError;
   inputs.servoTrajectoryEnded = recorded.servoTrajectoryEnded;
-  ControllerEvents events;
-  return controller_->step(inputs, row, events);
+  events_ = ControllerEvents{};
+  return controller_->step(inputs, row, events_);
 }
 
 ReplayOptions recordedReplayOptions(const Recording& recording) {
@@ -296,6 +298,14 @@ ReplayResult replayRecording(const Recording& recording, const ReplayOptions& op
       arms[static_cast<std::size_t>(i)].command(out.arm, static_cast<long>(row));
       if (out.transition)
         result.replayedTransitions.push_back(recordedTransition(*out.transition, i));
+      const ControllerEvents& events = robots[static_cast<std::size_t>(i)]->lastEvents();
+      for (int k = 0; k < events.count; ++k) {
+        const RuntimeEvent& event = events.events[k];
+        if (event.kind == RuntimeEvent::Kind::HoldEntered ||
+            event.kind == RuntimeEvent::Kind::HoldCleared) {
+          result.replayedHolds.push_back(recordedEvent(event));
+        }
+      }
     }
     result.records.push_back(record);
   }
@@ -364,6 +374,14 @@ std::string formatReplayReport(const ReplayResult& result) {
                 result.recordedTransitions.size(), result.replayedTransitions.size(), result.moved,
                 result.appeared, result.disappeared);
   out += line;
+  for (const RecordedEvent& hold : result.replayedHolds) {
+    std::snprintf(line, sizeof line, "  hold: robot %d at %s s %s %s%s%s\n", hold.robot,
+                  formatTime(hold.time).c_str(),
+                  hold.kind == RuntimeEvent::Kind::HoldEntered ? "entered" : "cleared",
+                  hold.holdReason.c_str(), hold.holdDetail.empty() ? "" : ": ",
+                  hold.holdDetail.c_str());
+    out += line;
+  }
   out +=
       "  robot machine        transition            guard              recorded   replayed  "
       "   shift  status\n";

@@ -40,6 +40,8 @@ class RecordedRobot {
   const core::fsm::FsmOutput& step(RobotTelemetry& row, double time, double period);
 
   const RobotController& controller() const { return *controller_; }
+  // The events of the last step (holds entered and cleared, transitions, states overdue).
+  const ControllerEvents& lastEvents() const { return events_; }
   MachineKind machine() const { return controller_->machine(); }
   bool finished() const { return controller_->finished(); }
 
@@ -47,6 +49,7 @@ class RecordedRobot {
   struct RowPorts;
   std::unique_ptr<RowPorts> ports_;
   std::unique_ptr<RobotController> controller_;
+  ControllerEvents events_;
 };
 
 // The controller configuration a recording's sidecar describes for robot `robot`.
@@ -78,6 +81,9 @@ const char* comparisonStatusName(TransitionComparison::Status status);
 struct ReplayResult {
   std::vector<RecordedEvent> recordedTransitions;
   std::vector<RecordedEvent> replayedTransitions;
+  // The safe holds the replayed controllers entered and left (the recorded operator's holds
+  // included), with what was wrong where a device sent an implausible sample.
+  std::vector<RecordedEvent> replayedHolds;
   std::vector<TransitionComparison> comparison;  // by time of the earlier of the two
   std::vector<TelemetryRecord> records;          // the replayed telemetry (same rows)
   std::vector<std::string> notes;                // open loop, parameter changes, warnings

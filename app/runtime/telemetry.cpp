@@ -155,6 +155,8 @@ std::vector<TelemetryColumn> telemetryColumns(int robotCount) {
       HANDOVER_ROBOT_COLUMN("initial_vertical_force", "N", r.initialVerticalForce),
       HANDOVER_ROBOT_COLUMN("initial_grip_force", "N", r.initialGripForce),
       HANDOVER_ROBOT_COLUMN("vision_stamp", "s", r.visionStamp),
+      HANDOVER_ROBOT_COLUMN("grasping", "1", r.grasping),
+      HANDOVER_ROBOT_COLUMN("rejected_sample", "1", r.rejectedSample),
   };
   for (int robot = 0; robot < robotCount && robot < kMaxRobots; ++robot) {
     for (TelemetryColumn column : perRobot) {

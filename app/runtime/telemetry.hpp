@@ -92,6 +92,12 @@ struct RobotTelemetry {
   double initialVerticalForce = std::numeric_limits<double>::quiet_NaN();  // f_z,i^w (N), R2H
   double initialGripForce = std::numeric_limits<double>::quiet_NaN();      // f_n,i (N), R2R giver
   double visionStamp = 0.0;  // s, frame time of the VisionOutput read this tick (0: none)
+  // The controller holds the object by its own estimate: both fingers in contact, the measured
+  // grip at least r_c·f_n,min and the fingertips trusted. While it does, the grip reference
+  // never lags f_nLS unless the grip lets go or slips on purpose (docs/safety.md).
+  bool grasping = false;
+  // drivers::SampleFaultKind of a sample the port checks rejected this tick (0: none).
+  std::uint8_t rejectedSample = 0;
 };
 
 struct TelemetryRecord {

@@ -4,7 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
+#include "drivers/ports/sample_check.hpp"
 #include "estimation/sensor_noise.hpp"
 #include "fsm/fsm_types.hpp"
 #include "params/control_parameters.hpp"
@@ -12,18 +15,31 @@
 
 namespace handover::app {
 
-// Why the task holds the object safely (grip kept, arm stopped).
+// Why the task holds the object safely: the arm stops and the state machines freeze. Holds that
+// leave the fingertips trusted keep slip avoidance on (the grip rises with the load and never
+// falls below the held reference); holds that make the estimate untrustworthy freeze the grip
+// reference (docs/safety.md). Values are recorded: new ones go at the end.
 enum class HoldReason : std::uint8_t {
   None,
-  Operator,        // the operator pressed Hold
-  EmergencyStop,   // e-stop: grip kept, arm stopped, nothing resumes until Stop
-  SensorSilent,    // no fresh fingertip sample for more than the staleness limit
-  DeviceFault,     // a device reported a fault or disconnection
-  DeadlineMisses,  // the loop missed too many deadlines in a row
-  NonFiniteInput,  // a sample or estimate was NaN/∞ for too long
-  ForceNoise,      // SPEC §6 live: the measured force noise hides a force a guard must see
+  Operator,           // the operator pressed Hold
+  EmergencyStop,      // e-stop: nothing resumes until Stop
+  SensorSilent,       // no fresh fingertip sample for more than the staleness limit
+  DeviceFault,        // the gripper or the arm reported a fault or disconnection
+  DeadlineMisses,     // the loop missed too many deadlines in a row
+  NonFiniteInput,     // a sample or estimate was NaN/∞ for too long
+  ForceNoise,         // SPEC §6 live: the measured force noise hides a force a guard must see
+  FingertipFault,     // the fingertip sensor reported a fault or disconnection
+  ImplausibleSample,  // a device reported a value no such device can produce
 };
 const char* holdReasonName(HoldReason reason);
+// The reason of that name (holdReasonName), or none.
+std::optional<HoldReason> holdReasonFromName(std::string_view name);
+// True for the holds that leave the fingertip estimate trusted (operator, e-stop, gripper or arm
+// fault, deadline misses): slip avoidance stays on through them.
+bool holdTrustsFingertips(HoldReason reason);
+// What the hold does with the grip, for the log: "grip kept, slip avoidance on" or
+// "grip frozen: <why the estimate is not trusted>".
+const char* holdGripRule(HoldReason reason);
 
 // Which force the measured noise hides in a ForceNoise hold (core/estimation/sensor_noise).
 using core::NoiseRefusal;
@@ -34,13 +50,17 @@ struct RuntimeEvent {
     HoldEntered,
     HoldCleared,
     ParametersAdopted,
-    Finished
+    Finished,
+    StateOverdue,  // a state waiting on the robot's own action lasted far beyond its expected
+                   // time with the object in contact (transition: machine, from = to = the
+                   // state, guard "state overdue", values: time in the state and the guard's)
   };
   Kind kind = Kind::Transition;
   double time = 0.0;  // s
   std::uint8_t robot = 0;
-  core::fsm::TransitionEvent transition;  // Kind::Transition
+  core::fsm::TransitionEvent transition;  // Kind::Transition, Kind::StateOverdue
   HoldReason reason = HoldReason::None;   // Kind::HoldEntered
+  drivers::SampleFault sampleFault;       // Kind::HoldEntered for ImplausibleSample: what came
   std::uint32_t parameterVersion = 0;     // Kind::ParametersAdopted
 };
 

@@ -298,7 +298,7 @@ QByteArray studyCsv(const QJsonObject& report) {
       metricKeys.insert(key);
     }
   }
-  const char* failureKinds[] = {"drop", "timeout", "premature_release", "fault"};
+  const char* failureKinds[] = {"drop", "timeout", "premature_release", "fault", "stopped"};
   QByteArray csv = "point,scenario";
   for (const QString& key : gridKeys) csv += ',' + csvText(key);
   csv += ",runs,successes,success_rate,success_rate_ci95_low,success_rate_ci95_high";

@@ -81,6 +81,7 @@ RobotControllerConfig simControllerConfig(const sim::ScenarioSpec& scenario, int
       sim::worldFromPlane() * Eigen::Vector3d(-spec.graspPoint.x(), -spec.graspPoint.y(), 0.0);
   config.centreOfGravityInGrasp = sim::worldPose(start).linear().transpose() * towardCog;
   config.staleTicks = options.staleTicks;
+  config.sampleLimits = drivers::sampleLimitsForGripper(spec.gripper.maxForce);
   return config;
 }
 
@@ -187,6 +188,10 @@ std::string SimHandoverTask::unsettledInitMessage(int index) const {
                 still ? "it never weighed the object and keeps it"
                       : "the partner's handover went on meanwhile");
   return text;
+}
+
+std::string SimHandoverTask::overdueStateMessage(int index) const {
+  return app::overdueStateMessage(*controllers_[index], index);
 }
 
 void SimHandoverTask::stepRobot(int index, const TickContext& context,

@@ -57,6 +57,8 @@ class SimHandoverTask : public TickTask {
   // Lockstep vision: the camera frame when one is due (SimVisionStage::stepLockstep).
   void betweenTicks() noexcept override;
   bool finished() const noexcept override;
+  // The operator's Stop ended the run.
+  bool stoppedByOperator() const noexcept { return operatorState_.stopped; }
   double time() const noexcept override { return world_.time(); }
 
   drivers::sim::SimWorld& world() { return world_; }
@@ -75,6 +77,9 @@ class SimHandoverTask : public TickTask {
   // quiet long enough to weigh it: typically a noisy slip estimate) in words; empty otherwise.
   std::string unsettledInitMessage(int robot) const;
   static constexpr double kUnsettledReportTime = 5.0;  // s
+  // A state that waits on the robot's own action and lasted fsm.state_overdue_time or more with
+  // both fingers on the object (RobotController::stateWasOverdue) in words; empty otherwise.
+  std::string overdueStateMessage(int robot) const;
   // robots[0]'s camera stage (nullptr unless it servos: H2R or R2R receiver) and its thread
   // (Thread mode).
   SimVisionStage* vision() { return vision_.get(); }

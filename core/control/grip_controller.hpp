@@ -8,7 +8,11 @@
 namespace handover::core {
 
 enum class GripMode : std::uint8_t {
-  Hold,                      // keep the current reference (the safe reaction to any fault)
+  Hold,  // keep the object (the safe reaction to any fault): the reference never falls below the
+         // one held when the hold began; with a valid estimate of a grasp (both fingers touch)
+         // that is not being released, slip avoidance stays on (Eq. 12 dynamic) on top of it;
+         // with an invalid estimate, or nothing held (reference 0), the reference is frozen
+         // (docs/safety.md)
   SlippingAvoidanceStatic,   // f_n = f_nLS (Eq. 12 with f_nd = 0)
   SlippingAvoidanceDynamic,  // f_n = f_nLS + |K_p·ω + I(ω)| (Eq. 12)
   Pivoting,                  // f_n → f_t/μ through the first-order filter of Eq. 13
@@ -16,7 +20,8 @@ enum class GripMode : std::uint8_t {
                 // GripDirective::fixedForce when that is > 0 (f_n,i: the grip, not a reference
                 // that a slip spike has just raised)
   ControlledSliding,  // hold the sliding force while the arm slides the fingers (R2R Regrasp)
-  FixedForce,         // go to a given force (R2R giver back to f_n,i)
+  FixedForce,         // go to a given force (closing, R2R giver back to f_n,i); with a valid
+                      // estimate of a grasp never below f_nLS (a force of 0 stays 0)
   Open,               // open the gripper: reference 0 (R2H Release); only a state machine asks
 };
 
@@ -45,8 +50,18 @@ struct GripControlInput {
   double minGripForce = 0.0;    // f_nLS of the grasp (sum over fingers, with margin m_s)
   double slipVelocity = 0.0;    // ω from the observer
   double freePivotForce = 0.0;  // f_t/μ of the grasp
-  bool valid = false;           // false: an estimate was stale or non-finite → hold
+  bool valid = false;           // false: an estimate was stale, non-finite or untrusted → hold,
+                                // reference frozen
+  bool grasping = false;        // both fingers touch the object: the load floors Hold and
+                                // FixedForce (the grip never lags the load)
 };
+
+// A grip mode that lets the object go (R2H Release, the R2R release ramp): a Hold after it
+// freezes the reference instead of gripping again.
+bool gripModeReleases(GripMode mode);
+// A grip mode that lets the object turn or slide in the fingers on purpose (pivoting, the
+// regrasp slide): its reference is below f_nLS by design.
+bool gripModeSlipsOnPurpose(GripMode mode);
 
 struct GripCommand {
   double forceReference = 0.0;     // f_n reference: the sum of the two fingers' normal forces (N)
@@ -73,14 +88,20 @@ class GripController {
 
   double forceReference() const { return reference_; }
   double integratorState() const { return integrator_; }
+  // The last mode other than Hold that was applied (what a Hold holds).
+  GripMode heldMode() const { return previousMode_; }
 
  private:
   double clampActive(double force, bool& saturated) const;
+  // f_nLS + f_nd of Eq. 12 (dynamic), stepping the integrator I(ω) with anti-windup.
+  double slipAvoidanceTarget(const GripControlInput& input, double period, GripCommand& command);
 
   GripControllerParameters parameters_;
   double reference_ = 0.0;
   double integrator_ = 0.0;                 // state of I(ω)
-  GripMode previousMode_ = GripMode::Hold;  // the mode applied in the last step
+  GripMode previousMode_ = GripMode::Hold;  // the last mode applied other than Hold
+  bool holding_ = false;                    // the last step applied Hold
+  double heldReference_ = 0.0;              // N, the reference when the current Hold began
 };
 
 }  // namespace handover::core

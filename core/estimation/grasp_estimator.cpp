@@ -1,6 +1,7 @@
 // Per-tick grasp estimation: two contacts' limit surfaces, their combination and the observers.
 #include "estimation/grasp_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace handover::core {
@@ -74,13 +75,19 @@ const GraspEstimate& GraspEstimator::step(const Wrench& finger0, const Wrench& f
 
   e.graspLoad = objectLoadInGraspFrame(finger0, finger1, parameters_.fingerOffset);
   e.world = worldLoad(e.graspLoad, worldFromGrasp);
-  if (e.world.force.allFinite()) {
+  if (e.world.force.allFinite() && std::isfinite(e.world.verticalForce) &&
+      std::isfinite(e.world.pullForce) && std::isfinite(period) && period > 0.0) {
     const double alpha = (parameters_.guardFilterTime > 0.0 && guardStarted_)
                              ? 1.0 - std::exp(-period / parameters_.guardFilterTime)
                              : 1.0;
-    e.guardLoad.force += alpha * (e.world.force - e.guardLoad.force);
-    e.guardLoad.verticalForce += alpha * (e.world.verticalForce - e.guardLoad.verticalForce);
-    e.guardLoad.pullForce += alpha * (e.world.pullForce - e.guardLoad.pullForce);
+    // Clamped to what a load can be: a sample of 1e300 N would otherwise take ≈ 690 time
+    // constants (17 s) to leave the filter (the ports reject such a sample before).
+    const auto bounded = [](double x) { return std::clamp(x, -kLargestLoad, kLargestLoad); };
+    const Eigen::Vector3d force = e.world.force.cwiseMax(-kLargestLoad).cwiseMin(kLargestLoad);
+    e.guardLoad.force += alpha * (force - e.guardLoad.force);
+    e.guardLoad.verticalForce +=
+        alpha * (bounded(e.world.verticalForce) - e.guardLoad.verticalForce);
+    e.guardLoad.pullForce += alpha * (bounded(e.world.pullForce) - e.guardLoad.pullForce);
     e.guardLoad.pullDefined = e.world.pullDefined;
     guardStarted_ = true;
   }

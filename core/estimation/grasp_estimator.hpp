@@ -57,6 +57,9 @@ struct GraspEstimate {
 // Holds the observers and the previous CoRs; step() neither allocates nor throws.
 class GraspEstimator {
  public:
+  // N: the guard filter takes a load component beyond this as this.
+  static constexpr double kLargestLoad = 1e6;
+
   GraspEstimator(const LimitSurfaceCurves& curves, GraspEstimatorParameters parameters);
 
   void setParameters(const GraspEstimatorParameters& parameters);

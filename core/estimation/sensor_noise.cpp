@@ -19,9 +19,15 @@ void SensorNoiseEstimator::reset(int windowSamples) {
 
 void SensorNoiseEstimator::add(const Wrench& finger0, const Wrench& finger1) noexcept {
   if (estimate_.ready) return;
-  const std::array<const Eigen::Vector3d*, 2> forces{&finger0.force, &finger1.force};
+  // A non-finite sample is no sample; a finite one is clamped to what a force can be, so that no
+  // sum or square here can overflow (the ports reject implausible samples before; this holds
+  // without them).
+  if (!finger0.force.allFinite() || !finger1.force.allFinite()) return;
+  const std::array<Eigen::Vector3d, 2> forces{
+      finger0.force.cwiseMax(-kLargestForce).cwiseMin(kLargestForce),
+      finger1.force.cwiseMax(-kLargestForce).cwiseMin(kLargestForce)};
   for (int f = 0; f < 2; ++f) {
-    const Eigen::Vector3d& x = *forces[f];
+    const Eigen::Vector3d& x = forces[static_cast<std::size_t>(f)];
     if (estimate_.samples > 0) differenceSquares_[f] += (x - previous_[f]).cwiseAbs2();
     sum_[f] += x;
     previous_[f] = x;

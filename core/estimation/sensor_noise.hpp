@@ -25,10 +25,13 @@ struct SensorNoiseEstimate {
 // (an object already held, an arm moving) does not. Fixed storage: add() never allocates.
 class SensorNoiseEstimator {
  public:
+  // N: a force component beyond this counts as this (no statistic here can overflow).
+  static constexpr double kLargestForce = 1e6;
+
   explicit SensorNoiseEstimator(int windowSamples = 100) { reset(windowSamples); }
 
   void reset(int windowSamples);
-  // One fresh sample of both fingertips; ignored once the window is full.
+  // One fresh sample of both fingertips; ignored once the window is full, and when not finite.
   void add(const Wrench& finger0, const Wrench& finger1) noexcept;
   const SensorNoiseEstimate& estimate() const noexcept { return estimate_; }
 

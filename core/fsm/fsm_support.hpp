@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <initializer_list>
 
@@ -74,7 +75,11 @@ class PullBaseline {
   double update(double pull, double period, double timeConstant) {
     if (!(timeConstant > 0.0)) return pull;
     const double deviation = pull - baseline_;
-    baseline_ += deviation * period / (timeConstant + period);
+    // Only a finite pull of a size a load can have moves the baseline (so nothing poisons it).
+    if (std::isfinite(deviation) && std::abs(pull) <= 1e6 && std::isfinite(period) &&
+        period > 0.0) {
+      baseline_ += deviation * period / (timeConstant + period);
+    }
     return deviation;
   }
 

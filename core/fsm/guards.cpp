@@ -71,9 +71,13 @@ bool graspPoseReached(bool trajectoryEnded, double servoErrorNorm, double servoT
   return trajectoryEnded && servoErrorNorm < servoTolerance;
 }
 
-bool graspContactEstablished(int contacts, double gripForce, double minGripForce) {
-  if (!allFinite(gripForce, minGripForce)) return false;
-  return contacts >= 2 && gripForce >= minGripForce;
+bool graspContactEstablished(int contacts, double gripForce, double contactForce) {
+  if (!allFinite(gripForce, contactForce)) return false;
+  return contacts >= 2 && gripForce >= contactForce;
+}
+
+double graspContactForce(double contactForceRatio, double minGripForce) {
+  return contactForceRatio * minGripForce;
 }
 
 bool gripReleased(double gripForce, double gripForceReference, double contactThreshold) {

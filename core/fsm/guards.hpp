@@ -38,8 +38,12 @@ bool fullLoadArrived(double pullForce, double slipVelocity, double pullThreshold
 // "grasp reached" (paper §3.1, SPEC §4): the Eq. 5 trajectory ended and ‖e‖ < ε_v.
 bool graspPoseReached(bool trajectoryEnded, double servoErrorNorm, double servoTolerance);
 
-// "contact at min grip force" (paper §3.1): both fingers touch and f_n ≥ the minimum grip force.
-bool graspContactEstablished(int contacts, double gripForce, double minGripForce);
+// "contact at min grip force" (paper §3.1): both fingers touch and f_n ≥ the contact force, which
+// is r_c·f_n,min (motion.contact_force_ratio): under what the closing commands, so that a grip
+// settled at f_n,min fires it however its measurement's noise falls.
+bool graspContactEstablished(int contacts, double gripForce, double contactForce);
+// r_c·f_n,min, the force graspContactEstablished compares with.
+double graspContactForce(double contactForceRatio, double minGripForce);
 
 // "grip released": the measured grip force is below the contact threshold or the reference has
 // reached 0 (R2H Release, R2R giver Release).

@@ -108,15 +108,17 @@ void H2rFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
               {{"|e|", in.servoErrorNorm}, {"eps_v", p.servoTolerance}});
       }
       break;
-    case H2rState::Grasp:
-      if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.closingGripForce),
+    case H2rState::Grasp: {
+      const double contactForce = graspContactForce(p.contactForceRatio, p.closingGripForce);
+      if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, contactForce),
                           in.period, parameters_.contactConfirmTime)) {
         enter(H2rState::MoveBack, in, out, "contact at min grip force",
               {{"f_n", in.gripForce},
                {"contacts", static_cast<double>(in.contacts)},
-               {"f_n,min", p.closingGripForce}});
+               {"r_c*f_n,min", contactForce}});
       }
       break;
+    }
     case H2rState::MoveBack: {
       const bool stable = settle_.update(slipQuiet(in.slipVelocity, p.slipVelocityThreshold),
                                          in.period, parameters_.settleTime);

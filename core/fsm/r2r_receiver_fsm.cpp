@@ -88,7 +88,9 @@ void R2rReceiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
           }
           break;
         case R2rReceiverInitPhase::Closing:
-          if (contact_.update(graspContactEstablished(in.contacts, in.gripForce, p.closingGripForce),
+          if (contact_.update(graspContactEstablished(
+                                  in.contacts, in.gripForce,
+                                  graspContactForce(p.contactForceRatio, p.closingGripForce)),
                               in.period, parameters_.contactConfirmTime)) {
             enterInitPhase(R2rReceiverInitPhase::Unloading);
           }

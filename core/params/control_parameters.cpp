@@ -51,6 +51,8 @@ constexpr std::array kBindings{
     ParameterBinding{"motion.unload_gain", &ControlParameters::unloadGain},
     ParameterBinding{"motion.unload_time", &ControlParameters::unloadTime},
     ParameterBinding{"motion.contact_confirm_time", &ControlParameters::contactConfirmTime},
+    ParameterBinding{"motion.contact_force_ratio", &ControlParameters::contactForceRatio},
+    ParameterBinding{"fsm.state_overdue_time", &ControlParameters::stateOverdueTime},
     ParameterBinding{"motion.pivot_min_duration", &ControlParameters::pivotMinDuration},
     ParameterBinding{"fsm.release_arm_time", &ControlParameters::releaseArmTime},
     ParameterBinding{"fsm.release_cue_time", &ControlParameters::releaseCueTime},

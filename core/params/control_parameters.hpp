@@ -72,6 +72,12 @@ struct ControlParameters {
   double contactConfirmTime = 0.03;  // s, a grasp contact (and the R2R giver's released grip)
                                      // must hold this long to count: with a 0.2 N mean sensor error
                                      // one sample over 0.5 N is no contact
+  double contactForceRatio = 0.8;    // r_c (ours): the grasp contact guard fires at r_c·f_n,min,
+                                     // under the f_n,min the closing commands, so a grip settled
+                                     // at f_n,min (after a hold) never hovers on the threshold
+  double stateOverdueTime = 3.0;     // s (ours): a state that waits on the robot's own action
+                                     // (H2R Grasp and MoveBack, the R2R receiver's closing) this
+                                     // long with both fingers in contact is logged as overdue
   double releaseArmTime = 0.5;       // s, R2H: least time in Sharing before Eq. 16 is armed
   double releaseCueTime = 0.0;       // s, R2H: how long Eq. 16 must hold before Release
   double releaseOnsetTime = 0.35;    // s, R2H: T_on, least duration of the partner's taking

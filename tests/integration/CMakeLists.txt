@@ -14,6 +14,11 @@ handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app
 # The SPEC §8 score on synthetic record streams.
 handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_headless)
 
+# The operator at the worst moment: a hold while closing, random operators over every shipped
+# scenario (docs/safety.md), the operator script's syntax.
+handover_add_gtest(test_operator_actions SOURCES test_operator_actions.cpp LIBS handover_headless
+  LABELS slow)
+
 # The headless command: errors, a short real batch and its report.
 handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)
 handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp

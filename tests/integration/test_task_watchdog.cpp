@@ -117,7 +117,7 @@ TEST(TaskWatchdog, SilentSensorHoldsAndSaysWhy) {
   expectSafeHold(run, hold->time, run.faultTime + 3.0);
 }
 
-TEST(TaskWatchdog, DisconnectedSensorOrFaultedGripperIsADeviceFault) {
+TEST(TaskWatchdog, DisconnectedSensorIsAFingertipFaultAndAFaultedGripperADeviceFault) {
   const WatchdogRun sensor = runWithFault(
       [](SimHandoverTask& t, TickContext&) {
         t.world().sensorModel(0).setStatus(drivers::DeviceStatus::Disconnected);
@@ -125,7 +125,7 @@ TEST(TaskWatchdog, DisconnectedSensorOrFaultedGripperIsADeviceFault) {
       2.0);
   const RuntimeEvent* hold = firstHold(sensor);
   ASSERT_NE(hold, nullptr);
-  EXPECT_EQ(hold->reason, HoldReason::DeviceFault);
+  EXPECT_EQ(hold->reason, HoldReason::FingertipFault);
   EXPECT_LT(hold->time, sensor.faultTime + 0.006);
   expectSafeHold(sensor, hold->time, sensor.faultTime + 2.0);
 

@@ -478,6 +478,9 @@ void WindowRecordings::batchOfFourSeedsAndCancel() {
   QCOMPARE(result->successes, 4);
   QVERIFY2(panel->summaryText().contains(QStringLiteral("4/4 successes")),
            qPrintable(panel->summaryText()));
+  // The object kept: the grip never lagged the load, nothing slid (docs/safety.md).
+  QVERIFY2(panel->summaryText().contains(QStringLiteral("grip under f_nLS past 50 ms in 0 run(s)")),
+           qPrintable(panel->summaryText()));
   QCOMPARE(panel->progressBar()->value(), 4);
   // Histograms: every figure defined in every run has 4 samples.
   QVERIFY(!panel->metrics().isEmpty());
@@ -488,7 +491,12 @@ void WindowRecordings::batchOfFourSeedsAndCancel() {
   }
   // Each run opens as a recording.
   QCOMPARE(panel->runsTable()->rowCount(), 4);
-  const QString first = panel->runsTable()->item(0, 3)->text();
+  for (int row = 0; row < 4; ++row) {
+    QCOMPARE(panel->runsTable()->item(row, BatchPanel::kGripDeficitColumn)->text(),
+             QStringLiteral("0.000"));
+    QVERIFY(panel->runsTable()->item(row, BatchPanel::kSlideColumn)->text().toDouble() < 5.0);
+  }
+  const QString first = panel->runsTable()->item(0, BatchPanel::kRecordingColumn)->text();
   QVERIFY(QFile::exists(first));
   // The report saves as the headless JSON.
   const QString report = QDir(f.folder.path()).filePath(QStringLiteral("batch.json"));

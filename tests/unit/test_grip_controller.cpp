@@ -15,6 +15,13 @@ GripControlInput estimates(double minGripForce, double slipVelocity = 0.0,
   return {minGripForce, slipVelocity, freePivotForce, true};
 }
 
+// The same estimates of a grasp (both fingers on the object, the estimate trusted).
+GripControlInput grasp(double minGripForce, double slipVelocity = 0.0) {
+  GripControlInput input = estimates(minGripForce, slipVelocity);
+  input.grasping = true;
+  return input;
+}
+
 TEST(GripController, StaticSlippingAvoidanceFollowsMinimumGripForceWithinBounds) {
   GripController controller;
   const GripDirective sa{GripMode::SlippingAvoidanceStatic, 0.0};
@@ -175,6 +182,87 @@ TEST(GripController, InvalidOrNonFiniteEstimatesHoldTheGrip) {
   }
   EXPECT_EQ(controller.step(sa, estimates(4.0), nan).mode, GripMode::Hold);
   EXPECT_DOUBLE_EQ(controller.forceReference(), held);
+}
+
+// docs/safety.md: a hold keeps the object. With a trusted estimate of a grasp slip avoidance stays
+// on — the reference rises with f_nLS (and the slip action) and falls back to the held reference,
+// never under it; with an untrusted estimate it is frozen where it is.
+TEST(GripController, HoldKeepsSlipAvoidanceOnAndNeverFallsBelowTheHeldReference) {
+  GripController controller;
+  const GripDirective sa{GripMode::SlippingAvoidanceDynamic, 0.0};
+  const GripDirective hold{GripMode::Hold, 0.0};
+  controller.step(sa, grasp(2.0), 0.002);
+  ASSERT_DOUBLE_EQ(controller.forceReference(), 2.0);
+  // The load grows while the operator holds: the reference follows it.
+  EXPECT_DOUBLE_EQ(controller.step(hold, grasp(3.5), 0.002).forceReference, 3.5);
+  EXPECT_DOUBLE_EQ(controller.step(hold, grasp(6.0), 0.002).forceReference, 6.0);
+  // Slip adds its dynamic action as in SA dynamic.
+  const GripCommand slipping = controller.step(hold, grasp(6.0, 0.1), 0.002);
+  EXPECT_GT(slipping.forceReference, 6.0 + 13.0 * 0.1 - 1e-9);
+  EXPECT_EQ(slipping.mode, GripMode::Hold);
+  // The load falls again: down to the held reference, never below.
+  for (int i = 0; i < 2000; ++i) controller.step(hold, grasp(1.0), 0.002);
+  EXPECT_NEAR(controller.forceReference(), 2.0, 1e-9);
+  // Beyond the gripper's limit it saturates.
+  const GripCommand high = controller.step(hold, grasp(30.0), 0.002);
+  EXPECT_DOUBLE_EQ(high.forceReference, 20.0);
+  EXPECT_TRUE(high.saturated);
+}
+
+TEST(GripController, HoldFreezesTheReferenceWhenTheEstimateIsNotTrusted) {
+  GripController controller;
+  const GripDirective hold{GripMode::Hold, 0.0};
+  controller.step({GripMode::SlippingAvoidanceDynamic, 0.0}, grasp(2.0), 0.002);
+  controller.step(hold, grasp(5.0), 0.002);  // slip avoidance raised it during the hold
+  ASSERT_DOUBLE_EQ(controller.forceReference(), 5.0);
+  GripControlInput untrusted = grasp(9.0);
+  untrusted.valid = false;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const GripControlInput& bad : {untrusted, grasp(nan), grasp(1.0, nan)}) {
+    // frozen at 5 N whatever the untrusted or non-finite estimate says
+    EXPECT_DOUBLE_EQ(controller.step(hold, bad, 0.002).forceReference, 5.0);
+  }
+  // Not a grasp (a finger off the object): no load to follow, the reference is kept.
+  GripControlInput loose = estimates(8.0);
+  loose.grasping = false;
+  EXPECT_DOUBLE_EQ(controller.step(hold, loose, 0.002).forceReference, 5.0);
+}
+
+// A hold while the grip is let go (R2H Release, the R2R release ramp) does not grip again; a hold
+// of nothing (the gripper open) does not close it.
+TEST(GripController, HoldDuringAReleaseOrOfAnOpenGripperKeepsItSo) {
+  GripController ramping;
+  ramping.reset(4.0);
+  ramping.step({GripMode::ReleaseRamp, 0.0}, grasp(3.0), 0.002);
+  const double ramped = ramping.forceReference();
+  EXPECT_DOUBLE_EQ(ramping.step({GripMode::Hold, 0.0}, grasp(6.0), 0.002).forceReference, ramped);
+  GripController open;
+  open.step({GripMode::Open, 0.0}, grasp(2.0), 0.002);
+  EXPECT_DOUBLE_EQ(open.step({GripMode::Hold, 0.0}, grasp(2.0), 0.002).forceReference, 0.0);
+  GripController fresh;  // never gripped
+  EXPECT_DOUBLE_EQ(fresh.step({GripMode::Hold, 0.0}, grasp(2.0), 0.002).forceReference, 0.0);
+  EXPECT_FALSE(fresh.step({GripMode::Hold, 0.0}, grasp(2.0), 0.002).open);
+}
+
+// The closing (and the R2R giver's return to f_n,i) never lags the load of a grasp; a FixedForce
+// of 0 (stop where it is) stays 0.
+TEST(GripController, FixedForceNeverLagsTheLoadOfAGrasp) {
+  GripController controller;
+  const GripDirective close{GripMode::FixedForce, 0.5};
+  EXPECT_DOUBLE_EQ(controller.step(close, estimates(3.0), 0.002).forceReference, 0.5);  // no grasp
+  EXPECT_DOUBLE_EQ(controller.step(close, grasp(0.3), 0.002).forceReference, 0.5);
+  EXPECT_DOUBLE_EQ(controller.step(close, grasp(3.0), 0.002).forceReference, 3.0);
+  GripControlInput untrusted = grasp(3.0);
+  untrusted.valid = false;
+  EXPECT_DOUBLE_EQ(controller.step(close, untrusted, 0.002).forceReference, 0.5);
+  EXPECT_DOUBLE_EQ(controller.step({GripMode::FixedForce, 0.0}, grasp(3.0), 0.002).forceReference,
+                   0.0);
+  // Slipping on purpose is not floored: pivoting and the regrasp slide stay below f_nLS.
+  EXPECT_DOUBLE_EQ(
+      controller.step({GripMode::ControlledSliding, 0.0}, grasp(3.0), 0.002).forceReference, 1.0);
+  EXPECT_TRUE(gripModeSlipsOnPurpose(GripMode::Pivoting));
+  EXPECT_TRUE(gripModeReleases(GripMode::ReleaseRamp));
+  EXPECT_FALSE(gripModeReleases(GripMode::Hold));
 }
 
 TEST(GripController, SlidingFixedForceAndOpen) {

@@ -69,10 +69,31 @@ std::optional<LogEntry> logEntryOf(const app::RecordedEvent& event) {
         entry.values.emplace_back(QString::fromStdString(name), value);
       }
       return entry;
-    case app::RuntimeEvent::Kind::HoldEntered:
+    case app::RuntimeEvent::Kind::HoldEntered: {
       entry.kind = LogEntry::Kind::HoldEntered;
-      entry.text = QStringLiteral("safe hold: %1 (grip kept, arm stopped)")
-                       .arg(QString::fromStdString(event.holdReason));
+      const std::optional<app::HoldReason> reason = app::holdReasonFromName(event.holdReason);
+      const QString rule =
+          reason ? QString::fromUtf8(app::holdGripRule(*reason)) + "; " : QString();
+      entry.text =
+          QStringLiteral("safe hold: %1%2 — %3arm stopped")
+              .arg(QString::fromStdString(event.holdReason),
+                   event.holdDetail.empty()
+                       ? QString()
+                       : QStringLiteral(" (%1)").arg(QString::fromStdString(event.holdDetail)),
+                   rule);
+      return entry;
+    }
+    case app::RuntimeEvent::Kind::StateOverdue:
+      entry.kind = LogEntry::Kind::Message;
+      entry.machine = QString::fromStdString(event.machine);
+      entry.guard = QString::fromStdString(event.guard);
+      for (const auto& [name, value] : event.values) {
+        entry.values.emplace_back(QString::fromStdString(name), value);
+      }
+      entry.text = QStringLiteral(
+                       "%1 overdue: the fingers are on the object and its action has "
+                       "not completed")
+                       .arg(QString::fromStdString(event.from));
       return entry;
     case app::RuntimeEvent::Kind::HoldCleared:
       entry.kind = LogEntry::Kind::HoldCleared;
@@ -145,6 +166,9 @@ QVariant EventLog::data(const QModelIndex& index, int role) const {
     switch (e.kind) {
       case LogEntry::Kind::HoldEntered:
         return QBrush(QColor(180, 30, 30));
+      case LogEntry::Kind::Message:
+        if (!e.guard.isEmpty()) return QBrush(QColor(170, 90, 0));  // a watch's warning
+        return {};
       case LogEntry::Kind::ParameterChange:
         return QBrush(QColor(0, 90, 160));
       case LogEntry::Kind::RunStarted:

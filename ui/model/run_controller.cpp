@@ -168,7 +168,9 @@ void RunController::begin(std::unique_ptr<app::LiveRun> run, drivers::sim::TaskK
                           const QString& label, const app::LiveRunOptions& options) {
   const bool onHardware = run->onHardware();
   run_ = std::move(run);
-  score_ = std::make_unique<app::RunMetrics>(task);
+  app::ScoreThresholds thresholds;  // the gripper's own limit is the run's: grip.max_force
+  for (double& limit : thresholds.gripLimit) limit = parameters_.values().maxGripForce;
+  score_ = std::make_unique<app::RunMetrics>(task, thresholds);
   store_.reset(run_->robotCount());
   log_.clear();
   pendingEvents_.clear();
@@ -343,7 +345,7 @@ void RunController::finishRun(bool endedNormally) {
     feed(pendingEvents_.front());
     pendingEvents_.pop_front();
   }
-  score_->finish();
+  score_->finish(!endedNormally);
   LogEntry ended;
   ended.kind = LogEntry::Kind::RunEnded;
   ended.time = store_.latestTime();

@@ -22,10 +22,25 @@ namespace {
 
 constexpr int kBins = 10;
 
-// The SPEC §8 figures worth a histogram: latencies, times and grip forces.
+// The SPEC §8 figures worth a histogram: latencies, times, grip forces, slip and the object's
+// place in the fingers.
 bool histogramFigure(const std::string& key) {
   return key.find("latency") != std::string::npos || key.find("grip") != std::string::npos ||
-         key.find("time") != std::string::npos || key.find("slip") != std::string::npos;
+         key.find("time") != std::string::npos || key.find("slip") != std::string::npos ||
+         key.find("slide") != std::string::npos || key.find("turn") != std::string::npos;
+}
+
+// The largest of a run's figures whose keys end so (over its phases and robots), 0 when none.
+double largestOf(const app::RunResult& run, const std::string& suffix) {
+  double largest = 0.0;
+  for (const app::MetricValue& m : run.metrics) {
+    if (m.key.size() >= suffix.size() &&
+        m.key.compare(m.key.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+        std::isfinite(m.value)) {
+      largest = std::max(largest, m.value);
+    }
+  }
+  return largest;
 }
 
 QString outcomeText(const app::RunResult& run) {
@@ -100,10 +115,21 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent) {
   histogram_->yAxis->setLabel(QStringLiteral("runs"));
   left->addWidget(metric_);
   left->addWidget(histogram_, 1);
-  runs_ = new QTableWidget(0, 4, this);
+  runs_ = new QTableWidget(0, kRecordingColumn + 1, this);
   runs_->setObjectName(QStringLiteral("batchRuns"));
   runs_->setHorizontalHeaderLabels({QStringLiteral("seed"), QStringLiteral("outcome"),
-                                    QStringLiteral("task time [s]"), QStringLiteral("recording")});
+                                    QStringLiteral("task time [s]"),
+                                    QStringLiteral("grip under f_nLS [s]"),
+                                    QStringLiteral("slide [mm]"), QStringLiteral("recording")});
+  runs_->horizontalHeaderItem(kGripDeficitColumn)
+      ->setToolTip(
+          QStringLiteral("Time the grip reference stayed under the estimate's f_nLS past the grip "
+                         "loop's 50 ms lag, with both fingers on the object (0: the grip never "
+                         "lagged the load)"));
+  runs_->horizontalHeaderItem(kSlideColumn)
+      ->setToolTip(
+          QStringLiteral("How far the object slid in the fingers while it was not being released "
+                         "(the simulated world's truth)"));
   runs_->horizontalHeader()->setStretchLastSection(true);
   runs_->verticalHeader()->setVisible(false);
   runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -120,7 +146,7 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent) {
   connect(metric_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this](int) { drawHistogram(); });
   connect(runs_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
-    const QTableWidgetItem* item = runs_->item(row, 3);
+    const QTableWidgetItem* item = runs_->item(row, kRecordingColumn);
     if (item != nullptr && !item->text().isEmpty()) emit openRunRequested(item->text());
   });
   setRunning(false);
@@ -151,7 +177,8 @@ void BatchPanel::showResult(const app::SeedBatchResult& result) {
     failures << QStringLiteral("%1 %2").arg(QString::fromStdString(kind)).arg(count);
   }
   summary_->setText(
-      QStringLiteral("<b>%1/%2 successes</b> (%3 %, 95 % interval %4–%5 %)%6 · failures: %7")
+      QStringLiteral("<b>%1/%2 successes</b> (%3 %, 95 % interval %4–%5 %)%6 · failures: %7"
+                     "<br>%8")
           .arg(result.successes)
           .arg(n)
           .arg(100.0 * result.successRate, 0, 'f', 1)
@@ -159,7 +186,8 @@ void BatchPanel::showResult(const app::SeedBatchResult& result) {
           .arg(100.0 * result.successRateHigh, 0, 'f', 1)
           .arg(result.cancelled ? QStringLiteral(" — cancelled, the finished runs kept")
                                 : QString())
-          .arg(failures.isEmpty() ? QStringLiteral("none") : failures.join(QStringLiteral(", "))));
+          .arg(failures.isEmpty() ? QStringLiteral("none") : failures.join(QStringLiteral(", ")))
+          .arg(QString::fromStdString(app::objectKeptText(result.objectKept)).toHtmlEscaped()));
   save_->setEnabled(true);
   shown_ = result.runs;
   const QString previous = metric_->currentText();
@@ -177,7 +205,14 @@ void BatchPanel::showResult(const app::SeedBatchResult& result) {
     runs_->setItem(i, 0, new QTableWidgetItem(QString::number(run.seed)));
     runs_->setItem(i, 1, new QTableWidgetItem(outcomeText(run)));
     runs_->setItem(i, 2, new QTableWidgetItem(QString::number(run.simulatedTime, 'f', 2)));
-    runs_->setItem(i, 3, new QTableWidgetItem(QString::fromStdString(run.recording)));
+    runs_->setItem(
+        i, kGripDeficitColumn,
+        new QTableWidgetItem(QString::number(largestOf(run, ".grip_deficit_time_s"), 'f', 3)));
+    runs_->setItem(i, kSlideColumn,
+                   new QTableWidgetItem(QString::number(
+                       1000.0 * largestOf(run, ".slide_outside_release_m"), 'f', 2)));
+    runs_->setItem(i, kRecordingColumn,
+                   new QTableWidgetItem(QString::fromStdString(run.recording)));
   }
   runs_->resizeColumnsToContents();
   drawHistogram();

@@ -23,6 +23,11 @@ class BatchPanel : public QWidget {
   Q_OBJECT
 
  public:
+  // The runs table's columns: seed, outcome, task time, grip under f_nLS, slide, recording.
+  static constexpr int kGripDeficitColumn = 3;
+  static constexpr int kSlideColumn = 4;
+  static constexpr int kRecordingColumn = 5;
+
   explicit BatchPanel(QWidget* parent = nullptr);
 
   void setRunning(bool running);

@@ -55,18 +55,19 @@ TEST(H2rFsm, FullSequenceWithDirectivesAndEvents) {
   EXPECT_EQ(out.arm.kind, ArmMotionKind::Servo);
   EXPECT_TRUE(out.servoEnabled);
 
-  // One finger, or both below the minimum grip force: keep closing.
+  // One finger, or both below the contact force r_c·f_n,min = 0.4 N: keep closing.
   d.in.contacts = 1;
   d.in.gripForce = 0.8;
   d.tickFor(0.05);
   d.in.contacts = 2;
-  d.in.gripForce = 0.45;
+  d.in.gripForce = 0.38;
   d.tickFor(0.05);
   EXPECT_EQ(fsm.state(), H2rState::Grasp);
 
-  // Contact at the minimum grip force, held for contactConfirmTime (a single noisy sample over
-  // 0.5 N is no contact): servo off, SA dynamic, move back.
-  d.in.gripForce = 0.52;
+  // Contact at the contact force, held for contactConfirmTime (a single noisy sample over it is no
+  // contact): servo off, SA dynamic, move back. A grip settled under the commanded f_n,min (0.5 N)
+  // fires it: the guard never compares the measurement with the very value the state commands.
+  d.in.gripForce = 0.47;
   d.in.slipVelocity = 0.3;  // the human still moves the object
   int confirming = 0;
   do {
@@ -76,7 +77,8 @@ TEST(H2rFsm, FullSequenceWithDirectivesAndEvents) {
   ASSERT_TRUE(out.transition);
   EXPECT_NEAR(confirming * 0.002, 0.03, 0.0021);
   EXPECT_TRUE(labelIs(*out.transition, "Grasp", "MoveBack", "contact at min grip force"));
-  EXPECT_DOUBLE_EQ(out.transition->value("f_n"), 0.52);
+  EXPECT_DOUBLE_EQ(out.transition->value("f_n"), 0.47);
+  EXPECT_DOUBLE_EQ(out.transition->value("r_c*f_n,min"), 0.4);
   EXPECT_DOUBLE_EQ(out.transition->value("contacts"), 2.0);
   EXPECT_EQ(out.grip.mode, GripMode::SlippingAvoidanceDynamic);
   EXPECT_FALSE(out.servoEnabled);
