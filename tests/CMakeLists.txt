@@ -7,6 +7,7 @@
 #   integration  whole runs on the simulated world, the headless and replay commands
 #   gui          the Qt widgets (offscreen)
 #   bench        a benchmark binary run once, briefly, to prove it still runs
+#   fuzz         generated or fuzzed inputs, briefly (the long runs are commands of their own)
 # and any of the traits given in LABELS
 #   slow         takes tens of seconds under ASan (seed batches, camera-driven end-to-end runs,
 #                the replay suite); scheduled first (COST) so that they overlap the short ones
@@ -19,7 +20,7 @@
 # to those gtest_discover_tests finds at build time); the traits are set on the tests themselves.
 include(GoogleTest)
 
-set(HANDOVER_TEST_KINDS unit integration gui bench)
+set(HANDOVER_TEST_KINDS unit integration gui bench fuzz)
 set(HANDOVER_TEST_TRAITS slow realtime slurm)
 
 # The environment of every test: Qt's offscreen platform, and one OpenMP thread (ViSP and OpenCV
@@ -153,6 +154,7 @@ add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(ui)
 add_subdirectory(hardware)
+add_subdirectory(fuzz)
 if(HANDOVER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

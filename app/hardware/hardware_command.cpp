@@ -145,8 +145,16 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
                       t.guard.c_str());
         out << line << std::flush;
       } else if (event.kind == RuntimeEvent::Kind::HoldEntered) {
-        out << "safe hold, robot " << int(event.robot) << ": " << holdReasonName(event.reason)
-            << "\n";
+        const RecordedEvent hold = recordedEvent(event);
+        out << "safe hold, robot " << int(event.robot) << ": " << hold.holdReason
+            << (hold.holdDetail.empty() ? "" : " (" + hold.holdDetail + ")") << " — "
+            << holdGripRule(event.reason) << "\n";
+      } else if (event.kind == RuntimeEvent::Kind::StateOverdue) {
+        char line[200];
+        std::snprintf(line, sizeof line, "%8.3f s  robot %d  %s overdue: %.1f s in contact\n",
+                      event.time, event.robot, event.transition.from,
+                      event.transition.value("t_in_contact"));
+        out << line << std::flush;
       }
     }
     while (worker.telemetry().pop(record)) {

@@ -100,10 +100,8 @@ void LiveRun::start() {
   worker_->start();
 }
 
-void LiveRun::post(WorkerCommand::Kind kind) {
-  WorkerCommand command;
-  command.kind = kind;
-  worker_->postCommand(command);
+void LiveRun::post(OperatorAction::Kind action) {
+  worker_->postCommand(operatorCommand(action));
 }
 
 std::uint32_t LiveRun::publishParameters(const core::ControlParameters& parameters) {
@@ -124,8 +122,8 @@ std::optional<std::string> LiveRun::finish(bool endedNormally) {
   finished_ = true;
   if (started_ && !worker_->finished()) {
     // The safe hold first (grip kept, arm stopped), then Stop: the task's last tick holds.
-    post(WorkerCommand::Kind::Hold);
-    post(WorkerCommand::Kind::Stop);
+    post(OperatorAction::Kind::Hold);
+    post(OperatorAction::Kind::Stop);
     const auto limit = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
     while (!worker_->finished() && std::chrono::steady_clock::now() < limit) {
       // A lockstep worker may be waiting for room in the owner's ring: make some (only then;

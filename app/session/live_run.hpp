@@ -21,6 +21,7 @@
 #include "params/control_parameters.hpp"
 #include "recording/recorder.hpp"
 #include "runtime/worker.hpp"
+#include "session/operator_script.hpp"
 #include "task/sim_handover_task.hpp"
 
 namespace handover::app {
@@ -62,10 +63,11 @@ class LiveRun {
   // The task ended on its own (duration, drop) or after finish(); the rings may still hold data.
   bool workerFinished() const { return worker_->finished(); }
 
-  // Operator commands (queued to the next tick boundary).
-  void hold() { post(WorkerCommand::Kind::Hold); }
-  void resume() { post(WorkerCommand::Kind::Resume); }
-  void emergencyStop() { post(WorkerCommand::Kind::EmergencyStop); }
+  // Operator commands (queued to the next tick boundary): the same commands a headless operator
+  // script plays (session/operator_script.hpp).
+  void hold() { post(OperatorAction::Kind::Hold); }
+  void resume() { post(OperatorAction::Kind::Resume); }
+  void emergencyStop() { post(OperatorAction::Kind::EmergencyStop); }
 
   // A validated parameter snapshot; returns the version the worker will echo.
   std::uint32_t publishParameters(const core::ControlParameters& parameters);
@@ -98,7 +100,7 @@ class LiveRun {
   std::uint64_t recordedRowsDropped() const;
 
  private:
-  void post(WorkerCommand::Kind kind);
+  void post(OperatorAction::Kind action);
   void buildWorker(const RunMetadata& recording);
 
   core::ControlParameters parameters_;

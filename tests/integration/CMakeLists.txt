@@ -19,6 +19,10 @@ handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_h
 handover_add_gtest(test_operator_actions SOURCES test_operator_actions.cpp LIBS handover_headless
   LABELS slow)
 
+# A sample no sensor can produce: a recording with ten rows of 1e300 N replayed.
+handover_add_gtest(test_implausible_samples SOURCES test_implausible_samples.cpp
+  LIBS handover_headless handover_recording LABELS slow)
+
 # The headless command: errors, a short real batch and its report.
 handover_add_gtest(test_headless_cli SOURCES test_headless_cli.cpp LIBS handover_headless)
 handover_add_gtest(test_record_replay_sim SOURCES test_record_replay_sim.cpp

@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "control/grip_controller.hpp"
 #include "drivers/sim/human_partner.hpp"
 #include "fsm/handover_fsm.hpp"
+#include "headless/headless_runner.hpp"
 #include "headless/run_metrics.hpp"
 #include "task/sim_handover_task.hpp"
 
@@ -373,6 +376,30 @@ TEST(RunMetrics, TransitionsAreBoundedWithoutGrowing) {
   m.reset();
   EXPECT_TRUE(m.transitions().empty());
   EXPECT_EQ(m.droppedTransitions(), 0);
+}
+
+// A batch's statistics cannot overflow whatever a run reported (docs/safety.md): 1e300 and
+// denormals give finite means and spreads; non-finite figures are left out.
+TEST(BatchStatistics, SummariesOfHugeTinyAndNonFiniteFiguresStayFinite) {
+  const auto runWith = [](double value) {
+    RunResult run;
+    run.metrics.push_back({"x", value});
+    return run;
+  };
+  const std::vector<RunResult> huge{runWith(1e300), runWith(-1e300), runWith(1e300),
+                                    runWith(std::numeric_limits<double>::infinity()),
+                                    runWith(std::numeric_limits<double>::quiet_NaN())};
+  const MetricSummary h = summarizeMetrics(huge).at(0);
+  EXPECT_EQ(h.n, 3);
+  EXPECT_NEAR(h.mean / 1e300, 1.0 / 3.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(h.std));
+  EXPECT_NEAR(h.std / 1e300, std::sqrt(4.0 / 3.0), 1e-9);
+  EXPECT_TRUE(std::isfinite(h.ci95));
+  const std::vector<RunResult> tiny{runWith(4.9e-324), runWith(0.0), runWith(9.9e-324)};
+  const MetricSummary t = summarizeMetrics(tiny).at(0);
+  EXPECT_TRUE(std::isfinite(t.mean));
+  EXPECT_TRUE(std::isfinite(t.std));
+  EXPECT_GE(t.mean, 0.0);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@ handover_add_gtest(test_tick_allocation SOURCES test_tick_allocation.cpp LIBS ha
 handover_add_gtest(test_config SOURCES test_config.cpp LIBS handover_app)
 # Each safe hold's grip rule on a controller of fake ports (docs/safety.md).
 handover_add_gtest(test_controller_holds SOURCES test_controller_holds.cpp LIBS handover_app)
+# A sample no sensor can produce: the port checks and every statistic fed 1e300, ±∞, NaN.
+handover_add_gtest(test_sample_checks SOURCES test_sample_checks.cpp LIBS handover_drivers)
 # The objects' target images for the camera servo: names, the grasps rendered, the lookup.
 handover_add_gtest(test_object_targets SOURCES test_object_targets.cpp LIBS handover_app)
 add_dependencies(test_object_targets handover_object_targets)
