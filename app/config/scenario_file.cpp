@@ -44,7 +44,7 @@ Vector2 pointOnObject(const JsonFields& f, const QString& key, const ObjectSpec&
 void readSensor(const JsonFields& f, sim::FingertipSensorParameters& s) {
   f.rejectUnknownKeys({"rate", "delay", "force_noise", "torque_noise", "force_bias", "torque_bias",
                        "force_resolution", "torque_resolution", "spike_probability",
-                       "spike_magnitude", "dropout_probability"});
+                       "spike_magnitude", "dropout_probability", "force_range", "torque_range"});
   s.rate = f.optionalNumber(QStringLiteral("rate"), 10.0, 5000.0, s.rate);
   s.delay = f.optionalNumber(QStringLiteral("delay"), 0.0, 0.1, s.delay);
   s.forceNoise = f.optionalNumber(QStringLiteral("force_noise"), 0.0, 5.0, s.forceNoise);
@@ -61,6 +61,8 @@ void readSensor(const JsonFields& f, sim::FingertipSensorParameters& s) {
       f.optionalNumber(QStringLiteral("spike_magnitude"), 0.0, 100.0, s.spikeMagnitude);
   s.dropoutProbability =
       f.optionalNumber(QStringLiteral("dropout_probability"), 0.0, 0.9, s.dropoutProbability);
+  s.forceRange = f.optionalNumber(QStringLiteral("force_range"), 1.0, 10000.0, s.forceRange);
+  s.torqueRange = f.optionalNumber(QStringLiteral("torque_range"), 0.01, 100.0, s.torqueRange);
 }
 
 // The plant's own friction (SPEC §9.2): by default the object database's μ, δ and β_a; where the

@@ -251,23 +251,31 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
   // reaches no estimator, filter or statistic, and the robot holds until the devices have sent
   // plausible samples for the staleness limit again.
   const bool freshSample = sample.sequence != lastSequence_;
-  drivers::SampleFault fault;
-  if (freshSample) {
-    fault = drivers::checkFingertipSample(sample, config_.sampleLimits, lastFingertipStamp_);
+  // Each device on its own: its clock moves on with each of its samples that passes.
+  const drivers::SampleFault fingertipFault =
+      freshSample ? drivers::checkFingertipSample(sample, config_.sampleLimits, lastFingertipStamp_)
+                  : drivers::SampleFault{};
+  const drivers::SampleFault gripperFault =
+      drivers::checkGripperState(gripper, config_.sampleLimits, lastGripperStamp_);
+  const drivers::SampleFault armFault =
+      drivers::checkArmState(arm, config_.sampleLimits, lastArmStamp_);
+  if (freshSample && fingertipFault.ok() && std::isfinite(sample.stamp)) {
+    lastFingertipStamp_ = std::max(lastFingertipStamp_, sample.stamp);
   }
-  if (fault.ok())
-    fault = drivers::checkGripperState(gripper, config_.sampleLimits, lastGripperStamp_);
-  if (fault.ok()) fault = drivers::checkArmState(arm, config_.sampleLimits, lastArmStamp_);
+  if (gripperFault.ok() && std::isfinite(gripper.stamp)) {
+    lastGripperStamp_ = std::max(lastGripperStamp_, gripper.stamp);
+  }
+  if (armFault.ok() && std::isfinite(arm.stamp)) lastArmStamp_ = std::max(lastArmStamp_, arm.stamp);
+  const drivers::SampleFault& fault = !fingertipFault.ok() ? fingertipFault
+                                      : !gripperFault.ok() ? gripperFault
+                                                           : armFault;
   const bool rejected = !fault.ok();
   if (rejected) {
     lastSampleFault_ = fault;
     plausibleTicks_ = 0;
     ++rejectedSamples_;
-  } else {
-    if (plausibleTicks_ <= config_.staleTicks) ++plausibleTicks_;
-    if (freshSample && std::isfinite(sample.stamp)) lastFingertipStamp_ = sample.stamp;
-    if (std::isfinite(gripper.stamp)) lastGripperStamp_ = gripper.stamp;
-    if (std::isfinite(arm.stamp)) lastArmStamp_ = arm.stamp;
+  } else if (plausibleTicks_ <= config_.staleTicks) {
+    ++plausibleTicks_;
   }
   const bool implausible = rejected || plausibleTicks_ <= config_.staleTicks;
 

@@ -95,7 +95,11 @@ HardwareProfile parseHardwareProfile(const QJsonObject& json, const QString& fil
         g.optionalNumber(QStringLiteral("force_gain"), 1e-6, 0.1, robot.gripper.forceGain);
 
     const JsonFields t = r.child(QStringLiteral("fingertips"));
-    t.rejectUnknownKeys({"kind", "devices", "calibrations"});
+    t.rejectUnknownKeys({"kind", "devices", "calibrations", "force_range", "torque_range"});
+    robot.fingertips.forceRange =
+        t.optionalNumber(QStringLiteral("force_range"), 1.0, 10000.0, 0.0);
+    robot.fingertips.torqueRange =
+        t.optionalNumber(QStringLiteral("torque_range"), 0.01, 100.0, 0.0);
     robot.fingertips.kind = choice(t, QStringLiteral("kind"), {"suntouch"});
     const QJsonArray devices = t.array(QStringLiteral("devices"));
     const QJsonArray calibrations = t.array(QStringLiteral("calibrations"));

@@ -28,6 +28,10 @@ struct HardwareFingertipsProfile {
   std::string kind = "suntouch";            // SUNTouch over USB serial (drivers/suntouch)
   std::array<std::string, 2> devices;       // serial device per finger
   std::array<std::string, 2> calibrations;  // calibration file per finger (absolute)
+  // The sensors' range (0: 2.5 times the gripper's force limit, and that at a 2 cm lever): a
+  // sample beyond is a fault (drivers/ports/sample_check.hpp).
+  double forceRange = 0.0;   // N
+  double torqueRange = 0.0;  // N·m
 };
 
 struct HardwareCameraProfile {

@@ -32,6 +32,11 @@ RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int in
   config.objectWidth = spec.objectWidth;
   config.gripperMaxForce = spec.gripper.limits.maxForce;
   config.sampleLimits = drivers::sampleLimitsForGripper(spec.gripper.limits.maxForce);
+  if (spec.fingertips.forceRange > 0.0)
+    config.sampleLimits.fingertipForce = spec.fingertips.forceRange;
+  if (spec.fingertips.torqueRange > 0.0) {
+    config.sampleLimits.fingertipTorque = spec.fingertips.torqueRange;
+  }
   config.initialGrip = spec.initialGrip;
   return config;
 }
@@ -65,6 +70,8 @@ RunMetadata rigRecordingMetadata(const HardwareProfile& profile,
     robot.fingerOffset = config.objectWidth;
     robot.initialGripReference = config.initialGrip;
     robot.gripperMaxForce = config.gripperMaxForce;
+    robot.fingertipForceRange = config.sampleLimits.fingertipForce;
+    robot.fingertipTorqueRange = config.sampleLimits.fingertipTorque;
     m.robots.push_back(robot);
   }
   return m;

@@ -54,6 +54,8 @@ RunMetadata recordingMetadata(const drivers::sim::ScenarioSpec& scenario,
     robot.fingerOffset = controller.objectWidth;
     robot.initialGripReference = controller.initialGrip;
     robot.gripperMaxForce = controller.gripperMaxForce;
+    robot.fingertipForceRange = controller.sampleLimits.fingertipForce;
+    robot.fingertipTorqueRange = controller.sampleLimits.fingertipTorque;
     for (int k = 0; k < 3; ++k) {
       robot.centreOfGravityInGrasp[static_cast<std::size_t>(k)] =
           controller.centreOfGravityInGrasp[k];

@@ -199,6 +199,12 @@ RecordedEvent recordedEvent(const RuntimeEvent& event) {
   return e;
 }
 
+bool recordingColumnAddedLater(const std::string& columnName) {
+  const std::size_t dot = columnName.find('.');
+  const std::string base = dot == std::string::npos ? columnName : columnName.substr(dot + 1);
+  return base == "grasping" || base == "rejected_sample";
+}
+
 QString sidecarPathFor(const QString& csvPath) {
   if (csvPath.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)) {
     return csvPath.left(csvPath.size() - 4) + QStringLiteral(".json");
@@ -257,6 +263,10 @@ QJsonObject sidecarJson(const RunMetadata& metadata, const std::vector<RecordedE
                       {QStringLiteral("initial_grip_reference"), robot.initialGripReference}};
     if (std::isfinite(robot.gripperMaxForce)) {
       entry.insert(QStringLiteral("gripper_max_force"), robot.gripperMaxForce);
+    }
+    if (std::isfinite(robot.fingertipForceRange) && std::isfinite(robot.fingertipTorqueRange)) {
+      entry.insert(QStringLiteral("fingertip_force_range"), robot.fingertipForceRange);
+      entry.insert(QStringLiteral("fingertip_torque_range"), robot.fingertipTorqueRange);
     }
     entry.insert(QStringLiteral("centre_of_gravity_in_grasp"),
                  QJsonArray{robot.centreOfGravityInGrasp[0], robot.centreOfGravityInGrasp[1],
@@ -378,6 +388,10 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
           r.number(QStringLiteral("initial_grip_reference"), 0.0, kAnyNumber);
       info.gripperMaxForce = r.optionalNumber(QStringLiteral("gripper_max_force"), 0.0, kAnyNumber,
                                               info.gripperMaxForce);
+      info.fingertipForceRange = r.optionalNumber(QStringLiteral("fingertip_force_range"), 0.0,
+                                                  kAnyNumber, info.fingertipForceRange);
+      info.fingertipTorqueRange = r.optionalNumber(QStringLiteral("fingertip_torque_range"), 0.0,
+                                                   kAnyNumber, info.fingertipTorqueRange);
       if (r.has(QStringLiteral("centre_of_gravity_in_grasp"))) {
         const QString key = QStringLiteral("centre_of_gravity_in_grasp");
         const QJsonArray cog = r.array(key);

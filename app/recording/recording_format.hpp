@@ -73,6 +73,10 @@ struct RobotRunInfo {
   // The device's force limit the controller clamped its reference to (infinite: none, or a
   // sidecar from before it was recorded).
   double gripperMaxForce = std::numeric_limits<double>::infinity();
+  // The fingertips' range the controller checked samples against (N, N·m; NaN: not recorded,
+  // then the range follows from the gripper's limit as the controller derives it).
+  double fingertipForceRange = std::numeric_limits<double>::quiet_NaN();
+  double fingertipTorqueRange = std::numeric_limits<double>::quiet_NaN();
   // The object's centre of gravity seen from the grasp, grasp frame (m): the R2R receiver's
   // regrasp goes toward it (zero: not recorded, or not an R2R receiver).
   std::array<double, 3> centreOfGravityInGrasp{};
@@ -115,6 +119,10 @@ struct RecordedEvent {
 };
 
 RecordedEvent recordedEvent(const RuntimeEvent& event);
+
+// A column (its name without the robot prefix, or with it) that recordings of this format made
+// before it existed lack: they read as its default (r<i>.grasping, r<i>.rejected_sample).
+bool recordingColumnAddedLater(const std::string& columnName);
 // A transition produced by a machine (for replays).
 RecordedEvent recordedTransition(const core::fsm::TransitionEvent& transition, int robot);
 

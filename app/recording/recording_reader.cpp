@@ -93,6 +93,10 @@ Recording readRecording(const QString& csvPath) {
   if (data == end) throwRecordingError(csvPath, "line 1: empty file (no header)");
   nextLine(lineBegin, lineEnd, terminated);
   if (!terminated) throwRecordingError(csvPath, "line 1: the header is cut off (no line end)");
+  // The column of each cell: the expected ones in order, where a recording made before a column
+  // was added lacks it (recordingColumnAddedLater): such a column reads as its default.
+  std::vector<std::size_t> cellColumns;
+  std::vector<std::string> missing;
   {
     std::size_t index = 0;
     const char* cell = lineBegin;
@@ -101,6 +105,11 @@ Recording readRecording(const QString& csvPath) {
           std::memchr(cell, ',', static_cast<std::size_t>(lineEnd - cell)));
       const char* cellEnd = comma != nullptr ? comma : lineEnd;
       const std::string name(cell, cellEnd);
+      while (index < expected.size() && name != expected[index] &&
+             recordingColumnAddedLater(columns[index].name)) {
+        missing.push_back(columns[index].name);
+        ++index;
+      }
       if (index >= expected.size()) {
         failLine(csvPath, 1,
                  "header does not match the sidecar (robot_count " +
@@ -115,9 +124,14 @@ Recording readRecording(const QString& csvPath) {
                      std::to_string(index + 1) + " is \"" + name + "\", expected \"" +
                      expected[index] + "\"");
       }
+      cellColumns.push_back(index);
       ++index;
       if (comma == nullptr) break;
       cell = comma + 1;
+    }
+    while (index < expected.size() && recordingColumnAddedLater(columns[index].name)) {
+      missing.push_back(columns[index].name);
+      ++index;
     }
     if (index != expected.size()) {
       failLine(csvPath, 1,
@@ -149,14 +163,15 @@ Recording readRecording(const QString& csvPath) {
       const char* comma = static_cast<const char*>(
           std::memchr(cell, ',', static_cast<std::size_t>(lineEnd - cell)));
       const char* cellEnd = comma != nullptr ? comma : lineEnd;
-      if (index >= columns.size()) {
-        std::size_t count = columns.size() + 1;
+      if (index >= cellColumns.size()) {
+        std::size_t count = cellColumns.size() + 1;
         for (const char* p = cellEnd; p < lineEnd; ++p) count += *p == ',' ? 1 : 0;
         failLine(csvPath, lineNumber,
                  "wrong column count: " + std::to_string(count) + " cells, expected " +
-                     std::to_string(columns.size()));
+                     std::to_string(cellColumns.size()));
       }
-      const TelemetryColumn& column = columns[index];
+      const std::size_t columnIndex = cellColumns[index];
+      const TelemetryColumn& column = columns[columnIndex];
       double value = 0.0;
       if (!parseCsvNumber(cell, cellEnd, value)) {
         failLine(csvPath, lineNumber,
@@ -176,14 +191,19 @@ Recording readRecording(const QString& csvPath) {
       if (comma == nullptr) break;
       cell = comma + 1;
     }
-    if (index != columns.size()) {
+    if (index != cellColumns.size()) {
       failLine(csvPath, lineNumber,
                "wrong column count: " + std::to_string(index) + " cells, expected " +
-                   std::to_string(columns.size()));
+                   std::to_string(cellColumns.size()));
     }
     recording.records.push_back(record);
   }
 
+  if (!missing.empty()) {
+    std::string names;
+    for (const std::string& name : missing) names += (names.empty() ? "" : ", ") + name;
+    recording.warnings.push_back("made before the columns " + names + " existed: they read as 0");
+  }
   const RecordingSummary& summary = recording.sidecar.summary;
   if (!summary.complete) {
     recording.warnings.push_back(

@@ -147,6 +147,12 @@ RobotControllerConfig recordedControllerConfig(const RunMetadata& metadata, int 
   // The fingertips' range from the recorded gripper (WSG's 80 N where a sidecar has none).
   config.sampleLimits = drivers::sampleLimitsForGripper(
       std::isfinite(info.gripperMaxForce) ? info.gripperMaxForce : 80.0);
+  if (std::isfinite(info.fingertipForceRange)) {
+    config.sampleLimits.fingertipForce = info.fingertipForceRange;
+  }
+  if (std::isfinite(info.fingertipTorqueRange)) {
+    config.sampleLimits.fingertipTorque = info.fingertipTorqueRange;
+  }
   config.initialGrip = info.initialGripReference;
   config.centreOfGravityInGrasp =
       Eigen::Vector3d(info.centreOfGravityInGrasp[0], info.centreOfGravityInGrasp[1],

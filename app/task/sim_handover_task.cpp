@@ -82,6 +82,8 @@ RobotControllerConfig simControllerConfig(const sim::ScenarioSpec& scenario, int
   config.centreOfGravityInGrasp = sim::worldPose(start).linear().transpose() * towardCog;
   config.staleTicks = options.staleTicks;
   config.sampleLimits = drivers::sampleLimitsForGripper(spec.gripper.maxForce);
+  if (spec.sensor.forceRange > 0.0) config.sampleLimits.fingertipForce = spec.sensor.forceRange;
+  if (spec.sensor.torqueRange > 0.0) config.sampleLimits.fingertipTorque = spec.sensor.torqueRange;
   return config;
 }
 

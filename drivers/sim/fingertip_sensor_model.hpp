@@ -25,6 +25,10 @@ struct FingertipSensorParameters {
   double spikeProbability = 0.0;    // per sample
   double spikeMagnitude = 2.0;      // N (torque spikes scaled by 1e-2 m)
   double dropoutProbability = 0.0;  // per sample: the sample never arrives
+  // The sensor's range as its controller knows it (0: 2.5 times the gripper's force limit, and
+  // that at a 2 cm lever): a sample beyond is a fault (drivers/ports/sample_check.hpp).
+  double forceRange = 0.0;   // N
+  double torqueRange = 0.0;  // N·m
 };
 
 class FingertipSensorModel : public FingertipSensorPort {

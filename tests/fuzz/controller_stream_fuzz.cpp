@@ -170,6 +170,7 @@ StreamFuzzResult fuzzControllerStreams(std::uint64_t firstSeed, std::uint64_t ru
     run.gripper.now.width = 0.05;
 
     double heldReference = -1.0;
+    double lastGoodStamp = -std::numeric_limits<double>::infinity();
     for (int tick = 0; tick < ticks; ++tick) {
       run.time += 0.002;
       // The plausible stream: a load that wanders, an arm that drifts.
@@ -267,8 +268,13 @@ StreamFuzzResult fuzzControllerStreams(std::uint64_t firstSeed, std::uint64_t ru
           out.gripReference > config.gripperMaxForce + 1e-9) {
         violation(seed, tick, "grip reference not finite or out of range", out.gripReference);
       }
-      if (impossible(c)) {
-        if (run.gripper.last.kind == drivers::GripperCommand::Kind::Open) {
+      // A clock put back is impossible only against a stamp the controller has taken (before
+      // any, it is just a clock with an offset).
+      const bool clockWentBack = sample.stamp < lastGoodStamp;
+      if (c == Corruption::None) lastGoodStamp = sample.stamp;
+      if (impossible(c) && (c != Corruption::ClockBack || clockWentBack)) {
+        // (An open gripper that holds nothing — H2R Init — is not opened.)
+        if (run.gripper.last.kind == drivers::GripperCommand::Kind::Open && before > 0.0) {
           violation(seed, tick, "opened the gripper on a corrupted sample", 0.0);
         }
         for (int k = 0; k < events.count; ++k) {
@@ -286,7 +292,7 @@ StreamFuzzResult fuzzControllerStreams(std::uint64_t firstSeed, std::uint64_t ru
         if (out.gripReference < heldReference - 1e-9) {
           violation(seed, tick, "lowered the grip in a hold", heldReference - out.gripReference);
         }
-        if (run.gripper.last.kind == drivers::GripperCommand::Kind::Open) {
+        if (run.gripper.last.kind == drivers::GripperCommand::Kind::Open && heldReference > 0.0) {
           violation(seed, tick, "opened the gripper in a hold", 0.0);
         }
       } else {

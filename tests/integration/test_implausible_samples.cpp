@@ -91,5 +91,25 @@ TEST(ImplausibleSamples, TenRowsOf1e300NewtonsAreASafeHoldNotAnEarlyRelease) {
   EXPECT_EQ(rejected, 10);
 }
 
+// The fingertips' range comes from the gripper's force limit unless the sensor's entry names it
+// (a scenario's robots[i].sensor.force_range / torque_range, a profile's fingertips entry); the
+// recording's sidecar keeps it, so that a replay checks against the same.
+TEST(ImplausibleSamples, TheFingertipRangeIsTheSensorsEntryOrFollowsFromTheGripper) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
+  RobotControllerConfig config = simControllerConfig(spec, 0);
+  EXPECT_DOUBLE_EQ(config.sampleLimits.fingertipForce, 2.5 * spec.robots[0].gripper.maxForce);
+  spec.robots[0].sensor.forceRange = 50.0;
+  spec.robots[0].sensor.torqueRange = 0.5;
+  config = simControllerConfig(spec, 0);
+  EXPECT_DOUBLE_EQ(config.sampleLimits.fingertipForce, 50.0);
+  EXPECT_DOUBLE_EQ(config.sampleLimits.fingertipTorque, 0.5);
+  const RunMetadata metadata =
+      recordingMetadata(spec, testing::defaultParameters(), QStringLiteral("A"));
+  EXPECT_DOUBLE_EQ(metadata.robots[0].fingertipForceRange, 50.0);
+  const RobotControllerConfig replayed = recordedControllerConfig(metadata, 0);
+  EXPECT_DOUBLE_EQ(replayed.sampleLimits.fingertipForce, 50.0);
+  EXPECT_DOUBLE_EQ(replayed.sampleLimits.fingertipTorque, 0.5);
+}
+
 }  // namespace
 }  // namespace handover::app

@@ -389,6 +389,49 @@ TEST(RecordingReader, HeaderThatDoesNotMatchFailsNamingTheColumn) {
   EXPECT_THROW(readRecording(two), RecordingError);
 }
 
+// A recording made before a column was added (recordingColumnAddedLater) still opens: the
+// column reads as 0 and a warning says which; any other missing column is an error.
+TEST(RecordingReader, ARecordingFromBeforeAColumnWasAddedOpensWithAWarning) {
+  for (const int robots : {1, 2}) {
+    QTemporaryDir dir;
+    const QString csv = writeSample(dir, robots, 3);
+    const QList<QByteArray> lines = readFile(csv).split('\n');
+    const QList<QByteArray> header = lines[0].split(',');
+    QList<int> dropped;
+    for (int i = 0; i < header.size(); ++i) {
+      if (header[i].endsWith(".grasping [1]") || header[i].endsWith(".rejected_sample [1]")) {
+        dropped.push_back(i);
+      }
+    }
+    ASSERT_EQ(dropped.size(), 2 * robots);
+    QByteArray older;
+    for (const QByteArray& line : lines) {
+      if (line.isEmpty()) continue;
+      QList<QByteArray> cells = line.split(',');
+      for (int k = static_cast<int>(dropped.size()) - 1; k >= 0; --k) cells.removeAt(dropped[k]);
+      older += cells.join(',') + '\n';
+    }
+    writeFile(csv, older);
+    const Recording recording = readRecording(csv);
+    ASSERT_EQ(recording.records.size(), 3u);
+    EXPECT_EQ(recording.records[2].robots[robots - 1].grasping, false);
+    EXPECT_EQ(recording.records[2].robots[robots - 1].rejectedSample, 0);
+    bool warned = false;
+    for (const std::string& w : recording.warnings) {
+      warned = warned || w.find("made before the columns r0.grasping, r0.rejected_sample") !=
+                             std::string::npos;
+    }
+    EXPECT_TRUE(warned);
+  }
+  // Without another column it is still refused, naming the column.
+  QTemporaryDir dir;
+  const QString csv = writeSample(dir, 1, 3);
+  QByteArray bytes = readFile(csv);
+  bytes.replace("r0.vision_stamp [s],", "");
+  writeFile(csv, bytes);
+  EXPECT_THROW(readRecording(csv), RecordingError);
+}
+
 TEST(RecordingReader, MissingOrGarbledSidecarFails) {
   QTemporaryDir dir;
   const QString csv = writeSample(dir, 1, 3);
