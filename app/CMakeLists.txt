@@ -22,7 +22,7 @@ add_library(handover_app STATIC
   vision/sim_vision_stage.cpp
   vision/vision_thread.cpp
 )
-target_include_directories(handover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(handover_app PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim
   handover_sim_camera Qt6::Core Threads::Threads PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_app)
@@ -32,7 +32,7 @@ handover_use_precompiled_headers(handover_app)
 configure_file(build_folders.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/build_folders.cpp"
   @ONLY)
 add_library(handover_build_folders STATIC "${CMAKE_CURRENT_BINARY_DIR}/generated/build_folders.cpp")
-target_include_directories(handover_build_folders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(handover_build_folders PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_build_folders PRIVATE handover_warnings)
 target_link_libraries(handover_app PUBLIC handover_build_folders)
 

@@ -1,11 +1,11 @@
 // The core demonstration printed by `handover-studio --demo`.
-#include "core_demo.hpp"
+#include "app/core_demo.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "estimation/grasp_estimator.hpp"
+#include "core/estimation/grasp_estimator.hpp"
 
 namespace handover::app {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <ostream>
 
-#include "config/object_database.hpp"
-#include "params/control_parameters.hpp"
+#include "app/config/object_database.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::app {
 

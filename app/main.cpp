@@ -17,16 +17,16 @@
 
 #include <unistd.h>
 
-#include "build_folders.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "core_demo.hpp"
-#include "figures/figures.hpp"
-#include "hardware/hardware_command.hpp"
-#include "headless/headless_runner.hpp"
-#include "headless/replay_command.hpp"
-#include "main_window.hpp"
-#include "study/study_command.hpp"
+#include "app/build_folders.hpp"
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/core_demo.hpp"
+#include "app/hardware/hardware_command.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/replay_command.hpp"
+#include "app/study/study_command.hpp"
+#include "ui/figures/figures.hpp"
+#include "ui/main_window.hpp"
 
 namespace {
 

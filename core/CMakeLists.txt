@@ -10,7 +10,7 @@ add_library(handover_core STATIC
   grasp/grasp_wrench.cpp
   params/control_parameters.cpp
 )
-target_include_directories(handover_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(handover_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_core PUBLIC Eigen3::Eigen PRIVATE handover_warnings)
 # The visual-servo math of SPEC §4 (a later issue) builds on these; linked now so the core's
 # dependency set is complete.

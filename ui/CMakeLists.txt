@@ -30,6 +30,6 @@ add_library(handover_ui STATIC
   ui_resources.qrc
 )
 set_target_properties(handover_ui PROPERTIES AUTOMOC ON AUTORCC ON)
-target_include_directories(handover_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(handover_ui PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_ui PUBLIC handover_session Qt6::Widgets Qt6::PrintSupport Qt6::Svg
   QCustomPlotQt6::QCustomPlotQt6 PRIVATE handover_warnings)

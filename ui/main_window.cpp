@@ -1,6 +1,6 @@
 // MainWindow: building the toolbar, docks and menus, the scenario choice, run control, the view
 // timer, the status bar and the persisted layout.
-#include "main_window.hpp"
+#include "ui/main_window.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -26,18 +26,18 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "panels/camera_view.hpp"
-#include "panels/compare_panel.hpp"
-#include "panels/cursor_readout.hpp"
-#include "panels/event_log_view.hpp"
-#include "panels/loop_health_panel.hpp"
-#include "panels/parameter_panel.hpp"
-#include "plots/limit_surface_plot.hpp"
-#include "plots/time_plots.hpp"
-#include "recording/recording_format.hpp"
-#include "vision/object_targets.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/vision/object_targets.hpp"
+#include "ui/panels/camera_view.hpp"
+#include "ui/panels/compare_panel.hpp"
+#include "ui/panels/cursor_readout.hpp"
+#include "ui/panels/event_log_view.hpp"
+#include "ui/panels/loop_health_panel.hpp"
+#include "ui/panels/parameter_panel.hpp"
+#include "ui/plots/limit_surface_plot.hpp"
+#include "ui/plots/time_plots.hpp"
 
 // The window's icon lives in the library's resources (ui_resources.qrc); a static library must
 // register them itself.

@@ -14,16 +14,16 @@
 #include <optional>
 #include <vector>
 
-#include "config/object_database.hpp"
-#include "config/scenario_catalog.hpp"
-#include "hardware/hardware_profile.hpp"
-#include "model/batch_controller.hpp"
-#include "model/event_log.hpp"
-#include "model/parameter_set.hpp"
-#include "model/recording_session.hpp"
-#include "model/run_controller.hpp"
-#include "model/run_snapshot.hpp"
-#include "model/signal_store.hpp"
+#include "app/config/object_database.hpp"
+#include "app/config/scenario_catalog.hpp"
+#include "app/hardware/hardware_profile.hpp"
+#include "ui/model/batch_controller.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/parameter_set.hpp"
+#include "ui/model/recording_session.hpp"
+#include "ui/model/run_controller.hpp"
+#include "ui/model/run_snapshot.hpp"
+#include "ui/model/signal_store.hpp"
 
 class QAction;
 class QComboBox;

@@ -13,18 +13,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "config/scenario_file.hpp"
-#include "main_window.hpp"
-#include "panels/batch_panel.hpp"
-#include "panels/camera_view.hpp"
-#include "panels/compare_panel.hpp"
-#include "panels/cursor_readout.hpp"
-#include "panels/timeline_bar.hpp"
-#include "panels/what_if_panel.hpp"
-#include "plots/limit_surface_plot.hpp"
-#include "plots/time_plots.hpp"
-#include "recording/recording_format.hpp"
-#include "runtime/machine_kind.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/machine_kind.hpp"
+#include "ui/main_window.hpp"
+#include "ui/panels/batch_panel.hpp"
+#include "ui/panels/camera_view.hpp"
+#include "ui/panels/compare_panel.hpp"
+#include "ui/panels/cursor_readout.hpp"
+#include "ui/panels/timeline_bar.hpp"
+#include "ui/panels/what_if_panel.hpp"
+#include "ui/plots/limit_surface_plot.hpp"
+#include "ui/plots/time_plots.hpp"
 
 namespace handover::ui {
 namespace {

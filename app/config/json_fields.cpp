@@ -1,5 +1,5 @@
 // Reading JSON configuration files with precise error messages.
-#include "config/json_fields.hpp"
+#include "app/config/json_fields.hpp"
 
 #include <QFile>
 #include <QJsonDocument>

@@ -1,5 +1,5 @@
 // Loading the object database with validated fields.
-#include "config/object_database.hpp"
+#include "app/config/object_database.hpp"
 
 #include <QSet>
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "config/json_fields.hpp"
+#include "app/config/json_fields.hpp"
 
 namespace handover::app {
 

@@ -1,5 +1,5 @@
 // Loading and applying the parameter schema.
-#include "config/parameter_schema.hpp"
+#include "app/config/parameter_schema.hpp"
 
 #include <QSet>
 #include <cmath>

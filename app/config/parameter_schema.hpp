@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "config/json_fields.hpp"
-#include "params/control_parameters.hpp"
+#include "app/config/json_fields.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::app {
 

@@ -1,5 +1,5 @@
 // Listing the shipped scenarios and composing task × object scenarios from the task templates.
-#include "config/scenario_catalog.hpp"
+#include "app/config/scenario_catalog.hpp"
 
 #include <QDir>
 #include <QFileInfo>
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <exception>
 
-#include "config/json_fields.hpp"
-#include "config/scenario_file.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/config/scenario_file.hpp"
 #include "drivers/sim/scenario_spec.hpp"
 
 namespace handover::app {

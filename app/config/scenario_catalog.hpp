@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "config/object_database.hpp"
+#include "app/config/object_database.hpp"
 #include "drivers/sim/scenario_spec.hpp"
 
 namespace handover::app {

@@ -1,5 +1,5 @@
 // Reading and validating scenario files.
-#include "config/scenario_file.hpp"
+#include "app/config/scenario_file.hpp"
 
 #include <cmath>
 

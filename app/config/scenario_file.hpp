@@ -6,8 +6,8 @@
 #include <QJsonObject>
 #include <QString>
 
-#include "config/json_fields.hpp"
-#include "config/object_database.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/config/object_database.hpp"
 #include "drivers/sim/scenario_spec.hpp"
 
 namespace handover::app {

@@ -1,6 +1,6 @@
 // One robot's controller on its ports (robot_controller.hpp): watchdog, estimate, machine, grip
 // and arm commands, telemetry.
-#include "control/robot_controller.hpp"
+#include "app/control/robot_controller.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "fsm/estimate_inputs.hpp"
-#include "fsm/fsm_support.hpp"
-#include "fsm/guards.hpp"
+#include "core/fsm/estimate_inputs.hpp"
+#include "core/fsm/fsm_support.hpp"
+#include "core/fsm/guards.hpp"
 
 namespace handover::app {
 namespace {

@@ -13,17 +13,17 @@
 #include <memory>
 #include <string>
 
-#include "contact/limit_surface.hpp"
-#include "control/grip_controller.hpp"
+#include "app/runtime/machine_kind.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/estimation/grasp_estimator.hpp"
+#include "core/estimation/sensor_noise.hpp"
+#include "core/fsm/handover_fsm.hpp"
 #include "drivers/ports/arm_port.hpp"
 #include "drivers/ports/fingertip_sensor_port.hpp"
 #include "drivers/ports/gripper_port.hpp"
 #include "drivers/ports/sample_check.hpp"
-#include "estimation/grasp_estimator.hpp"
-#include "estimation/sensor_noise.hpp"
-#include "fsm/handover_fsm.hpp"
-#include "runtime/machine_kind.hpp"
-#include "runtime/tick_task.hpp"
 
 namespace handover::app {
 

@@ -1,5 +1,5 @@
 // The --hardware command (hardware_command.hpp).
-#include "hardware/hardware_command.hpp"
+#include "app/hardware/hardware_command.hpp"
 
 #include <QDir>
 #include <QFileInfo>
@@ -8,10 +8,10 @@
 #include <memory>
 #include <thread>
 
-#include "config/parameter_schema.hpp"
-#include "hardware/hardware_rig.hpp"
-#include "recording/recording_writer.hpp"
-#include "runtime/worker.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/hardware/hardware_rig.hpp"
+#include "app/recording/recording_writer.hpp"
+#include "app/runtime/worker.hpp"
 
 namespace handover::app {
 namespace {

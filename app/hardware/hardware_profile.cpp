@@ -1,11 +1,11 @@
 // Loading and validating hardware profiles (hardware_profile.hpp).
-#include "hardware/hardware_profile.hpp"
+#include "app/hardware/hardware_profile.hpp"
 
 #include <QDir>
 #include <QFileInfo>
 #include <cmath>
 
-#include "build_folders.hpp"
+#include "app/build_folders.hpp"
 
 namespace handover::app {
 namespace {

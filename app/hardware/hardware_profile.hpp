@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "config/json_fields.hpp"
+#include "app/config/json_fields.hpp"
 #include "drivers/wsg/wsg_client.hpp"
 
 namespace handover::app {

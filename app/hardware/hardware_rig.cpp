@@ -1,13 +1,13 @@
 // The hardware rig backend (hardware_rig.hpp).
-#include "hardware/hardware_rig.hpp"
+#include "app/hardware/hardware_rig.hpp"
 
 #include <thread>
 
+#include "app/vision/camera_servo.hpp"
+#include "app/vision/eye_in_hand.hpp"
 #include "drivers/camera/frame_folder.hpp"
 #include "drivers/camera/image_conversion.hpp"
 #include "drivers/camera/uvc_rgbd_camera.hpp"
-#include "vision/camera_servo.hpp"
-#include "vision/eye_in_hand.hpp"
 
 namespace handover::app {
 namespace {

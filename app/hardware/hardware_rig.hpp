@@ -13,16 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "control/robot_controller.hpp"
+#include "app/control/robot_controller.hpp"
+#include "app/hardware/hardware_profile.hpp"
+#include "app/recording/camera_frame_recorder.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "app/vision/port_vision_thread.hpp"
 #include "drivers/sim/arm_model.hpp"
 #include "drivers/sim/scenario_spec.hpp"
 #include "drivers/suntouch/suntouch_fingertips.hpp"
 #include "drivers/wsg/wsg_gripper.hpp"
-#include "hardware/hardware_profile.hpp"
-#include "recording/camera_frame_recorder.hpp"
-#include "recording/recording_format.hpp"
-#include "runtime/tick_task.hpp"
-#include "vision/port_vision_thread.hpp"
 
 namespace handover::app {
 

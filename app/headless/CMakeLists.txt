@@ -10,7 +10,7 @@ add_library(handover_headless STATIC
   parallel_runs.cpp
   seed_batch.cpp
 )
-target_include_directories(handover_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(handover_headless PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(handover_headless PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(handover_headless PUBLIC handover_app handover_recording Qt6::Core

@@ -1,9 +1,9 @@
 // Usage errors and option values of the commands (see command_line.hpp).
-#include "headless/command_line.hpp"
+#include "app/headless/command_line.hpp"
 
 #include <ostream>
 
-#include "config/json_fields.hpp"
+#include "app/config/json_fields.hpp"
 
 namespace handover::app {
 

@@ -1,7 +1,7 @@
 // The headless runner: options, the lockstep run loop, batch statistics, the summary on stdout
 // and the JSON report (the batch and its report from seed_batch.hpp; the report is written to a
 // temporary file and renamed, so it is never half-written).
-#include "headless/headless_runner.hpp"
+#include "app/headless/headless_runner.hpp"
 
 #include <QDir>
 #include <QFileInfo>
@@ -15,15 +15,15 @@
 #include <map>
 #include <ostream>
 
-#include "config/json_fields.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "headless/command_line.hpp"
-#include "headless/recording_observer.hpp"
-#include "headless/seed_batch.hpp"
-#include "runtime/lockstep_loop.hpp"
-#include "task/sim_handover_task.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/headless/command_line.hpp"
+#include "app/headless/recording_observer.hpp"
+#include "app/headless/seed_batch.hpp"
+#include "app/runtime/lockstep_loop.hpp"
+#include "app/task/sim_handover_task.hpp"
 
 namespace handover::app {
 namespace {

@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "contact/limit_surface.hpp"
+#include "app/headless/run_metrics.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "app/session/operator_script.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "core/params/control_parameters.hpp"
 #include "drivers/sim/scenario_spec.hpp"
-#include "headless/run_metrics.hpp"
-#include "params/control_parameters.hpp"
-#include "runtime/telemetry.hpp"
-#include "runtime/tick_task.hpp"
-#include "session/operator_script.hpp"
 
 namespace handover::app {
 

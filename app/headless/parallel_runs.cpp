@@ -1,6 +1,6 @@
 // The pool of parallel_runs.hpp: an atomic next index, a stop check before each start, the first
 // error kept and rethrown after the join.
-#include "headless/parallel_runs.hpp"
+#include "app/headless/parallel_runs.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,8 +1,8 @@
 // Recording headless runs: metadata from the scenario, one writer per run, write errors kept out
 // of the tick path and reported at the end of the run.
-#include "headless/recording_observer.hpp"
+#include "app/headless/recording_observer.hpp"
 
-#include "task/sim_handover_task.hpp"
+#include "app/task/sim_handover_task.hpp"
 
 #include <QDir>
 #include <QFileInfo>

@@ -6,11 +6,11 @@
 #include <memory>
 #include <string>
 
+#include "app/headless/headless_runner.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/recording/recording_writer.hpp"
+#include "core/params/control_parameters.hpp"
 #include "drivers/sim/scenario_spec.hpp"
-#include "headless/headless_runner.hpp"
-#include "params/control_parameters.hpp"
-#include "recording/recording_format.hpp"
-#include "recording/recording_writer.hpp"
 
 namespace handover::app {
 

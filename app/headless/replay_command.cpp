@@ -1,6 +1,6 @@
 // The replay command: read a recording, apply --set to its parameters, replay, print the
 // comparison of transitions and optionally write it as JSON.
-#include "headless/replay_command.hpp"
+#include "app/headless/replay_command.hpp"
 
 #include <QDir>
 #include <QJsonArray>
@@ -12,11 +12,11 @@
 #include <exception>
 #include <memory>
 
-#include "config/json_fields.hpp"
-#include "config/parameter_schema.hpp"
-#include "headless/command_line.hpp"
-#include "recording/recording_reader.hpp"
-#include "recording/replay.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/headless/command_line.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/recording/replay.hpp"
 
 namespace handover::app {
 

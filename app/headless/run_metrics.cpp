@@ -1,14 +1,14 @@
 // The SPEC §8 score of a run, accumulated tick by tick from telemetry records and events.
-#include "headless/run_metrics.hpp"
+#include "app/headless/run_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "control/grip_controller.hpp"
+#include "app/task/sim_handover_task.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/fsm/handover_fsm.hpp"
 #include "drivers/sim/human_partner.hpp"
-#include "fsm/handover_fsm.hpp"
-#include "task/sim_handover_task.hpp"
 
 namespace handover::app {
 namespace {

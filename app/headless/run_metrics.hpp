@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "app/runtime/machine_kind.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "core/params/control_parameters.hpp"
 #include "drivers/sim/scenario_spec.hpp"
-#include "params/control_parameters.hpp"
-#include "runtime/machine_kind.hpp"
-#include "runtime/telemetry.hpp"
-#include "runtime/tick_task.hpp"
 
 namespace handover::app {
 

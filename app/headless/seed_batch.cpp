@@ -1,6 +1,6 @@
 // Seed batches: the seed specs, the worker threads that share them out (stopping on cancel or the
 // first error), the batch summary with its Wilson interval, and the JSON report.
-#include "headless/seed_batch.hpp"
+#include "app/headless/seed_batch.hpp"
 
 #include <QDir>
 #include <QJsonArray>
@@ -12,8 +12,8 @@
 #include <mutex>
 #include <utility>
 
-#include "headless/parallel_runs.hpp"
-#include "headless/recording_observer.hpp"
+#include "app/headless/parallel_runs.hpp"
+#include "app/headless/recording_observer.hpp"
 
 #ifndef HANDOVER_VERSION
 #define HANDOVER_VERSION "unknown"

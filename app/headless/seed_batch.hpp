@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "contact/limit_surface.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/session/operator_script.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "core/params/control_parameters.hpp"
 #include "drivers/sim/scenario_spec.hpp"
-#include "headless/headless_runner.hpp"
-#include "params/control_parameters.hpp"
-#include "session/operator_script.hpp"
 
 namespace handover::app {
 

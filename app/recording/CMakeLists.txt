@@ -8,7 +8,7 @@ add_library(handover_recording STATIC
   replay.cpp
   camera_frame_recorder.cpp
 )
-target_include_directories(handover_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(handover_recording PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(handover_recording PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handover_recording PUBLIC handover_app handover_fsm handover_camera Qt6::Core
   PRIVATE handover_warnings)

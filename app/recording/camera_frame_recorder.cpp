@@ -1,5 +1,5 @@
 // Recording the camera's frames beside a run (camera_frame_recorder.hpp).
-#include "recording/camera_frame_recorder.hpp"
+#include "app/recording/camera_frame_recorder.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>

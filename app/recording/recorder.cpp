@@ -1,6 +1,6 @@
 // The recorder thread: drains the telemetry and event rings into the writer, pauses briefly when
 // both are empty, and finishes the recording with the rings' drop counts.
-#include "recording/recorder.hpp"
+#include "app/recording/recorder.hpp"
 
 #include <chrono>
 

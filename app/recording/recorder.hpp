@@ -11,10 +11,10 @@
 #include <memory>
 #include <thread>
 
-#include "recording/recording_writer.hpp"
-#include "runtime/spsc_ring.hpp"
-#include "runtime/telemetry.hpp"
-#include "runtime/tick_task.hpp"
+#include "app/recording/recording_writer.hpp"
+#include "app/runtime/spsc_ring.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "app/runtime/tick_task.hpp"
 
 namespace handover::app {
 

@@ -1,6 +1,6 @@
 // The recording format shared by the writer and the reader: number codec, header cells, events,
 // and the sidecar's JSON (see recording_format.hpp for the layout).
-#include "recording/recording_format.hpp"
+#include "app/recording/recording_format.hpp"
 
 #include <QDateTime>
 #include <QJsonArray>

@@ -25,11 +25,11 @@
 #include <utility>
 #include <vector>
 
-#include "config/json_fields.hpp"
-#include "fsm/fsm_types.hpp"
-#include "params/control_parameters.hpp"
-#include "runtime/telemetry.hpp"
-#include "runtime/tick_task.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "core/fsm/fsm_types.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::app {
 

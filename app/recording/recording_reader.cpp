@@ -1,6 +1,6 @@
 // Reading a recording: the sidecar first (it gives the robot count and so the expected header),
 // then the CSV line by line (line ends "\n" or "\r\n") with a check of every cell.
-#include "recording/recording_reader.hpp"
+#include "app/recording/recording_reader.hpp"
 
 #include <QFile>
 #include <QJsonDocument>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "recording/recording_format.hpp"
-#include "runtime/telemetry.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/telemetry.hpp"
 
 namespace handover::app {
 

@@ -1,6 +1,6 @@
 // Writing a recording: CSV rows through a large stdio buffer flushed every flushInterval of
 // recorded time, and the sidecar through QSaveFile (temporary file, then rename).
-#include "recording/recording_writer.hpp"
+#include "app/recording/recording_writer.hpp"
 
 #include <QFile>
 #include <QFileInfo>

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "recording/recording_format.hpp"
-#include "runtime/telemetry.hpp"
-#include "runtime/tick_task.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "app/runtime/tick_task.hpp"
 
 namespace handover::app {
 

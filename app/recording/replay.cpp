@@ -1,7 +1,7 @@
 // Replaying a recording open loop: per robot a RobotController fed with the recorded sensor
 // signals, arm motions completed after the time the recorded arm took for the same motion, and
 // the comparison of replayed with recorded transitions.
-#include "recording/replay.hpp"
+#include "app/recording/replay.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -6,7 +6,7 @@
 // not drop the object), so results after the first diverging transition are indicative only.
 #pragma once
 
-#include "runtime/machine_kind.hpp"
+#include "app/runtime/machine_kind.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -15,11 +15,11 @@
 #include <variant>
 #include <vector>
 
-#include "control/robot_controller.hpp"
-#include "params/control_parameters.hpp"
-#include "recording/recording_format.hpp"
-#include "recording/recording_reader.hpp"
-#include "runtime/telemetry.hpp"
+#include "app/control/robot_controller.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::app {
 

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "runtime/tick_task.hpp"
+#include "app/runtime/tick_task.hpp"
 
 namespace handover::app {
 

@@ -1,5 +1,5 @@
 // The duration histogram's bucket arithmetic and the accumulators' summaries.
-#include "runtime/loop_statistics.hpp"
+#include "app/runtime/loop_statistics.hpp"
 
 #include <algorithm>
 #include <bit>

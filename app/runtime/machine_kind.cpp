@@ -1,9 +1,9 @@
 // Names of the state machines, as their classes spell them (kMachineName).
-#include "runtime/machine_kind.hpp"
+#include "app/runtime/machine_kind.hpp"
 
 #include <cstring>
 
-#include "fsm/handover_fsm.hpp"
+#include "core/fsm/handover_fsm.hpp"
 
 namespace handover::app {
 

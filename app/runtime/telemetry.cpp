@@ -1,5 +1,5 @@
 // The column table of the telemetry record.
-#include "runtime/telemetry.hpp"
+#include "app/runtime/telemetry.hpp"
 
 #include <limits>
 #include <type_traits>

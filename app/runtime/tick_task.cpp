@@ -1,5 +1,5 @@
 // Names of the safe-hold reasons and what each does with the grip.
-#include "runtime/tick_task.hpp"
+#include "app/runtime/tick_task.hpp"
 
 namespace handover::app {
 

@@ -7,11 +7,11 @@
 #include <optional>
 #include <string_view>
 
+#include "app/runtime/telemetry.hpp"
+#include "core/estimation/sensor_noise.hpp"
+#include "core/fsm/fsm_types.hpp"
+#include "core/params/control_parameters.hpp"
 #include "drivers/ports/sample_check.hpp"
-#include "estimation/sensor_noise.hpp"
-#include "fsm/fsm_types.hpp"
-#include "params/control_parameters.hpp"
-#include "runtime/telemetry.hpp"
 
 namespace handover::app {
 

@@ -1,7 +1,7 @@
 // The worker loop: absolute-deadline sleeping on CLOCK_MONOTONIC (or none in lockstep), the tick
 // boundary (parameters, commands, task tick, telemetry), loop statistics, and the SCHED_FIFO /
 // mlockall requests with a message saying what the system granted.
-#include "runtime/worker.hpp"
+#include "app/runtime/worker.hpp"
 
 #include <pthread.h>
 #include <sched.h>

@@ -13,13 +13,13 @@
 #include <thread>
 #include <vector>
 
-#include "params/control_parameters.hpp"
-#include "runtime/loop_statistics.hpp"
-#include "runtime/seq_lock.hpp"
-#include "runtime/spsc_ring.hpp"
-#include "runtime/telemetry.hpp"
-#include "runtime/tick_task.hpp"
-#include "vision/triple_buffer.hpp"
+#include "app/runtime/loop_statistics.hpp"
+#include "app/runtime/seq_lock.hpp"
+#include "app/runtime/spsc_ring.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "core/params/control_parameters.hpp"
+#include "core/vision/triple_buffer.hpp"
 
 namespace handover::app {
 

@@ -1,12 +1,12 @@
 // LiveRun: building the task, worker and recorder of a window's run, and ending it safely.
-#include "session/live_run.hpp"
+#include "app/session/live_run.hpp"
 
 #include <chrono>
 #include <exception>
 #include <stdexcept>
 #include <thread>
 
-#include "headless/recording_observer.hpp"
+#include "app/headless/recording_observer.hpp"
 
 namespace handover::app {
 

@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "contact/limit_surface.hpp"
+#include "app/hardware/hardware_rig.hpp"
+#include "app/recording/recorder.hpp"
+#include "app/runtime/worker.hpp"
+#include "app/session/operator_script.hpp"
+#include "app/task/sim_handover_task.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "core/params/control_parameters.hpp"
 #include "drivers/sim/scenario_spec.hpp"
-#include "hardware/hardware_rig.hpp"
-#include "params/control_parameters.hpp"
-#include "recording/recorder.hpp"
-#include "runtime/worker.hpp"
-#include "session/operator_script.hpp"
-#include "task/sim_handover_task.hpp"
 
 namespace handover::app {
 

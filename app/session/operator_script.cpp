@@ -1,5 +1,5 @@
 // Operator scripts: parsing, the seeded random operator, the text form and the player.
-#include "session/operator_script.hpp"
+#include "app/session/operator_script.hpp"
 
 #include <QString>
 #include <algorithm>

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "config/parameter_schema.hpp"
-#include "params/control_parameters.hpp"
-#include "runtime/tick_task.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::app {
 

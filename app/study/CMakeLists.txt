@@ -5,7 +5,7 @@ add_library(handover_study STATIC
   study_file.cpp
   study_report.cpp
 )
-target_include_directories(handover_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(handover_study PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(handover_study PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(handover_study PUBLIC handover_headless handover_app Qt6::Core
   PRIVATE handover_warnings)

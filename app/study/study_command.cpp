@@ -1,7 +1,7 @@
 // The --study and --merge commands: options, the progress line (runs done, runs per minute, time
 // left), SIGINT/SIGTERM as a clean stop (first: no new run; second: abandon the runs in
 // progress), the per-point summary and the reports written atomically.
-#include "study/study_command.hpp"
+#include "app/study/study_command.hpp"
 
 #include <unistd.h>
 #include <QDir>
@@ -16,9 +16,9 @@
 #include <memory>
 #include <ostream>
 
-#include "config/json_fields.hpp"
-#include "headless/command_line.hpp"
-#include "study/study_report.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/headless/command_line.hpp"
+#include "app/study/study_report.hpp"
 
 namespace handover::app {
 namespace {

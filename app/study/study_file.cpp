@@ -1,6 +1,6 @@
 // Reading a study file: the fields, the grid's axes (ranges, lists, zips), every point checked
 // against the schema, the fingerprint of everything the study reads; runs and shards.
-#include "study/study_file.hpp"
+#include "app/study/study_file.hpp"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -10,12 +10,12 @@
 #include <cmath>
 #include <set>
 
-#include "config/json_fields.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "headless/headless_runner.hpp"
-#include "headless/seed_batch.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/seed_batch.hpp"
 
 namespace handover::app {
 namespace {

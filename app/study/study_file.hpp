@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/params/control_parameters.hpp"
 #include "drivers/sim/scenario_spec.hpp"
-#include "params/control_parameters.hpp"
 
 namespace handover::app {
 

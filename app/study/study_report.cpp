@@ -1,7 +1,7 @@
 // Studies run and reported: the shard's runs on the pool of parallel_runs.hpp, the per-point
 // summaries (one function for a run study and a merge, so both give the same numbers), the
 // checks of a merge, the CSV.
-#include "study/study_report.hpp"
+#include "app/study/study_report.hpp"
 
 #include <QJsonArray>
 #include <QLocale>
@@ -9,8 +9,8 @@
 #include <mutex>
 #include <set>
 
-#include "headless/parallel_runs.hpp"
-#include "headless/seed_batch.hpp"
+#include "app/headless/parallel_runs.hpp"
+#include "app/headless/seed_batch.hpp"
 
 #ifndef HANDOVER_VERSION
 #define HANDOVER_VERSION "unknown"

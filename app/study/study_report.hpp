@@ -11,9 +11,9 @@
 #include <memory>
 #include <vector>
 
-#include "contact/limit_surface.hpp"
-#include "headless/headless_runner.hpp"
-#include "study/study_file.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/study/study_file.hpp"
+#include "core/contact/limit_surface.hpp"
 
 namespace handover::app {
 

@@ -1,15 +1,15 @@
 // One tick of the handover controller on the simulated world (DESIGN.md "One tick").
-#include "task/sim_handover_task.hpp"
+#include "app/task/sim_handover_task.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 
-#include "build_folders.hpp"
-#include "vision/camera_servo.hpp"
-#include "vision/object_targets.hpp"
-#include "vision/target_image.hpp"
+#include "app/build_folders.hpp"
+#include "app/vision/camera_servo.hpp"
+#include "app/vision/object_targets.hpp"
+#include "core/vision/target_image.hpp"
 
 namespace handover::app {
 namespace {

@@ -13,13 +13,13 @@
 #include <memory>
 #include <string>
 
-#include "contact/limit_surface.hpp"
-#include "control/robot_controller.hpp"
+#include "app/control/robot_controller.hpp"
+#include "app/runtime/machine_kind.hpp"
+#include "app/runtime/tick_task.hpp"
+#include "app/vision/sim_vision_stage.hpp"
+#include "app/vision/vision_thread.hpp"
+#include "core/contact/limit_surface.hpp"
 #include "drivers/sim/sim_world.hpp"
-#include "runtime/machine_kind.hpp"
-#include "runtime/tick_task.hpp"
-#include "vision/sim_vision_stage.hpp"
-#include "vision/vision_thread.hpp"
 
 namespace handover::app {
 

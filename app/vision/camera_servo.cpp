@@ -1,10 +1,10 @@
 // The camera's servo inputs (camera_servo.hpp).
-#include "vision/camera_servo.hpp"
+#include "app/vision/camera_servo.hpp"
 
 #include <cmath>
 
+#include "app/vision/eye_in_hand.hpp"
 #include "drivers/sim/planar.hpp"
-#include "vision/eye_in_hand.hpp"
 
 namespace handover::app {
 

@@ -8,10 +8,10 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
-#include "control/robot_controller.hpp"
-#include "params/control_parameters.hpp"
-#include "runtime/telemetry.hpp"
-#include "vision/vision_pipeline.hpp"
+#include "app/control/robot_controller.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "core/params/control_parameters.hpp"
+#include "core/vision/vision_pipeline.hpp"
 
 namespace handover::app {
 

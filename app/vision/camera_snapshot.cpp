@@ -1,6 +1,6 @@
 // Filling a CameraSnapshot: the image converted to 0xAARRGGBB, the features projected with the
 // camera's intrinsics.
-#include "vision/camera_snapshot.hpp"
+#include "app/vision/camera_snapshot.hpp"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdint>
 
-#include "vision/vision_pipeline.hpp"
+#include "core/vision/vision_pipeline.hpp"
 
 namespace handover::app {
 

@@ -1,5 +1,5 @@
 // Geometry of the simulated eye-in-hand camera (gMc, cMo, the grasp view, twist conversion).
-#include "vision/eye_in_hand.hpp"
+#include "app/vision/eye_in_hand.hpp"
 
 namespace handover::app {
 

@@ -12,11 +12,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "config/object_database.hpp"
-#include "config/scenario_file.hpp"
+#include "app/config/object_database.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/vision/eye_in_hand.hpp"
+#include "app/vision/object_targets.hpp"
 #include "drivers/sim_camera/target_capture.hpp"
-#include "vision/eye_in_hand.hpp"
-#include "vision/object_targets.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 4) {

@@ -1,6 +1,6 @@
 // The objects' target images: file names that carry their grasp, the grasps the build renders,
 // finding the target of robots[0]'s grasp in a target folder.
-#include "vision/object_targets.hpp"
+#include "app/vision/object_targets.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <system_error>
 #include <utility>
 
-#include "config/json_fields.hpp"
+#include "app/config/json_fields.hpp"
 
 namespace handover::app {
 namespace {

@@ -1,5 +1,5 @@
 // The vision thread of a camera port (port_vision_thread.hpp).
-#include "vision/port_vision_thread.hpp"
+#include "app/vision/port_vision_thread.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>

@@ -15,10 +15,10 @@
 #include <string>
 #include <thread>
 
+#include "core/vision/target_image.hpp"
+#include "core/vision/triple_buffer.hpp"
+#include "core/vision/vision_pipeline.hpp"
 #include "drivers/ports/camera_port.hpp"
-#include "vision/target_image.hpp"
-#include "vision/triple_buffer.hpp"
-#include "vision/vision_pipeline.hpp"
 
 namespace handover::app {
 

@@ -1,6 +1,6 @@
 // SimVisionStage: render (SimRgbdCamera) + VisionPipeline per frame, lockstep frame clock and
 // latency queue, triple-buffer exchanges with the task.
-#include "vision/sim_vision_stage.hpp"
+#include "app/vision/sim_vision_stage.hpp"
 
 #include <algorithm>
 #include <chrono>

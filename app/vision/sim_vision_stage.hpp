@@ -9,13 +9,13 @@
 #include <cstdint>
 #include <memory>
 
+#include "app/vision/camera_snapshot.hpp"
+#include "app/vision/eye_in_hand.hpp"
+#include "core/vision/target_image.hpp"
+#include "core/vision/triple_buffer.hpp"
+#include "core/vision/vision_pipeline.hpp"
 #include "drivers/sim/planar.hpp"
 #include "drivers/sim_camera/sim_rgbd_camera.hpp"
-#include "vision/camera_snapshot.hpp"
-#include "vision/eye_in_hand.hpp"
-#include "vision/target_image.hpp"
-#include "vision/triple_buffer.hpp"
-#include "vision/vision_pipeline.hpp"
 
 namespace handover::app {
 

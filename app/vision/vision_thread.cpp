@@ -1,5 +1,5 @@
 // VisionThread: the camera-rate loop of the real-time mode.
-#include "vision/vision_thread.hpp"
+#include "app/vision/vision_thread.hpp"
 
 #include <stdexcept>
 

@@ -11,7 +11,7 @@
 #include <mutex>
 #include <thread>
 
-#include "vision/sim_vision_stage.hpp"
+#include "app/vision/sim_vision_stage.hpp"
 
 namespace handover::app {
 

@@ -1,5 +1,5 @@
 // Limit-surface table, CoR root find and the per-contact LS evaluation (SPEC §1, Eqs. 8–11).
-#include "contact/limit_surface.hpp"
+#include "core/contact/limit_surface.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "contact/pressure_distribution.hpp"
+#include "core/contact/pressure_distribution.hpp"
 
 namespace handover::core {
 

@@ -1,6 +1,6 @@
 // Quadrature behind the limit-surface curves: pressure constants, the closed-form angular
 // integrals and a tanh-sinh radial rule. Runs at start-up only, never in the tick.
-#include "contact/pressure_distribution.hpp"
+#include "core/contact/pressure_distribution.hpp"
 
 #include <cmath>
 #include <complex>

@@ -1,5 +1,5 @@
 // Grip-force control laws: Eq. 12 (SA), Eq. 13 (pivoting), release ramp and controlled sliding.
-#include "control/grip_controller.hpp"
+#include "core/control/grip_controller.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Per-tick grasp estimation: two contacts' limit surfaces, their combination and the observers.
-#include "estimation/grasp_estimator.hpp"
+#include "core/estimation/grasp_estimator.hpp"
 
 #include <algorithm>
 #include <cmath>

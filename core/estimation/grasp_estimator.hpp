@@ -7,9 +7,9 @@
 #include <array>
 #include <cstdint>
 
-#include "contact/limit_surface.hpp"
-#include "estimation/slip_observer.hpp"
-#include "grasp/grasp_wrench.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "core/estimation/slip_observer.hpp"
+#include "core/grasp/grasp_wrench.hpp"
 
 namespace handover::core {
 

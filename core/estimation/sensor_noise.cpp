@@ -1,6 +1,6 @@
 // The fingertips' force bias and noise over a run's first samples, and the noise of the guards'
 // signals (SPEC §6).
-#include "estimation/sensor_noise.hpp"
+#include "core/estimation/sensor_noise.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,8 @@
 #include <array>
 #include <cstdint>
 
-#include "grasp/grasp_wrench.hpp"
-#include "params/control_parameters.hpp"
+#include "core/grasp/grasp_wrench.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::core {
 

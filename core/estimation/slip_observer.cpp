@@ -1,5 +1,5 @@
 // Integration of the slipping-velocity observer, Eqs. 9–10.
-#include "estimation/slip_observer.hpp"
+#include "core/estimation/slip_observer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,6 +8,6 @@ add_library(handover_fsm STATIC
   r2r_giver_fsm.cpp
   r2r_receiver_fsm.cpp
 )
-target_include_directories(handover_fsm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(handover_fsm PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_fsm PUBLIC handover_core PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_fsm)

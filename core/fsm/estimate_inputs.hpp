@@ -2,8 +2,8 @@
 // for the task controller and the replay alike (the guards read the low-passed world load).
 #pragma once
 
-#include "estimation/grasp_estimator.hpp"
-#include "fsm/fsm_types.hpp"
+#include "core/estimation/grasp_estimator.hpp"
+#include "core/fsm/fsm_types.hpp"
 
 namespace handover::core::fsm {
 

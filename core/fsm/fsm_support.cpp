@@ -1,5 +1,5 @@
 // Shared helpers of the state machines: fault checks, motion tracking, events, names.
-#include "fsm/fsm_support.hpp"
+#include "core/fsm/fsm_support.hpp"
 
 #include <algorithm>
 #include <cmath>

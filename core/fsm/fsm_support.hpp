@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <initializer_list>
 
-#include "fsm/fsm_types.hpp"
+#include "core/fsm/fsm_types.hpp"
 
 namespace handover::core::fsm::detail {
 

@@ -50,7 +50,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "control/grip_controller.hpp"
+#include "core/control/grip_controller.hpp"
 
 namespace handover::core::fsm {
 

@@ -1,5 +1,5 @@
 // Guards of SPEC §5. Each first rejects non-finite arguments, then compares.
-#include "fsm/guards.hpp"
+#include "core/fsm/guards.hpp"
 
 #include <cmath>
 

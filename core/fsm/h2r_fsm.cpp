@@ -1,11 +1,11 @@
 // H2R: Init → Grasp ("grasp reached") → MoveBack ("contact at min grip force") → Holding
 // ("move back done, load stable"); k_cue's floor (ours) from the cue through the hand-off.
-#include "fsm/h2r_fsm.hpp"
+#include "core/fsm/h2r_fsm.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "fsm/guards.hpp"
+#include "core/fsm/guards.hpp"
 
 namespace handover::core::fsm {
 

@@ -2,9 +2,9 @@
 // FsmInputs (fields, units, sign conventions, faults) is documented in fsm/fsm_types.hpp.
 #pragma once
 
-#include "fsm/fsm_types.hpp"
-#include "fsm/guards.hpp"
-#include "fsm/h2r_fsm.hpp"
-#include "fsm/r2h_fsm.hpp"
-#include "fsm/r2r_giver_fsm.hpp"
-#include "fsm/r2r_receiver_fsm.hpp"
+#include "core/fsm/fsm_types.hpp"
+#include "core/fsm/guards.hpp"
+#include "core/fsm/h2r_fsm.hpp"
+#include "core/fsm/r2h_fsm.hpp"
+#include "core/fsm/r2r_giver_fsm.hpp"
+#include "core/fsm/r2r_receiver_fsm.hpp"

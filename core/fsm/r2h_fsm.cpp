@@ -1,10 +1,10 @@
 // R2H: Init → Wait ("weight acquired") → Sharing (Eq. 14) ⇄ Wait (Eq. 15); Sharing → Release
 // (Eq. 16) → End ("grip released"). Eq. 16 is evaluated only in Sharing.
-#include "fsm/r2h_fsm.hpp"
+#include "core/fsm/r2h_fsm.hpp"
 
 #include <limits>
 
-#include "fsm/guards.hpp"
+#include "core/fsm/guards.hpp"
 
 namespace handover::core::fsm {
 

@@ -4,9 +4,9 @@
 
 #include <cstdint>
 
-#include "fsm/fsm_support.hpp"
-#include "fsm/fsm_types.hpp"
-#include "params/control_parameters.hpp"
+#include "core/fsm/fsm_support.hpp"
+#include "core/fsm/fsm_types.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
 

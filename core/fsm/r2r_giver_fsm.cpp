@@ -1,11 +1,11 @@
 // R2R giver: Init → Wait ("presented") → Release (Eq. 17) → End ("grip released") or → Wait
 // (Eq. 18, abort: f_n,i and the cue, then SA) → Release (Eq. 17) …
-#include "fsm/r2r_giver_fsm.hpp"
+#include "core/fsm/r2r_giver_fsm.hpp"
 
 #include <cmath>
 #include <limits>
 
-#include "fsm/guards.hpp"
+#include "core/fsm/guards.hpp"
 
 namespace handover::core::fsm {
 

@@ -7,10 +7,10 @@
 
 #include <cstdint>
 
-#include "estimation/slip_observer.hpp"
-#include "fsm/fsm_support.hpp"
-#include "fsm/fsm_types.hpp"
-#include "params/control_parameters.hpp"
+#include "core/estimation/slip_observer.hpp"
+#include "core/fsm/fsm_support.hpp"
+#include "core/fsm/fsm_types.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
 

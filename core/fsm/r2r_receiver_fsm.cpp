@@ -1,11 +1,11 @@
 // R2R receiver: Init → Wait ("cue sent") → Regrasp (Eq. 19) → Init ("regrasp done") …, or
 // Wait → End (Eq. 20).
-#include "fsm/r2r_receiver_fsm.hpp"
+#include "core/fsm/r2r_receiver_fsm.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "fsm/guards.hpp"
+#include "core/fsm/guards.hpp"
 
 namespace handover::core::fsm {
 

@@ -1,5 +1,5 @@
 // Finger-to-grasp-to-world wrench transformations (SPEC §1 two fingers, §5 world signals).
-#include "grasp/grasp_wrench.hpp"
+#include "core/grasp/grasp_wrench.hpp"
 
 #include <cmath>
 

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "contact/limit_surface.hpp"
+#include "core/contact/limit_surface.hpp"
 
 namespace handover::core {
 

@@ -1,5 +1,5 @@
 // Key bindings and component views of ControlParameters.
-#include "params/control_parameters.hpp"
+#include "core/params/control_parameters.hpp"
 
 #include <array>
 #include <cmath>

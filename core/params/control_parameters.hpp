@@ -6,8 +6,8 @@
 #include <span>
 #include <string_view>
 
-#include "control/grip_controller.hpp"
-#include "estimation/grasp_estimator.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/estimation/grasp_estimator.hpp"
 
 namespace handover::core {
 

@@ -1,5 +1,5 @@
 // Depth sampling and back-projection for the 3-D point features.
-#include "vision/depth_points.hpp"
+#include "core/vision/depth_points.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // vpKeyPoint-based matching (ORB detector/descriptor, Hamming brute force, ratio test).
-#include "vision/keypoint_matcher.hpp"
+#include "core/vision/keypoint_matcher.hpp"
 
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/vision/vpKeyPoint.h>

@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "vision/depth_points.hpp"
-#include "vision/target_image.hpp"
+#include "core/vision/depth_points.hpp"
+#include "core/vision/target_image.hpp"
 
 class vpKeyPoint;
 

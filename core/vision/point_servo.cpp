@@ -1,5 +1,5 @@
 // vpServo + vpFeaturePoint3D implementation of the Eq. 4 control law with a time-varying s*.
-#include "vision/point_servo.hpp"
+#include "core/vision/point_servo.hpp"
 
 #include <visp3/visual_features/vpFeaturePoint3D.h>
 #include <visp3/vs/vpServo.h>

@@ -1,5 +1,5 @@
 // vpKltOpencv wrapper: keeps ids and pixel positions of the tracked features.
-#include "vision/point_tracker.hpp"
+#include "core/vision/point_tracker.hpp"
 
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/klt/vpKltOpencv.h>

@@ -1,5 +1,5 @@
 // Ceres implementation of the Eq. 6 rigid fit and the Eq. 7 single-feature removal loop.
-#include "vision/rigid_fit.hpp"
+#include "core/vision/rigid_fit.hpp"
 
 #include <ceres/ceres.h>
 

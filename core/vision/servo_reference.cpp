@@ -1,5 +1,5 @@
 // Eq. 5 interpolation: linear in translation, slerp in rotation (shortest arc).
-#include "vision/servo_reference.hpp"
+#include "core/vision/servo_reference.hpp"
 
 #include <algorithm>
 #include <cmath>

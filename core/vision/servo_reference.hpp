@@ -6,7 +6,7 @@
 
 #include <span>
 
-#include "vision/rigid_fit.hpp"
+#include "core/vision/rigid_fit.hpp"
 
 namespace handover::core {
 

@@ -1,5 +1,5 @@
 // Reading and writing of the offline target images, with validation of sizes and intrinsics.
-#include "vision/target_image.hpp"
+#include "core/vision/target_image.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
 // VisionPipeline: Searching → (match + Eq. 6/7 fit + Eq. 5 start) → Servoing (KLT + Eq. 4) →
 // re-match when too few features remain → ObjectLost when that fails.
-#include "vision/vision_pipeline.hpp"
+#include "core/vision/vision_pipeline.hpp"
 
 #include <visp3/core/vpImageConvert.h>
 

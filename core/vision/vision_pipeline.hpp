@@ -14,13 +14,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "vision/keypoint_matcher.hpp"
-#include "vision/point_servo.hpp"
-#include "vision/point_tracker.hpp"
-#include "vision/rigid_fit.hpp"
-#include "vision/servo_reference.hpp"
-#include "vision/target_image.hpp"
-#include "vision/triple_buffer.hpp"
+#include "core/vision/keypoint_matcher.hpp"
+#include "core/vision/point_servo.hpp"
+#include "core/vision/point_tracker.hpp"
+#include "core/vision/rigid_fit.hpp"
+#include "core/vision/servo_reference.hpp"
+#include "core/vision/target_image.hpp"
+#include "core/vision/triple_buffer.hpp"
 
 namespace handover::core {
 

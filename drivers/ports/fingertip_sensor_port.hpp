@@ -6,13 +6,13 @@
 #include <array>
 #include <cstdint>
 
+#include "core/grasp/grasp_wrench.hpp"
 #include "drivers/ports/device_status.hpp"
-#include "grasp/grasp_wrench.hpp"
 
 namespace handover::drivers {
 
 struct FingertipSample {
-  double stamp = 0.0;        // s, the source's monotonic clock, when the sample was taken
+  double stamp = 0.0;          // s, the source's monotonic clock, when the sample was taken
   std::uint32_t sequence = 0;  // increments with every new sample; equal → nothing new
   std::array<core::Wrench, 2> fingers{};
   DeviceStatus status = DeviceStatus::Ok;

@@ -1,7 +1,7 @@
 // The noise-free target capture (see target_capture.hpp).
 #include "drivers/sim_camera/target_capture.hpp"
 
-#include "vision/target_image.hpp"
+#include "core/vision/target_image.hpp"
 
 namespace handover::drivers {
 

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "core/grasp/grasp_wrench.hpp"
 #include "drivers/suntouch/taxel_frame.hpp"
-#include "grasp/grasp_wrench.hpp"
 
 namespace handover::drivers::suntouch {
 

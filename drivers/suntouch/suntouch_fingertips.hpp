@@ -11,11 +11,11 @@
 #include <string>
 #include <thread>
 
+#include "core/vision/triple_buffer.hpp"
 #include "drivers/ports/fingertip_sensor_port.hpp"
 #include "drivers/suntouch/fingertip_calibration.hpp"
 #include "drivers/suntouch/serial_link.hpp"
 #include "drivers/suntouch/taxel_frame.hpp"
-#include "vision/triple_buffer.hpp"
 
 namespace handover::drivers::suntouch {
 

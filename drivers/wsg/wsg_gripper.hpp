@@ -14,9 +14,9 @@
 #include <string>
 #include <thread>
 
+#include "core/vision/triple_buffer.hpp"
 #include "drivers/ports/gripper_port.hpp"
 #include "drivers/wsg/wsg_client.hpp"
-#include "vision/triple_buffer.hpp"
 
 namespace handover::drivers::wsg {
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "control/grip_controller.hpp"
-#include "estimation/grasp_estimator.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/estimation/grasp_estimator.hpp"
 
 namespace {
 

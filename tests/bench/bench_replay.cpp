@@ -15,14 +15,14 @@
 #include <memory>
 #include <vector>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/recording_observer.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/recording/replay.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "headless/headless_runner.hpp"
-#include "headless/recording_observer.hpp"
-#include "recording/recording_reader.hpp"
-#include "recording/replay.hpp"
 
 namespace {
 

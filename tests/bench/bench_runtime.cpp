@@ -13,13 +13,13 @@
 #include <QDir>
 #include <memory>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/runtime/worker.hpp"
+#include "app/task/sim_handover_task.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "contact/limit_surface.hpp"
-#include "runtime/worker.hpp"
-#include "task/sim_handover_task.hpp"
+#include "core/contact/limit_surface.hpp"
 
 namespace {
 

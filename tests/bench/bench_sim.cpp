@@ -7,9 +7,9 @@
 #include <QDir>
 #include <cstdlib>
 
+#include "app/config/object_database.hpp"
+#include "app/config/scenario_file.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/object_database.hpp"
-#include "config/scenario_file.hpp"
 #include "drivers/sim/sim_world.hpp"
 
 namespace {

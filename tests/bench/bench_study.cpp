@@ -16,8 +16,8 @@
 #include <cstdlib>
 #include <memory>
 
+#include "app/study/study_report.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR
-#include "study/study_report.hpp"
 
 namespace {
 

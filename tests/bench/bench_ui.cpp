@@ -29,15 +29,15 @@
 #include <thread>
 #include <vector>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/session/live_run.hpp"
 #include "build_paths.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "main_window.hpp"
-#include "plots/limit_surface_plot.hpp"
-#include "plots/time_plots.hpp"
 #include "scenario_runner_support.hpp"
-#include "session/live_run.hpp"
+#include "ui/main_window.hpp"
+#include "ui/plots/limit_surface_plot.hpp"
+#include "ui/plots/time_plots.hpp"
 
 namespace {
 

@@ -10,12 +10,12 @@
 #include <random>
 #include <vector>
 
+#include "core/vision/keypoint_matcher.hpp"
+#include "core/vision/point_servo.hpp"
+#include "core/vision/point_tracker.hpp"
+#include "core/vision/rigid_fit.hpp"
 #include "drivers/sim_camera/sim_objects.hpp"
 #include "drivers/sim_camera/sim_rgbd_camera.hpp"
-#include "vision/keypoint_matcher.hpp"
-#include "vision/point_servo.hpp"
-#include "vision/point_tracker.hpp"
-#include "vision/rigid_fit.hpp"
 
 namespace {
 

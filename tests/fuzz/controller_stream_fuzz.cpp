@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "allocation_counter.hpp"
-#include "control/robot_controller.hpp"
+#include "app/control/robot_controller.hpp"
 
 namespace handover::testing {
 namespace {

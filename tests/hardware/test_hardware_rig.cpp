@@ -20,17 +20,17 @@
 #include <thread>
 
 #include "allocation_counter.hpp"
+#include "app/hardware/hardware_command.hpp"
+#include "app/hardware/hardware_profile.hpp"
+#include "app/hardware/hardware_rig.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/vision/eye_in_hand.hpp"
+#include "app/vision/object_targets.hpp"
 #include "build_paths.hpp"
 #include "drivers/camera/frame_folder.hpp"
-#include "hardware/hardware_command.hpp"
-#include "hardware/hardware_profile.hpp"
-#include "hardware/hardware_rig.hpp"
 #include "peer_process.hpp"
-#include "recording/recording_reader.hpp"
 #include "rig_profile_support.hpp"
 #include "scenario_runner_support.hpp"
-#include "vision/eye_in_hand.hpp"
-#include "vision/object_targets.hpp"
 
 namespace handover::app {
 namespace {

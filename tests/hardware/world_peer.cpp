@@ -28,8 +28,8 @@
 #include <sstream>
 #include <thread>
 
-#include "config/object_database.hpp"
-#include "config/scenario_file.hpp"
+#include "app/config/object_database.hpp"
+#include "app/config/scenario_file.hpp"
 #include "drivers/sim/sim_world.hpp"
 #include "pseudo_terminal.hpp"
 #include "wsg_peer_core.hpp"

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/runtime/lockstep_loop.hpp"
+#include "app/task/sim_handover_task.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "runtime/lockstep_loop.hpp"
-#include "task/sim_handover_task.hpp"
 
 namespace handover::app::testing {
 

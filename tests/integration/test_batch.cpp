@@ -14,8 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "app/headless/headless_runner.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "headless/headless_runner.hpp"
 
 namespace handover::app {
 namespace {

@@ -13,10 +13,10 @@
 #include <sstream>
 #include <string>
 
+#include "app/headless/headless_runner.hpp"
+#include "app/recording/recording_reader.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "command_outcome.hpp"
-#include "headless/headless_runner.hpp"
-#include "recording/recording_reader.hpp"
 
 namespace handover::app {
 namespace {

@@ -10,10 +10,10 @@
 #include <QTemporaryDir>
 #include <string>
 
-#include "headless/recording_observer.hpp"
-#include "recording/recording_reader.hpp"
-#include "recording/recording_writer.hpp"
-#include "recording/replay.hpp"
+#include "app/headless/recording_observer.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/recording/recording_writer.hpp"
+#include "app/recording/replay.hpp"
 #include "scenario_runner_support.hpp"
 
 namespace handover::app {

@@ -10,9 +10,9 @@
 #include <thread>
 #include <vector>
 
-#include "recording/recording_reader.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/session/live_run.hpp"
 #include "scenario_runner_support.hpp"
-#include "session/live_run.hpp"
 
 namespace handover::app {
 namespace {

@@ -11,10 +11,10 @@
 #include <sstream>
 #include <string>
 
-#include "headless/headless_runner.hpp"
-#include "headless/seed_batch.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/seed_batch.hpp"
+#include "app/session/operator_script.hpp"
 #include "scenario_runner_support.hpp"
-#include "session/operator_script.hpp"
 
 namespace handover::app {
 namespace {

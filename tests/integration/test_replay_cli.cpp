@@ -13,10 +13,10 @@
 #include <sstream>
 #include <string>
 
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/replay_command.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "command_outcome.hpp"
-#include "headless/headless_runner.hpp"
-#include "headless/replay_command.hpp"
 
 namespace handover::app {
 namespace {

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "control/grip_controller.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/run_metrics.hpp"
+#include "app/task/sim_handover_task.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/fsm/handover_fsm.hpp"
 #include "drivers/sim/human_partner.hpp"
-#include "fsm/handover_fsm.hpp"
-#include "headless/headless_runner.hpp"
-#include "headless/run_metrics.hpp"
-#include "task/sim_handover_task.hpp"
 
 namespace handover::app {
 namespace {

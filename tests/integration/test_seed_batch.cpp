@@ -16,13 +16,13 @@
 #include <sstream>
 #include <string>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/headless/seed_batch.hpp"
+#include "app/recording/recording_reader.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
 #include "command_outcome.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "headless/seed_batch.hpp"
-#include "recording/recording_reader.hpp"
 #include "scenario_files.hpp"
 
 namespace handover::app {

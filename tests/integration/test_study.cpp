@@ -14,13 +14,13 @@
 #include <atomic>
 #include <memory>
 
+#include "app/config/parameter_schema.hpp"
+#include "app/headless/seed_batch.hpp"
+#include "app/study/study_command.hpp"
+#include "app/study/study_report.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR
 #include "command_outcome.hpp"
-#include "config/parameter_schema.hpp"
-#include "headless/seed_batch.hpp"
 #include "scenario_files.hpp"
-#include "study/study_command.hpp"
-#include "study/study_report.hpp"
 #include "study_process_support.hpp"
 
 namespace handover::app {

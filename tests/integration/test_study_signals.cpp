@@ -10,8 +10,8 @@
 #include <QTemporaryDir>
 #include <csignal>
 
+#include "app/config/json_fields.hpp"
 #include "build_paths.hpp"  // HANDOVER_STUDIO_BINARY
-#include "config/json_fields.hpp"
 #include "study_process_support.hpp"
 
 namespace handover::app {

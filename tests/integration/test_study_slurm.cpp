@@ -14,9 +14,9 @@
 #include <QTemporaryDir>
 #include <memory>
 
+#include "app/config/json_fields.hpp"
+#include "app/study/study_report.hpp"
 #include "build_paths.hpp"  // HANDOVER_SOURCE_DIR, HANDOVER_STUDIO_BINARY
-#include "config/json_fields.hpp"
-#include "study/study_report.hpp"
 #include "study_process_support.hpp"
 
 namespace handover::app {

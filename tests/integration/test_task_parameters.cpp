@@ -11,10 +11,10 @@
 #include <memory>
 #include <string>
 
+#include "app/config/parameter_schema.hpp"
+#include "app/headless/recording_observer.hpp"
+#include "app/recording/replay.hpp"
 #include "build_paths.hpp"
-#include "config/parameter_schema.hpp"
-#include "headless/recording_observer.hpp"
-#include "recording/replay.hpp"
 #include "scenario_runner_support.hpp"
 
 namespace handover::app {

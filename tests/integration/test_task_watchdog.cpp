@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "runtime/lockstep_loop.hpp"
+#include "app/runtime/lockstep_loop.hpp"
 #include "scenario_runner_support.hpp"
 
 namespace handover::app {

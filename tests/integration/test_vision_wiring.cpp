@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/worker.hpp"
+#include "app/runtime/worker.hpp"
 #include "scenario_runner_support.hpp"
 
 namespace handover::app {

@@ -6,7 +6,7 @@
 // this checkout's absolute paths would miss the ccache entries of another clone.
 #pragma once
 
-#include "build_folders.hpp"
+#include "app/build_folders.hpp"
 
 namespace handover::testing {
 

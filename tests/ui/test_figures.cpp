@@ -15,18 +15,18 @@
 #include <memory>
 #include <sstream>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/recording_observer.hpp"
+#include "app/headless/seed_batch.hpp"
+#include "app/study/study_report.hpp"
 #include "build_paths.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_file.hpp"
-#include "figures/figures.hpp"
-#include "headless/headless_runner.hpp"
-#include "headless/recording_observer.hpp"
-#include "headless/seed_batch.hpp"
-#include "model/signal_catalog.hpp"
-#include "plots/plot_style.hpp"
 #include "scenario_files.hpp"
-#include "study/study_report.hpp"
+#include "ui/figures/figures.hpp"
+#include "ui/model/signal_catalog.hpp"
+#include "ui/plots/plot_style.hpp"
 
 using namespace handover;
 using namespace handover::ui;

@@ -8,14 +8,14 @@
 #include <QTemporaryDir>
 #include <cmath>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/config/scenario_catalog.hpp"
+#include "app/config/scenario_file.hpp"
 #include "build_paths.hpp"
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
-#include "config/scenario_catalog.hpp"
-#include "config/scenario_file.hpp"
-#include "model/event_log.hpp"
-#include "model/parameter_set.hpp"
-#include "model/signal_store.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/parameter_set.hpp"
+#include "ui/model/signal_store.hpp"
 
 namespace handover::ui {
 namespace {

@@ -8,8 +8,8 @@
 #include <QStandardItemModel>
 #include <QTest>
 
-#include "panels/camera_view.hpp"
-#include "plots/time_plots.hpp"
+#include "ui/panels/camera_view.hpp"
+#include "ui/plots/time_plots.hpp"
 #include "window_test_support.hpp"
 
 using namespace handover;

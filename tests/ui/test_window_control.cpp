@@ -5,7 +5,7 @@
 #include <QTest>
 #include <cmath>
 
-#include "recording/recording_reader.hpp"
+#include "app/recording/recording_reader.hpp"
 #include "window_test_support.hpp"
 
 using namespace handover;
@@ -57,6 +57,10 @@ void WindowControl::holdKeepsTheGripAndStopsTheArmUntilResume() {
   WindowFixture f;
   MainWindow& w = f.open();
   QVERIFY(startHoldingAlone(w));
+  // Past the presentation's transient (the grip settles from its peak within ≈ 0.3 s), so that
+  // the fingers' pads are not still relaxing from it when the hold begins.
+  const double waiting = w.store().latestTime();
+  QTRY_VERIFY_WITH_TIMEOUT(w.store().latestTime() > waiting + 0.6, ui::testing::kShortTimeoutMs);
   ui::testing::clickToolbar(w, QStringLiteral("hold"));
   if (QTest::currentTestFailed()) return;
   QCOMPARE(w.action(QStringLiteral("hold"))->text(), QStringLiteral("▶ Resume"));
@@ -66,13 +70,20 @@ void WindowControl::holdKeepsTheGripAndStopsTheArmUntilResume() {
   const double heldAt = w.store().latestTime();
   QTRY_VERIFY_WITH_TIMEOUT(w.store().latestTime() > heldAt + 1.5, ui::testing::kShortTimeoutMs);
   QVERIFY(w.statusText().contains(QStringLiteral("operator hold")));
-  // Over 1.5 s of holding: the reference never drops, the gripper never opens, the arm stays
-  // (after 50 ms to come to rest), the object stays in the hand.
-  const double reference = w.store().valueAt(SignalId::GripReference, 0, heldAt);
+  // Over 1.5 s of holding: the reference never drops below the one held when the hold began
+  // (slip avoidance stays on: it may rise with the load and come back down to it), the gripper
+  // never opens, the arm stays (after 50 ms to come to rest), the object stays in the hand.
+  double holdBegan = heldAt;
+  for (int i = 0; i < w.log().size(); ++i) {
+    if (w.log().entry(i).kind == LogEntry::Kind::HoldEntered) holdBegan = w.log().entry(i).time;
+  }
+  QVERIFY(holdBegan <= heldAt);
+  // The tick before the hold (half a period back: the store keeps each tick at its own time).
+  const double reference = w.store().valueAt(SignalId::GripReference, 0, holdBegan - 0.001);
   for (double value : valuesBetween(w.store(), SignalId::GripReference, heldAt, heldAt + 1.5)) {
     QVERIFY2(value >= reference - 1e-9, qPrintable(QString::number(value)));
   }
-  const double width = w.store().valueAt(SignalId::GripperWidth, 0, heldAt);
+  const double width = w.store().valueAt(SignalId::GripperWidth, 0, holdBegan - 0.001);
   for (double value : valuesBetween(w.store(), SignalId::GripperWidth, heldAt, heldAt + 1.5)) {
     QVERIFY(value <= width + 0.5);  // mm
   }

@@ -8,8 +8,8 @@
 #include <QJsonArray>
 #include <QTest>
 
+#include "app/recording/recording_reader.hpp"
 #include "peer_process.hpp"
-#include "recording/recording_reader.hpp"
 #include "rig_profile_support.hpp"
 #include "window_test_support.hpp"
 

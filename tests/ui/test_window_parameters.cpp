@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "panels/parameter_panel.hpp"
-#include "plots/time_plots.hpp"
+#include "ui/panels/parameter_panel.hpp"
+#include "ui/plots/time_plots.hpp"
 #include "window_test_support.hpp"
 
 using namespace handover;

@@ -16,16 +16,16 @@
 #include <cmath>
 #include <sstream>
 
-#include "headless/headless_runner.hpp"
-#include "headless/replay_command.hpp"
-#include "panels/batch_panel.hpp"
-#include "panels/compare_panel.hpp"
-#include "panels/parameter_editor.hpp"
-#include "panels/parameter_panel.hpp"
-#include "panels/timeline_bar.hpp"
-#include "panels/what_if_panel.hpp"
-#include "plots/time_plots.hpp"
-#include "recording/recording_reader.hpp"
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/replay_command.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "ui/panels/batch_panel.hpp"
+#include "ui/panels/compare_panel.hpp"
+#include "ui/panels/parameter_editor.hpp"
+#include "ui/panels/parameter_panel.hpp"
+#include "ui/panels/timeline_bar.hpp"
+#include "ui/panels/what_if_panel.hpp"
+#include "ui/plots/time_plots.hpp"
 #include "window_test_support.hpp"
 
 using namespace handover;

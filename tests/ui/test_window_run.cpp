@@ -9,12 +9,12 @@
 #include <QTest>
 #include <cmath>
 
-#include "panels/camera_view.hpp"
-#include "panels/cursor_readout.hpp"
-#include "panels/event_log_view.hpp"
-#include "panels/loop_health_panel.hpp"
-#include "plots/limit_surface_plot.hpp"
-#include "plots/time_plots.hpp"
+#include "ui/panels/camera_view.hpp"
+#include "ui/panels/cursor_readout.hpp"
+#include "ui/panels/event_log_view.hpp"
+#include "ui/panels/loop_health_panel.hpp"
+#include "ui/plots/limit_surface_plot.hpp"
+#include "ui/plots/time_plots.hpp"
 #include "window_test_support.hpp"
 
 using namespace handover;

@@ -13,8 +13,8 @@
 #include <memory>
 
 #include "build_paths.hpp"
-#include "main_window.hpp"
-#include "model/event_log.hpp"
+#include "ui/main_window.hpp"
+#include "ui/model/event_log.hpp"
 
 namespace handover::ui::testing {
 

@@ -19,8 +19,8 @@ while(queue)
       list(APPEND problems "${file} includes ${included}")
       continue()
     endif()
-    # The project's include roots: the repository, core/ and app/.
-    foreach(root "" "core/" "app/")
+    # The project's include root: the repository (every include names its path from there).
+    foreach(root "")
       if(EXISTS "${SOURCE_DIR}/${root}${included}")
         set(resolved "${root}${included}")
         if(resolved MATCHES "${forbidden}")

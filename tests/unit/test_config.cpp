@@ -12,9 +12,9 @@
 #include <functional>
 #include <string>
 
+#include "app/config/object_database.hpp"
+#include "app/config/parameter_schema.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/object_database.hpp"
-#include "config/parameter_schema.hpp"
 
 namespace handover::app {
 namespace {

@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "control/robot_controller.hpp"
+#include "app/control/robot_controller.hpp"
 
 namespace handover::app {
 namespace {

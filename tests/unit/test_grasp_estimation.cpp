@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "estimation/grasp_estimator.hpp"
-#include "grasp/grasp_wrench.hpp"
+#include "core/estimation/grasp_estimator.hpp"
+#include "core/grasp/grasp_wrench.hpp"
 
 namespace handover::core {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "control/grip_controller.hpp"
+#include "core/control/grip_controller.hpp"
 
 namespace handover::core {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "contact/limit_surface.hpp"
+#include "core/contact/limit_surface.hpp"
 
 namespace handover::core {
 namespace {

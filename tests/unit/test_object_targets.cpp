@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "app/config/object_database.hpp"
+#include "app/config/scenario_file.hpp"
+#include "app/vision/eye_in_hand.hpp"
+#include "app/vision/object_targets.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/object_database.hpp"
-#include "config/scenario_file.hpp"
-#include "vision/eye_in_hand.hpp"
-#include "vision/object_targets.hpp"
-#include "vision/target_image.hpp"
+#include "core/vision/target_image.hpp"
 
 namespace handover::app {
 namespace {

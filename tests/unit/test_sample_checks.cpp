@@ -7,11 +7,11 @@
 #include <limits>
 #include <string>
 
+#include "core/estimation/grasp_estimator.hpp"
+#include "core/estimation/sensor_noise.hpp"
+#include "core/estimation/slip_observer.hpp"
+#include "core/fsm/fsm_support.hpp"
 #include "drivers/ports/sample_check.hpp"
-#include "estimation/grasp_estimator.hpp"
-#include "estimation/sensor_noise.hpp"
-#include "estimation/slip_observer.hpp"
-#include "fsm/fsm_support.hpp"
 
 namespace handover {
 namespace {

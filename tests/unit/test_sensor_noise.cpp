@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "estimation/grasp_estimator.hpp"
-#include "estimation/sensor_noise.hpp"
+#include "core/estimation/grasp_estimator.hpp"
+#include "core/estimation/sensor_noise.hpp"
 
 namespace handover::core {
 namespace {

@@ -9,8 +9,8 @@
 #include <limits>
 #include <random>
 
-#include "contact/limit_surface.hpp"
-#include "estimation/slip_observer.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "core/estimation/slip_observer.hpp"
 
 namespace handover::core {
 namespace {

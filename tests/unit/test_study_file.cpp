@@ -15,10 +15,10 @@
 #include <set>
 #include <string>
 
+#include "app/config/json_fields.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "app/study/study_file.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR
-#include "config/json_fields.hpp"
-#include "config/parameter_schema.hpp"
-#include "study/study_file.hpp"
 
 namespace handover::app {
 namespace {

@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <new>
 
-#include "control/grip_controller.hpp"
-#include "estimation/grasp_estimator.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/estimation/grasp_estimator.hpp"
 
 namespace handover::core {
 namespace {

@@ -1,6 +1,6 @@
 // Figures: a recording's time plots (the window's TimePlots on the recorded run, the kind's rows,
 // the kind's time range), a study's sweep (QCustomPlot graphs with error bars), and the command.
-#include "figures/figures.hpp"
+#include "ui/figures/figures.hpp"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -10,9 +10,9 @@
 #include <ostream>
 #include <set>
 
-#include "config/json_fields.hpp"
-#include "headless/command_line.hpp"
-#include "plots/plot_export.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/headless/command_line.hpp"
+#include "ui/plots/plot_export.hpp"
 
 namespace handover::ui {
 namespace {

@@ -14,10 +14,10 @@
 #include <optional>
 #include <stdexcept>
 
-#include "model/event_log.hpp"
-#include "model/recording_session.hpp"
-#include "model/signal_store.hpp"
-#include "plots/time_plots.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/recording_session.hpp"
+#include "ui/model/signal_store.hpp"
+#include "ui/plots/time_plots.hpp"
 
 namespace handover::ui {
 

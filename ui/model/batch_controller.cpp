@@ -1,5 +1,5 @@
 // BatchController: the batch thread, its progress and result delivered to the GUI thread.
-#include "model/batch_controller.hpp"
+#include "ui/model/batch_controller.hpp"
 
 #include <QJsonDocument>
 #include <QMetaObject>

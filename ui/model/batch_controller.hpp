@@ -14,7 +14,7 @@
 #include <optional>
 #include <thread>
 
-#include "headless/seed_batch.hpp"
+#include "app/headless/seed_batch.hpp"
 
 namespace handover::ui {
 

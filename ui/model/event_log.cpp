@@ -1,5 +1,5 @@
 // EventLog: entries from worker events, their one-line texts, the table model.
-#include "model/event_log.hpp"
+#include "ui/model/event_log.hpp"
 
 #include <QBrush>
 #include <QColor>

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "recording/recording_format.hpp"
-#include "runtime/tick_task.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/tick_task.hpp"
 
 namespace handover::ui {
 

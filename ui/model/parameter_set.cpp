@@ -1,5 +1,5 @@
 // ParameterSet: validated edits, locks while running, the parameter-set JSON files.
-#include "model/parameter_set.hpp"
+#include "ui/model/parameter_set.hpp"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -7,8 +7,8 @@
 #include <QSaveFile>
 #include <cmath>
 
-#include "config/json_fields.hpp"
-#include "recording/recording_format.hpp"
+#include "app/config/json_fields.hpp"
+#include "app/recording/recording_format.hpp"
 
 namespace handover::ui {
 namespace {

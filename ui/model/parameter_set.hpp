@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "config/parameter_schema.hpp"
-#include "params/control_parameters.hpp"
+#include "app/config/parameter_schema.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::ui {
 

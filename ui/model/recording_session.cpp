@@ -1,6 +1,6 @@
 // RecordingSession: reading a recording, feeding the store and log up to the playhead, playback,
 // and the what-if re-run thread.
-#include "model/recording_session.hpp"
+#include "ui/model/recording_session.hpp"
 
 #include <QElapsedTimer>
 #include <QMetaObject>
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <exception>
 
-#include "recording/recording_format.hpp"
-#include "runtime/machine_kind.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/machine_kind.hpp"
 
 namespace handover::ui {
 

@@ -17,11 +17,11 @@
 #include <thread>
 #include <vector>
 
-#include "model/event_log.hpp"
-#include "model/signal_store.hpp"
-#include "params/control_parameters.hpp"
-#include "recording/recording_reader.hpp"
-#include "recording/replay.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/recording/replay.hpp"
+#include "core/params/control_parameters.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/signal_store.hpp"
 
 namespace handover::ui {
 

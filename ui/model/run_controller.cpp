@@ -1,6 +1,6 @@
 // RunController: start/stop of a live run, the 60 Hz drain into the store and the log, the
 // parameter versions, the live score.
-#include "model/run_controller.hpp"
+#include "ui/model/run_controller.hpp"
 
 #include <QFileInfo>
 #include <cmath>

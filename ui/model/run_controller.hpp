@@ -20,11 +20,11 @@
 #include <thread>
 #include <vector>
 
-#include "headless/run_metrics.hpp"
-#include "model/event_log.hpp"
-#include "model/parameter_set.hpp"
-#include "model/signal_store.hpp"
-#include "session/live_run.hpp"
+#include "app/headless/run_metrics.hpp"
+#include "app/session/live_run.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/parameter_set.hpp"
+#include "ui/model/signal_store.hpp"
 
 namespace handover::ui {
 

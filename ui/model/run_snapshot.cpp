@@ -1,5 +1,5 @@
 // RunSnapshot: copying a run out of the store and log, or out of a recording; transition keys.
-#include "model/run_snapshot.hpp"
+#include "ui/model/run_snapshot.hpp"
 
 namespace handover::ui {
 

@@ -9,10 +9,10 @@
 #include <optional>
 #include <vector>
 
-#include "model/event_log.hpp"
-#include "model/signal_store.hpp"
-#include "params/control_parameters.hpp"
-#include "recording/recording_reader.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "core/params/control_parameters.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/signal_store.hpp"
 
 namespace handover::ui {
 

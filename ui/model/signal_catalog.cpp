@@ -1,10 +1,10 @@
 // The signal table: symbols and units as the paper writes them, colours from the Okabe–Ito
 // palette (distinguishable with the common colour-vision deficiencies).
-#include "model/signal_catalog.hpp"
+#include "ui/model/signal_catalog.hpp"
 
 #include <array>
 
-#include "fsm/handover_fsm.hpp"
+#include "core/fsm/handover_fsm.hpp"
 
 namespace handover::ui {
 namespace {

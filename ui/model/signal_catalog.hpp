@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/machine_kind.hpp"
-#include "runtime/telemetry.hpp"
+#include "app/runtime/machine_kind.hpp"
+#include "app/runtime/telemetry.hpp"
 
 namespace handover::ui {
 

@@ -1,5 +1,5 @@
 // SignalStore: appending a record to every series, state spans, trimming to the retention.
-#include "model/signal_store.hpp"
+#include "ui/model/signal_store.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,8 +12,8 @@
 #include <deque>
 #include <vector>
 
-#include "model/signal_catalog.hpp"
-#include "runtime/telemetry.hpp"
+#include "app/runtime/telemetry.hpp"
+#include "ui/model/signal_catalog.hpp"
 
 namespace handover::ui {
 

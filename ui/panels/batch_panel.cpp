@@ -1,5 +1,5 @@
 // BatchPanel: the controls, the summary text, the histogram and the runs table.
-#include "panels/batch_panel.hpp"
+#include "ui/panels/batch_panel.hpp"
 
 #include <qcustomplot.h>
 

@@ -6,7 +6,7 @@
 #include <QStringList>
 #include <QWidget>
 
-#include "headless/seed_batch.hpp"
+#include "app/headless/seed_batch.hpp"
 
 class QComboBox;
 class QCustomPlot;

@@ -1,5 +1,5 @@
 // CameraView: the frame scaled to fit, the three kinds of features drawn over it, a legend.
-#include "panels/camera_view.hpp"
+#include "ui/panels/camera_view.hpp"
 
 #include <QPainter>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "vision/camera_snapshot.hpp"
+#include "app/vision/camera_snapshot.hpp"
 
 namespace handover::ui {
 

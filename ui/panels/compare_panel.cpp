@@ -1,5 +1,5 @@
 // ComparePanel: the buttons, the alignment chooser and the parameter-difference table.
-#include "panels/compare_panel.hpp"
+#include "ui/panels/compare_panel.hpp"
 
 #include <QComboBox>
 #include <QHBoxLayout>

@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "model/parameter_set.hpp"
+#include "ui/model/parameter_set.hpp"
 
 class QComboBox;
 class QLabel;

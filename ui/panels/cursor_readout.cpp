@@ -1,5 +1,5 @@
 // CursorReadout: one row per signal (plus the state row), one column per robot.
-#include "panels/cursor_readout.hpp"
+#include "ui/panels/cursor_readout.hpp"
 
 #include <QHeaderView>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <QTableWidget>
 #include <optional>
 
-#include "model/signal_store.hpp"
+#include "ui/model/signal_store.hpp"
 
 namespace handover::ui {
 

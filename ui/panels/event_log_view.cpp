@@ -1,5 +1,5 @@
 // EventLogView: column widths, follow-the-newest scrolling, activation.
-#include "panels/event_log_view.hpp"
+#include "ui/panels/event_log_view.hpp"
 
 #include <QHeaderView>
 #include <QScrollBar>

@@ -5,7 +5,7 @@
 
 #include <QTableView>
 
-#include "model/event_log.hpp"
+#include "ui/model/event_log.hpp"
 
 namespace handover::ui {
 

@@ -1,5 +1,5 @@
 // LoopHealthPanel: the worker's statistics in words and milliseconds.
-#include "panels/loop_health_panel.hpp"
+#include "ui/panels/loop_health_panel.hpp"
 
 #include <QFormLayout>
 #include <QLabel>

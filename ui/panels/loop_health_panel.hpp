@@ -5,7 +5,7 @@
 
 #include <QWidget>
 
-#include "runtime/loop_statistics.hpp"
+#include "app/runtime/loop_statistics.hpp"
 
 class QLabel;
 

@@ -1,5 +1,5 @@
 // ParameterEditor: the spin box, the slider mapping, applying and refusing values.
-#include "panels/parameter_editor.hpp"
+#include "ui/panels/parameter_editor.hpp"
 
 #include <QHBoxLayout>
 #include <QLabel>

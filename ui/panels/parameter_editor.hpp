@@ -9,7 +9,7 @@
 #include <QWidget>
 #include <string>
 
-#include "model/parameter_set.hpp"
+#include "ui/model/parameter_set.hpp"
 
 class QLabel;
 class QSlider;

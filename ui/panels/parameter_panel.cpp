@@ -1,5 +1,5 @@
 // ThresholdStrip and ParameterPanel: editors from the schema, messages, the set files.
-#include "panels/parameter_panel.hpp"
+#include "ui/panels/parameter_panel.hpp"
 
 #include <QDialog>
 #include <QDialogButtonBox>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "model/parameter_set.hpp"
-#include "panels/parameter_editor.hpp"
+#include "ui/model/parameter_set.hpp"
+#include "ui/panels/parameter_editor.hpp"
 
 class QLabel;
 class QPushButton;

@@ -1,5 +1,5 @@
 // TimelineBar: the widgets and the mapping between slider positions and recording time.
-#include "panels/timeline_bar.hpp"
+#include "ui/panels/timeline_bar.hpp"
 
 #include <QComboBox>
 #include <QHBoxLayout>

@@ -1,5 +1,5 @@
 // WhatIfPanel: the summary line and the comparison table.
-#include "panels/what_if_panel.hpp"
+#include "ui/panels/what_if_panel.hpp"
 
 #include <QHeaderView>
 #include <QLabel>

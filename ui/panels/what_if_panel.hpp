@@ -5,7 +5,7 @@
 
 #include <QWidget>
 
-#include "model/recording_session.hpp"
+#include "ui/model/recording_session.hpp"
 
 class QLabel;
 class QTableWidget;

@@ -1,10 +1,10 @@
 // LimitSurfacePlot: the LS boundary from the tabulated curves, the trail from the signal store.
-#include "plots/limit_surface_plot.hpp"
+#include "ui/plots/limit_surface_plot.hpp"
 
 #include <cmath>
 
-#include "params/control_parameters.hpp"
-#include "plots/plot_style.hpp"
+#include "core/params/control_parameters.hpp"
+#include "ui/plots/plot_style.hpp"
 
 namespace handover::ui {
 namespace {

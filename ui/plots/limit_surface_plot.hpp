@@ -11,8 +11,8 @@
 #include <memory>
 #include <vector>
 
-#include "contact/limit_surface.hpp"
-#include "model/signal_store.hpp"
+#include "core/contact/limit_surface.hpp"
+#include "ui/model/signal_store.hpp"
 
 namespace handover::ui {
 

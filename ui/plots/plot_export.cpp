@@ -1,5 +1,5 @@
 // exportPlot: QCustomPlot's own PNG and PDF writers, SVG through QSvgGenerator.
-#include "plots/plot_export.hpp"
+#include "ui/plots/plot_export.hpp"
 
 #include <QFileInfo>
 #include <QSvgGenerator>

@@ -1,6 +1,6 @@
 // TimePlots: the layout of the rows and columns, the graphs bound to the store's containers,
 // thresholds, the state band, markers, the cursor, scrolling and export.
-#include "plots/time_plots.hpp"
+#include "ui/plots/time_plots.hpp"
 
 #include <QFontMetricsF>
 #include <QToolTip>
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <limits>
 
-#include "plots/plot_export.hpp"
-#include "plots/plot_style.hpp"
+#include "ui/plots/plot_export.hpp"
+#include "ui/plots/plot_style.hpp"
 
 namespace handover::ui {
 namespace {

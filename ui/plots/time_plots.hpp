@@ -14,11 +14,11 @@
 #include <optional>
 #include <vector>
 
-#include "model/event_log.hpp"
-#include "model/run_snapshot.hpp"
-#include "model/signal_store.hpp"
-#include "params/control_parameters.hpp"
-#include "plots/item_pool.hpp"
+#include "core/params/control_parameters.hpp"
+#include "ui/model/event_log.hpp"
+#include "ui/model/run_snapshot.hpp"
+#include "ui/model/signal_store.hpp"
+#include "ui/plots/item_pool.hpp"
 
 namespace handover::ui {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "control/grip_controller.hpp"
-#include "fsm/handover_fsm.hpp"
-#include "params/control_parameters.hpp"
+#include "core/control/grip_controller.hpp"
+#include "core/fsm/handover_fsm.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm::testing {
 

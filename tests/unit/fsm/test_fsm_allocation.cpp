@@ -10,7 +10,7 @@
 #include <new>
 #include <vector>
 
-#include "fsm/handover_fsm.hpp"
+#include "core/fsm/handover_fsm.hpp"
 
 namespace handover::core::fsm {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "fsm/guards.hpp"
-#include "params/control_parameters.hpp"
+#include "core/fsm/guards.hpp"
+#include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
 namespace {

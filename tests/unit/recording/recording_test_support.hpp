@@ -11,8 +11,8 @@
 #include <QTemporaryDir>
 #include <string>
 
-#include "recording/recording_format.hpp"
-#include "runtime/telemetry.hpp"
+#include "app/recording/recording_format.hpp"
+#include "app/runtime/telemetry.hpp"
 
 namespace handover::app::testing {
 

@@ -5,8 +5,8 @@
 #include <QTemporaryDir>
 #include <thread>
 
-#include "recording/recorder.hpp"
-#include "recording/recording_reader.hpp"
+#include "app/recording/recorder.hpp"
+#include "app/recording/recording_reader.hpp"
 #include "recording_test_support.hpp"
 
 namespace handover::app {

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "recording/recording_reader.hpp"
-#include "recording/recording_writer.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/recording/recording_writer.hpp"
 #include "recording_test_support.hpp"
 
 namespace handover::app {

@@ -13,9 +13,9 @@
 #include <atomic>
 #include <cmath>
 
-#include "recording/recording_reader.hpp"
-#include "recording/recording_writer.hpp"
-#include "recording/replay.hpp"
+#include "app/recording/recording_reader.hpp"
+#include "app/recording/recording_writer.hpp"
+#include "app/recording/replay.hpp"
 #include "recording_test_support.hpp"
 
 namespace handover::app {

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "runtime/tick_task.hpp"
+#include "app/runtime/tick_task.hpp"
 
 namespace handover::app::testing {
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <new>
 
-#include "runtime/worker.hpp"
+#include "app/runtime/worker.hpp"
 #include "scripted_task.hpp"
 
 namespace handover::app {

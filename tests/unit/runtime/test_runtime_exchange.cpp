@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <thread>
 
-#include "runtime/loop_statistics.hpp"
-#include "runtime/seq_lock.hpp"
-#include "vision/triple_buffer.hpp"
+#include "app/runtime/loop_statistics.hpp"
+#include "app/runtime/seq_lock.hpp"
+#include "core/vision/triple_buffer.hpp"
 
 namespace handover::app {
 namespace {

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/worker.hpp"
+#include "app/runtime/worker.hpp"
 #include "scripted_task.hpp"
 
 namespace handover::app {

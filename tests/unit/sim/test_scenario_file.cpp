@@ -12,8 +12,8 @@
 #include <cmath>
 #include <functional>
 
+#include "app/config/scenario_file.hpp"
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
-#include "config/scenario_file.hpp"
 
 namespace handover::app {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "contact/limit_surface.hpp"
+#include "core/contact/limit_surface.hpp"
 #include "drivers/sim/contact_patch.hpp"
 
 namespace handover::drivers::sim {

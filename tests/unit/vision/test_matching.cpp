@@ -4,9 +4,9 @@
 
 #include <cstdio>
 
-#include "vision/depth_points.hpp"
-#include "vision/keypoint_matcher.hpp"
-#include "vision/rigid_fit.hpp"
+#include "core/vision/depth_points.hpp"
+#include "core/vision/keypoint_matcher.hpp"
+#include "core/vision/rigid_fit.hpp"
 #include "vision_scene.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "vision/point_servo.hpp"
+#include "core/vision/point_servo.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vision/rigid_fit.hpp"
+#include "core/vision/rigid_fit.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vision/servo_reference.hpp"
+#include "core/vision/servo_reference.hpp"
 
 namespace {
 

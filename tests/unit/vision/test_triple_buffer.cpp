@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <thread>
 
-#include "vision/triple_buffer.hpp"
-#include "vision/vision_pipeline.hpp"
+#include "core/vision/triple_buffer.hpp"
+#include "core/vision/vision_pipeline.hpp"
 
 namespace {
 

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "build_paths.hpp"  // HANDOVER_RESOURCE_DIR, HANDOVER_TARGET_DIR
+#include "core/vision/target_image.hpp"
+#include "core/vision/vision_pipeline.hpp"
 #include "drivers/sim_camera/giver_motion.hpp"
 #include "drivers/sim_camera/sim_objects.hpp"
 #include "drivers/sim_camera/sim_rgbd_camera.hpp"
-#include "vision/target_image.hpp"
-#include "vision/vision_pipeline.hpp"
 
 namespace handover::test {
 
