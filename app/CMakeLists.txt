@@ -7,6 +7,7 @@ add_library(handover_app STATIC
   config/object_database.cpp
   config/scenario_file.cpp
   config/scenario_catalog.cpp
+  control/controller_stages.cpp
   control/robot_controller.cpp
   core_demo.cpp
   runtime/telemetry.cpp

@@ -1,5 +1,4 @@
-// One robot's controller on its ports (robot_controller.hpp): watchdog, estimate, machine, grip
-// and arm commands, telemetry.
+// One robot's controller on its ports (robot_controller.hpp): the tick's stages in order.
 #include "app/control/robot_controller.hpp"
 
 #include <Eigen/Geometry>
@@ -17,12 +16,8 @@ namespace {
 
 using drivers::DeviceStatus;
 
-bool finiteWrench(const core::Wrench& w) {
-  return w.force.allFinite() && w.torque.allFinite();
-}
-
 // −y_pull: from the partner toward this robot (the FSM's "backward"), horizontal.
-Eigen::Vector3d retreatDirection(const Eigen::Matrix3d& worldFromGrasp) {
+Eigen::Vector3d retreatFrom(const Eigen::Matrix3d& worldFromGrasp) {
   Eigen::Vector3d y = worldFromGrasp.col(1);
   y.z() = 0.0;
   const double n = y.norm();
@@ -69,6 +64,7 @@ RobotController::RobotController(int index, std::shared_ptr<const core::LimitSur
   }
   estimator_ = std::make_unique<core::GraspEstimator>(
       *curves_, controllerEstimatorParameters(parameters, config));
+  active_ = machineOf(machine_);
   noiseCheck_.reset(parameters);
   adopt(parameters);
   if (config.initialGrip > 0.0) grip_.reset(config.initialGrip);
@@ -80,77 +76,48 @@ void RobotController::adopt(const core::ControlParameters& parameters) noexcept 
   core::GripControllerParameters grip = core::gripControllerParameters(parameters);
   grip.maxForce = std::min(grip.maxForce, config_.gripperMaxForce);  // the device's own limit
   grip_.setParameters(grip);
-  h2r_.setParameters(parameters);
-  r2h_.setParameters(parameters);
-  giver_.setParameters(parameters);
-  receiver_.setParameters(parameters);
+  for (core::fsm::HandoverMachine* machine :
+       {static_cast<core::fsm::HandoverMachine*>(&h2r_),
+        static_cast<core::fsm::HandoverMachine*>(&r2h_),
+        static_cast<core::fsm::HandoverMachine*>(&giver_),
+        static_cast<core::fsm::HandoverMachine*>(&receiver_)}) {
+    machine->setParameters(parameters);
+  }
 }
 
-bool RobotController::cameraServoing() const noexcept {
-  switch (machine_) {
+core::fsm::HandoverMachine* RobotController::machineOf(MachineKind kind) noexcept {
+  switch (kind) {
     case MachineKind::H2R:
-      return h2r_.state() == core::fsm::H2rState::Init ||
-             h2r_.state() == core::fsm::H2rState::Grasp;
-    case MachineKind::R2RReceiver:
-      return receiver_.state() == core::fsm::R2rReceiverState::Init &&
-             (receiver_.initPhase() == core::fsm::R2rReceiverInitPhase::Servoing ||
-              receiver_.initPhase() == core::fsm::R2rReceiverInitPhase::Closing);
+      return &h2r_;
     case MachineKind::R2H:
+      return &r2h_;
     case MachineKind::R2RGiver:
+      return &giver_;
+    case MachineKind::R2RReceiver:
+      return &receiver_;
     case MachineKind::None:
       break;
   }
-  return false;
-}
-
-bool RobotController::closing() const noexcept {
-  switch (machine_) {
-    case MachineKind::H2R:
-      return h2r_.state() == core::fsm::H2rState::Grasp;
-    case MachineKind::R2RReceiver:
-      return receiver_.state() == core::fsm::R2rReceiverState::Init &&
-             receiver_.initPhase() == core::fsm::R2rReceiverInitPhase::Closing;
-    case MachineKind::R2H:
-    case MachineKind::R2RGiver:
-    case MachineKind::None:
-      break;
-  }
-  return false;
-}
-
-std::uint8_t RobotController::machineState() const noexcept {
-  switch (machine_) {
-    case MachineKind::H2R:
-      return static_cast<std::uint8_t>(h2r_.state());
-    case MachineKind::R2H:
-      return static_cast<std::uint8_t>(r2h_.state());
-    case MachineKind::R2RGiver:
-      return static_cast<std::uint8_t>(giver_.state());
-    case MachineKind::R2RReceiver:
-      return static_cast<std::uint8_t>(receiver_.state());
-    case MachineKind::None:
-      break;
-  }
-  return 0;
-}
-
-const char* RobotController::waitingStateName() const noexcept {
-  if (machine_ == MachineKind::H2R) {
-    if (h2r_.state() == core::fsm::H2rState::Grasp) return "H2R Grasp";
-    if (h2r_.state() == core::fsm::H2rState::MoveBack) return "H2R MoveBack";
-  }
-  if (machine_ == MachineKind::R2RReceiver && closing()) return "R2R receiver Init (closing)";
   return nullptr;
 }
 
-// A state that waits on the robot's own action (the closing, the move back) should end within
-// a second or so once both fingers are on the object; one that lasts fsm.state_overdue_time is
-// logged once per visit (the time counts in contact and outside holds only).
+bool RobotController::cameraServoing() const noexcept {
+  return active_ != nullptr && active_->cameraServoing();
+}
+
+bool RobotController::closing() const noexcept {
+  return active_ != nullptr && active_->closing();
+}
+
+bool RobotController::finished() const noexcept {
+  return active_ != nullptr && active_->finished();
+}
+
 void RobotController::watchState(bool inContact, bool holding, double gripForce, double period,
                                  double time, ControllerEvents& events) noexcept {
   const auto machine = static_cast<std::uint8_t>(machine_);
-  const std::uint8_t state = machineState();
-  const char* name = waitingStateName();
+  const std::uint8_t state = active_ != nullptr ? active_->stateValue() : 0;
+  const char* name = active_ != nullptr ? active_->waitingStateName() : nullptr;
   if (machine != watchedMachine_ || state != watchedState_) {
     watchedMachine_ = machine;
     watchedState_ = state;
@@ -178,22 +145,6 @@ void RobotController::watchState(bool inContact, bool holding, double gripForce,
   events.add(event);
 }
 
-bool RobotController::finished() const noexcept {
-  switch (machine_) {
-    case MachineKind::H2R:
-      return h2r_.finished();
-    case MachineKind::R2H:
-      return r2h_.finished();
-    case MachineKind::R2RGiver:
-      return giver_.finished();
-    case MachineKind::R2RReceiver:
-      return receiver_.finished();
-    case MachineKind::None:
-      break;
-  }
-  return false;
-}
-
 void RobotController::setHold(HoldReason reason, double time, ControllerEvents& events) noexcept {
   if (hold_ == reason) return;
   RuntimeEvent event;
@@ -202,27 +153,9 @@ void RobotController::setHold(HoldReason reason, double time, ControllerEvents& 
   event.kind = reason == HoldReason::None ? RuntimeEvent::Kind::HoldCleared
                                           : RuntimeEvent::Kind::HoldEntered;
   event.reason = reason == HoldReason::None ? hold_ : reason;
-  if (reason == HoldReason::ImplausibleSample) event.sampleFault = lastSampleFault_;
+  if (reason == HoldReason::ImplausibleSample) event.sampleFault = portChecks_.lastFault();
   hold_ = reason;
   events.add(event);
-}
-
-core::fsm::FsmOutput RobotController::stepMachine(const core::fsm::FsmInputs& inputs) noexcept {
-  switch (machine_) {
-    case MachineKind::H2R:
-      return h2r_.step(inputs);
-    case MachineKind::R2H:
-      return r2h_.step(inputs);
-    case MachineKind::R2RGiver:
-      return giver_.step(inputs);
-    case MachineKind::R2RReceiver:
-      return receiver_.step(inputs);
-    case MachineKind::None:
-      break;
-  }
-  core::fsm::FsmOutput hold;
-  hold.grip.mode = core::GripMode::Hold;
-  return hold;
 }
 
 // The R2R receiver's regrasp slides the fingers toward the centre of gravity: where it began,
@@ -239,109 +172,83 @@ void RobotController::trackRegrasp(const core::fsm::TransitionEvent& transition,
   }
 }
 
-const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& inputs,
-                                                  RobotTelemetry& out,
-                                                  ControllerEvents& events) noexcept {
-  const double now = inputs.time;
+// Sense: the ports' newest samples and their checks (docs/safety.md): a rejected sample reaches
+// no estimator, filter or statistic, and the robot holds until the devices have sent plausible
+// samples for the staleness limit again.
+SensedTick RobotController::sense() noexcept {
   const drivers::FingertipSample sample = sensors_.latest();
-  const drivers::GripperState gripper = gripper_.state();
-  const drivers::ArmState arm = arm_.state();
+  const bool fresh = sample.sequence != counters_.lastSequence();
+  return portChecks_.check(sample, gripper_.state(), arm_.state(), fresh, config_.sampleLimits,
+                           config_.staleTicks + 1);
+}
 
-  // The ports' samples against what the devices can produce (docs/safety.md): a rejected sample
-  // reaches no estimator, filter or statistic, and the robot holds until the devices have sent
-  // plausible samples for the staleness limit again.
-  const bool freshSample = sample.sequence != lastSequence_;
-  // Each device on its own: its clock moves on with each of its samples that passes.
-  const drivers::SampleFault fingertipFault =
-      freshSample ? drivers::checkFingertipSample(sample, config_.sampleLimits, lastFingertipStamp_)
-                  : drivers::SampleFault{};
-  const drivers::SampleFault gripperFault =
-      drivers::checkGripperState(gripper, config_.sampleLimits, lastGripperStamp_);
-  const drivers::SampleFault armFault =
-      drivers::checkArmState(arm, config_.sampleLimits, lastArmStamp_);
-  if (freshSample && fingertipFault.ok() && std::isfinite(sample.stamp)) {
-    lastFingertipStamp_ = std::max(lastFingertipStamp_, sample.stamp);
-  }
-  if (gripperFault.ok() && std::isfinite(gripper.stamp)) {
-    lastGripperStamp_ = std::max(lastGripperStamp_, gripper.stamp);
-  }
-  if (armFault.ok() && std::isfinite(arm.stamp)) lastArmStamp_ = std::max(lastArmStamp_, arm.stamp);
-  const drivers::SampleFault& fault = !fingertipFault.ok() ? fingertipFault
-                                      : !gripperFault.ok() ? gripperFault
-                                                           : armFault;
-  const bool rejected = !fault.ok();
-  if (rejected) {
-    lastSampleFault_ = fault;
-    plausibleTicks_ = 0;
-    ++rejectedSamples_;
-  } else if (plausibleTicks_ <= config_.staleTicks) {
-    ++plausibleTicks_;
-  }
-  const bool implausible = rejected || plausibleTicks_ <= config_.staleTicks;
-
-  // Watchdog: a silent sensor, a device fault, deadline misses, the operator.
-  staleTicks_ = freshSample ? 0 : staleTicks_ + 1;
-  lastSequence_ = sample.sequence;
-  const bool finite = finiteWrench(sample.fingers[0]) && finiteWrench(sample.fingers[1]);
-  nonFiniteTicks_ = finite ? 0 : nonFiniteTicks_ + 1;
+// Watch: the watchdog's counters, SPEC §6's noise check, and the hold reason of this tick.
+HoldReason RobotController::watch(const SensedTick& sensed,
+                                  const ControllerTickInputs& inputs) noexcept {
+  counters_.update(sensed);
   // SPEC §6 checked live (core::ForceNoiseCheck): the run's first T_n of fresh samples, then
   // ψ_p — and for R2H, once Init has acquired f_z,i^w, the band of Eqs. 14–15 — against k_n·σ_g.
-  const bool countNoise = freshSample && finite && !rejected;
-  noiseCheck_.step(countNoise ? &sample.fingers[0] : nullptr,
-                   countNoise ? &sample.fingers[1] : nullptr, parameters_, inputs.period);
+  const bool countNoise = sensed.fresh && sensed.finite && !sensed.rejected;
+  noiseCheck_.step(countNoise ? &sensed.sample.fingers[0] : nullptr,
+                   countNoise ? &sensed.sample.fingers[1] : nullptr, parameters_, inputs.period);
   if (machine_ == MachineKind::R2H && r2h_.state() != core::fsm::R2hState::Init) {
     noiseCheck_.checkSharingBand(r2h_.initialVerticalForce(), parameters_);
   }
-  HoldReason reason = HoldReason::None;
-  if (inputs.emergencyStop) {
-    reason = HoldReason::EmergencyStop;
-  } else if (inputs.operatorHold) {
-    reason = HoldReason::Operator;
-  } else if (sample.status != DeviceStatus::Ok && sample.status != DeviceStatus::Stale) {
-    reason = HoldReason::FingertipFault;
-  } else if (implausible) {
-    reason = HoldReason::ImplausibleSample;
-  } else if (gripper.status != DeviceStatus::Ok || arm.status != DeviceStatus::Ok) {
-    reason = HoldReason::DeviceFault;
-  } else if (staleTicks_ > config_.staleTicks && now > 0.05) {
-    reason = HoldReason::SensorSilent;
-  } else if (inputs.deadlineMissStreak >= inputs.deadlineMissLimit) {
-    reason = HoldReason::DeadlineMisses;
-  } else if (nonFiniteTicks_ > config_.staleTicks) {
-    reason = HoldReason::NonFiniteInput;
-  } else if (noiseCheck_.refusal() != NoiseRefusal::None) {
-    reason = HoldReason::ForceNoise;  // latched: the measured noise stays what it was
-  }
-  setHold(reason, now, events);
-  const bool holding = hold_ != HoldReason::None;
+  WatchdogFacts facts;
+  facts.emergencyStop = inputs.emergencyStop;
+  facts.operatorHold = inputs.operatorHold;
+  facts.fingertipStatus = sensed.sample.status;
+  facts.implausibleSample = sensed.implausible;
+  facts.gripperOrArmFault =
+      sensed.gripper.status != DeviceStatus::Ok || sensed.arm.status != DeviceStatus::Ok;
+  facts.sensorSilent = counters_.staleTicks() > config_.staleTicks && inputs.time > 0.05;
+  facts.deadlineStreak = inputs.deadlineMissStreak >= inputs.deadlineMissLimit;
+  facts.nonFinite = counters_.nonFiniteTicks() > config_.staleTicks;
+  facts.noiseRefused = noiseCheck_.refusal() != NoiseRefusal::None;
+  return holdReasonFor(facts);
+}
 
-  // Estimate (SPEC §1–2): the finger offset is the gripper's measured opening. A rejected tick
-  // leaves the estimator as it was (the last estimate, marked invalid).
+// Estimate (SPEC §1–2): the finger offset is the gripper's measured opening. A rejected tick
+// leaves the estimator as it was (the last estimate, marked invalid). Whether the estimate is
+// trusted follows the fingertips, whatever the hold (an operator hold over a faulted fingertip
+// freezes the grip too), and whether the robot grasps the object by it.
+void RobotController::estimate(const SensedTick& sensed, ControllerTick& tick) noexcept {
   const Eigen::Matrix3d worldFromGrasp =
-      rejected ? lastWorldFromGrasp_ : Eigen::Matrix3d(arm.pose.linear());
-  core::GraspEstimate e;
-  if (rejected) {
-    e = estimator_->estimate();
-    e.valid = false;
+      sensed.rejected ? lastWorldFromGrasp_ : Eigen::Matrix3d(sensed.arm.pose.linear());
+  if (sensed.rejected) {
+    tick.estimate = estimator_->estimate();
+    tick.estimate.valid = false;
   } else {
     lastWorldFromGrasp_ = worldFromGrasp;
     core::GraspEstimatorParameters estimatorParameters = estimator_->parameters();
-    estimatorParameters.fingerOffset = gripper.width;
+    estimatorParameters.fingerOffset = sensed.gripper.width;
     estimator_->setParameters(estimatorParameters);
-    e = estimator_->step(sample.fingers[0], sample.fingers[1], worldFromGrasp, inputs.period);
+    tick.estimate = estimator_->step(sensed.sample.fingers[0], sensed.sample.fingers[1],
+                                     worldFromGrasp, tick.inputs.period);
   }
+  const core::GraspEstimate& e = tick.estimate;
+  const bool fingertipsFaulted = sensed.sample.status == DeviceStatus::Fault ||
+                                 sensed.sample.status == DeviceStatus::Disconnected;
+  estimateTrusted_ = e.valid && !sensed.implausible &&
+                     counters_.staleTicks() <= config_.staleTicks && sensed.finite &&
+                     !fingertipsFaulted && noiseCheck_.refusal() == NoiseRefusal::None;
+  tick.grasping = estimateTrusted_ && e.contacts >= 2 &&
+                  e.gripForce >= core::fsm::graspContactForce(parameters_.contactForceRatio,
+                                                              parameters_.closingGripForce);
 
-  core::fsm::FsmInputs in;
-  in.time = now;
-  in.period = inputs.period;
-  in.valid = !holding && e.valid && staleTicks_ <= config_.staleTicks && finite;
+  // The machine's inputs (fsm_types.hpp).
+  core::fsm::FsmInputs& in = tick.machineInputs;
+  in.time = tick.inputs.time;
+  in.period = tick.inputs.period;
+  in.valid =
+      !tick.holding && e.valid && counters_.staleTicks() <= config_.staleTicks && sensed.finite;
   core::fsm::copyEstimateInputs(e, in);
   in.gripForceReference = grip_.forceReference();
-  in.visionValid = inputs.servoAvailable;
-  in.servoTrajectoryEnded = inputs.servoTrajectoryEnded;
-  in.servoErrorNorm = inputs.servoErrorNorm;  // Init → Grasp: t ≥ t_f ∧ ‖e‖ < ε_v
-  in.completedMotionId = arm.completedMotionId;
-  in.retreatDirection = retreatDirection(worldFromGrasp);
+  in.visionValid = tick.inputs.servoAvailable;
+  in.servoTrajectoryEnded = tick.inputs.servoTrajectoryEnded;
+  in.servoErrorNorm = tick.inputs.servoErrorNorm;  // Init → Grasp: t ≥ t_f ∧ ‖e‖ < ε_v
+  in.completedMotionId = sensed.arm.completedMotionId;
+  in.retreatDirection = retreatFrom(worldFromGrasp);
   if (machine_ == MachineKind::R2RReceiver) {
     // Toward the centre of gravity along the object (the known new grasp configuration).
     const double distance = centreOfGravity_.norm();
@@ -349,161 +256,99 @@ const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& in
                               ? Eigen::Vector3d(worldFromGrasp * centreOfGravity_ / distance)
                               : Eigen::Vector3d::Zero();
   }
-  decision_ = stepMachine(in);
+}
+
+// Decide: the active machine steps (a fault tick of its own when the inputs are not valid); its
+// transition is an event.
+void RobotController::decide(const SensedTick& sensed, ControllerTick& tick,
+                             ControllerEvents& events) noexcept {
+  if (active_ != nullptr) {
+    decision_ = active_->step(tick.machineInputs);
+  } else {
+    decision_ = core::fsm::FsmOutput{};
+    decision_.grip.mode = core::GripMode::Hold;
+  }
+  tick.decision = decision_;
   if (decision_.transition) {
     RuntimeEvent event;
     event.kind = RuntimeEvent::Kind::Transition;
-    event.time = now;
+    event.time = tick.inputs.time;
     event.robot = static_cast<std::uint8_t>(index_);
     event.transition = *decision_.transition;
     events.add(event);
-    trackRegrasp(*decision_.transition, arm);
+    trackRegrasp(*decision_.transition, sensed.arm);
   }
+}
 
-  // Act: grip force reference (SPEC §3) and arm motion. A hold keeps the object (docs/safety.md):
-  // the reference never falls — a closing goes on at its light closing force and completes
-  // after the hold — and slip avoidance stays on while the fingertips are trusted; when they are
-  // not, the reference is frozen.
-  // Trusted: what the fingertips report, whatever the hold (an operator hold over a faulted
-  // fingertip freezes the grip too).
-  const bool estimateTrusted = e.valid && !implausible && staleTicks_ <= config_.staleTicks &&
-                               finite && sample.status != DeviceStatus::Fault &&
-                               sample.status != DeviceStatus::Disconnected &&
-                               noiseCheck_.refusal() == NoiseRefusal::None;
-  const bool grasping = estimateTrusted && e.contacts >= 2 &&
-                        e.gripForce >= core::fsm::graspContactForce(parameters_.contactForceRatio,
-                                                                    parameters_.closingGripForce);
-  const core::GripDirective directive =
-      holding ? core::GripDirective{core::GripMode::Hold, 0.0} : decision_.grip;
-  const core::GripCommand grip = grip_.step(directive,
-                                            {e.minGripForce, e.slipVelocity, e.freePivotForce,
-                                             holding ? estimateTrusted : in.valid, grasping},
-                                            inputs.period);
-  watchState(estimateTrusted && e.contacts >= 2, holding, e.gripForce, inputs.period, now, events);
+// Act: the grip force reference (SPEC §3) and the arm's motion, to the ports. A hold keeps the
+// object (docs/safety.md): the reference never falls — a closing goes on at its light closing
+// force and completes after the hold — and slip avoidance stays on while the fingertips are
+// trusted; when they are not, the reference is frozen.
+void RobotController::act(ControllerTick& tick, ControllerEvents& events) noexcept {
+  const core::GraspEstimate& e = tick.estimate;
+  tick.grip =
+      grip_.step(gripDirectiveFor(tick.holding, decision_),
+                 {e.minGripForce, e.slipVelocity, e.freePivotForce,
+                  tick.holding ? estimateTrusted_ : tick.machineInputs.valid, tick.grasping},
+                 tick.inputs.period);
+  watchState(estimateTrusted_ && e.contacts >= 2, tick.holding, e.gripForce, tick.inputs.period,
+             tick.inputs.time, events);
   drivers::GripperCommand gripperCommand;
   gripperCommand.kind =
-      grip.open ? drivers::GripperCommand::Kind::Open : drivers::GripperCommand::Kind::Force;
-  gripperCommand.forceReference = grip.forceReference;
+      tick.grip.open ? drivers::GripperCommand::Kind::Open : drivers::GripperCommand::Kind::Force;
+  gripperCommand.forceReference = tick.grip.forceReference;
   gripper_.command(gripperCommand);
+  arm_.command(armCommandFor(tick.holding, decision_, tick.inputs));
+}
 
-  drivers::ArmCommand armCommand;
-  if (!holding && !decision_.faultHold) {
-    if (decision_.arm.kind == core::fsm::ArmMotionKind::Servo && inputs.servoAvailable) {
-      armCommand.kind = drivers::ArmCommand::Kind::Twist;
-      armCommand.twist = inputs.servoTwist;
-    } else if (decision_.arm.kind == core::fsm::ArmMotionKind::Comply) {
-      armCommand.kind = drivers::ArmCommand::Kind::Twist;
-      armCommand.twist << decision_.arm.velocity, Eigen::Vector3d::Zero();
-    } else if (decision_.arm.isRelativeMotion()) {
-      armCommand.kind = drivers::ArmCommand::Kind::RelativeMotion;
-      armCommand.displacement = decision_.arm.displacement;
-      armCommand.duration = decision_.arm.duration;
-      armCommand.returnToStart = decision_.arm.returnToStart;
-      armCommand.motionId = decision_.arm.motionId;
-    }
+// Machine hand-over: after H2R the robot carries the object, then presents it (paper §4.2).
+// After the telemetry, so that this tick's row names the machine that ran in it (a replay steps
+// the machine a row names: R2H's first step is the next tick's, live and replayed). The robot
+// knows the giver has let go: H2R's Holding means it carries the whole load.
+void RobotController::handOverMachine(double time) noexcept {
+  if (machine_ != MachineKind::H2R || !config_.presentAfterReceiving || !h2r_.finished()) return;
+  if (holdingSince_ < 0.0) holdingSince_ = time;
+  if (time - holdingSince_ >= config_.carryPause) {
+    machine_ = MachineKind::R2H;
+    r2h_.reset();
+    active_ = machineOf(machine_);
   }
-  arm_.command(armCommand);
+}
 
-  // Telemetry of what the controller measured and decided.
-  for (int finger = 0; finger < 2; ++finger) {
-    for (int axis = 0; axis < 3; ++axis) {
-      out.wrench[finger][axis] = sample.fingers[finger].force[axis];
-      out.wrench[finger][axis + 3] = sample.fingers[finger].torque[axis];
-    }
-    const core::FingerEstimate& f = e.fingers[finger];
-    const core::ContactLimitSurface& ls = f.limitSurface;
-    out.fingerCor[finger] = ls.cor;
-    out.fingerNormalForce[finger] = f.load.normalForce;
-    out.fingerLoaded[finger] = ls.status == core::ContactStatus::Loaded;
-    out.fingerNormalisedForce[finger] =
-        ls.maxTangentialForce > 0.0 ? f.load.tangentialForce / ls.maxTangentialForce : 0.0;
-    out.fingerNormalisedTorque[finger] = ls.maxTorsion > 0.0 ? f.load.torsion / ls.maxTorsion : 0.0;
-    out.fingerMinGripForce[finger] = ls.minGripForce;
-    out.fingerInside[finger] = ls.inside;
-  }
-  out.initialVerticalForce = machine_ == MachineKind::R2H
-                                 ? r2h_.initialVerticalForce()
-                                 : std::numeric_limits<double>::quiet_NaN();
-  out.initialGripForce = machine_ == MachineKind::R2RGiver
-                             ? giver_.initialGripForce()
-                             : std::numeric_limits<double>::quiet_NaN();
-  out.sensorStamp = sample.stamp;
-  out.sensorSequence = sample.sequence;
-  out.sensorStatus = static_cast<std::uint8_t>(sample.status);
-  out.sampleFresh = staleTicks_ == 0 && finite && !rejected;
-  out.rejectedSample = static_cast<std::uint8_t>(fault.kind);
-  out.grasping = grasping;
-  out.gripForce = e.gripForce;
-  out.tangentialForce = e.tangentialForce;
-  out.torsion = e.fingers[0].load.torsion - e.fingers[1].load.torsion;
-  out.minGripForce = e.minGripForce;
-  out.slipVelocity = e.slipVelocity;
-  out.virtualSlipVelocity = e.virtualSlipVelocity;
-  out.virtualAngle = giver_.virtualAngle();
-  out.verticalForce = e.guardLoad.verticalForce;
-  out.pullForce = e.guardLoad.pullForce;
-  out.estimateValid = e.valid;
-  switch (machine_) {
-    case MachineKind::H2R:
-      out.fsmState = static_cast<std::uint8_t>(h2r_.state());
-      break;
-    case MachineKind::R2H:
-      out.fsmState = static_cast<std::uint8_t>(r2h_.state());
-      break;
-    case MachineKind::R2RGiver:
-      out.fsmState = static_cast<std::uint8_t>(giver_.state());
-      break;
-    case MachineKind::R2RReceiver:
-      out.fsmState = static_cast<std::uint8_t>(receiver_.state());
-      break;
-    case MachineKind::None:
-      out.fsmState = 0;
-      break;
-  }
-  out.machine = static_cast<std::uint8_t>(machine_);
-  out.holdReason = static_cast<std::uint8_t>(hold_);
-  out.guardNoise = noiseCheck_.guardNoise();
-  out.noiseRefusal = static_cast<std::uint8_t>(noiseCheck_.refusal());
-  out.gripMode = static_cast<std::uint8_t>(grip.mode);
-  out.armMotion = static_cast<std::uint8_t>(decision_.arm.kind);
-  out.servoEnabled = decision_.servoEnabled;
-  out.faultHold = decision_.faultHold || holding;
-  out.gripReference = grip.forceReference;
-  out.dynamicForce = grip.dynamicForce;
-  out.servoError = inputs.servoErrorNorm;
-  out.gripperWidth = gripper.width;
-  out.gripperMeasuredForce = gripper.measuredForce;
-  const Eigen::Quaterniond q(arm.pose.linear());
-  out.armPosition[0] = arm.pose.translation().x();
-  out.armPosition[1] = arm.pose.translation().y();
-  out.armPosition[2] = arm.pose.translation().z();
-  out.armOrientation[0] = q.w();
-  out.armOrientation[1] = q.x();
-  out.armOrientation[2] = q.y();
-  out.armOrientation[3] = q.z();
-  // The state machine's inputs, so that a replay can feed them again.
-  out.inputValid = in.valid;
-  out.visionValid = in.visionValid;
-  out.servoTrajectoryEnded = in.servoTrajectoryEnded;
-  out.armMotionId = decision_.arm.isRelativeMotion() ? decision_.arm.motionId : 0;
-  out.completedMotionId = in.completedMotionId;
-  for (int axis = 0; axis < 3; ++axis) {
-    out.retreatDirection[axis] = in.retreatDirection[axis];
-    out.regraspDirection[axis] = in.regraspDirection[axis];
-    out.presentDisplacement[axis] = in.presentDisplacement[axis];
-  }
+const core::fsm::FsmOutput& RobotController::step(const ControllerTickInputs& inputs,
+                                                  RobotTelemetry& out,
+                                                  ControllerEvents& events) noexcept {
+  ControllerTick tick;
+  tick.inputs = inputs;
+  const SensedTick sensed = sense();
+  setHold(watch(sensed, inputs), inputs.time, events);
+  tick.hold = hold_;
+  tick.holding = hold_ != HoldReason::None;
+  estimate(sensed, tick);
+  decide(sensed, tick, events);
+  act(tick, events);
 
-  // Machine hand-over: after H2R the robot carries the object, then presents it (paper §4.2).
-  // After the telemetry, so that this tick's row names the machine that ran in it (a replay steps
-  // the machine a row names: R2H's first step is the next tick's, live and replayed). The robot
-  // knows the giver has let go: H2R's Holding means it carries the whole load.
-  if (machine_ == MachineKind::H2R && config_.presentAfterReceiving && h2r_.finished()) {
-    if (holdingSince_ < 0.0) holdingSince_ = now;
-    if (now - holdingSince_ >= config_.carryPause) {
-      machine_ = MachineKind::R2H;
-      r2h_.reset();
-    }
-  }
+  // Publish: the whole tick into the telemetry (robot_telemetry_fields.def).
+  tick.sample = sensed.sample;
+  tick.gripper = sensed.gripper;
+  tick.arm = sensed.arm;
+  tick.armRotation = Eigen::Quaterniond(sensed.arm.pose.linear());
+  tick.sampleFault = sensed.fault;
+  tick.sampleFresh = counters_.staleTicks() == 0 && sensed.finite && !sensed.rejected;
+  tick.guardNoise = noiseCheck_.guardNoise();
+  tick.noiseRefusal = noiseCheck_.refusal();
+  tick.machine = static_cast<std::uint8_t>(machine_);
+  tick.machineState = active_ != nullptr ? active_->stateValue() : 0;
+  tick.virtualAngle = giver_.virtualAngle();
+  tick.initialVerticalForce = machine_ == MachineKind::R2H
+                                  ? r2h_.initialVerticalForce()
+                                  : std::numeric_limits<double>::quiet_NaN();
+  tick.initialGripForce = machine_ == MachineKind::R2RGiver
+                              ? giver_.initialGripForce()
+                              : std::numeric_limits<double>::quiet_NaN();
+  publishTelemetry(tick, out);
+
+  handOverMachine(inputs.time);
   return decision_;
 }
 

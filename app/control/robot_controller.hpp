@@ -1,10 +1,10 @@
-// One robot's handover controller on its device ports (DESIGN.md "One tick", steps 1–4): reads the
-// fingertip sensors, the gripper and the arm; watches them (the safe hold); estimates (limit
-// surface, load, slip); steps its state machine; turns the grip directive into a force reference
-// and the arm directive into an arm command; writes what it measured and decided into the tick's
-// telemetry. It sees only drivers/ports and the clock the caller passes: the same code runs on
-// the simulated world (app/task/sim_handover_task.hpp), on a hardware rig and, fed from recorded
-// rows, in a replay. It never reads a world's truth.
+// One robot's handover controller on its device ports, one tick in six stages
+// (app/control/controller_stages.hpp, docs/architecture.md "One tick"): sense (read the
+// fingertips, the gripper and the arm, check the samples), watch (the safe hold), estimate (limit
+// surface, load, slip), decide (the active state machine), act (grip reference and arm command to
+// the ports), publish (the tick's telemetry). It sees only drivers/ports and the clock the caller
+// passes: the same code runs on the simulated world (app/task/sim_handover_task.hpp), on a
+// hardware rig and, fed from recorded rows, in a replay. It never reads a world's truth.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "app/control/controller_stages.hpp"
 #include "app/runtime/machine_kind.hpp"
 #include "app/runtime/tick_task.hpp"
 #include "core/contact/limit_surface.hpp"
@@ -50,35 +51,6 @@ struct RobotControllerConfig {
   drivers::SampleLimits sampleLimits = drivers::sampleLimitsForGripper(80.0);
 };
 
-// What the caller adds to the ports each tick: the loop's health, the operator, and the servo's
-// newest camera output already turned into an end-effector twist (the vision stage's work).
-struct ControllerTickInputs {
-  double time = 0.0;  // s, the source's clock
-  double period = 0.002;
-  int deadlineMissStreak = 0;
-  int deadlineMissLimit = 5;
-  bool operatorHold = false;
-  bool emergencyStop = false;
-  // The servo (a robot that servos by camera): a fresh output that did not lose the object.
-  bool servoAvailable = false;
-  drivers::Vector6d servoTwist = drivers::Vector6d::Zero();  // world frame, for the arm
-  double servoErrorNorm = 0.0;
-  bool servoTrajectoryEnded = false;
-
-  // A task's tick: its clock, the worker's loop health and the operator (no servo output yet).
-  static ControllerTickInputs of(double time, const TickContext& context,
-                                 const OperatorState& operatorState) noexcept {
-    ControllerTickInputs inputs;
-    inputs.time = time;
-    inputs.period = context.period;
-    inputs.deadlineMissStreak = context.deadlineMissStreak;
-    inputs.deadlineMissLimit = context.deadlineMissLimit;
-    inputs.operatorHold = operatorState.hold;
-    inputs.emergencyStop = operatorState.emergencyStop;
-    return inputs;
-  }
-};
-
 // The events of one tick (a hold entered or cleared, a transition, a state overdue), for the task
 // to publish.
 struct ControllerEvents {
@@ -106,8 +78,8 @@ class RobotController {
   const core::ControlParameters& parameters() const { return parameters_; }
   HoldReason holdReason() const { return hold_; }
   // Samples the port checks rejected so far, and the last one's fault.
-  std::uint64_t rejectedSamples() const { return rejectedSamples_; }
-  const drivers::SampleFault& lastSampleFault() const { return lastSampleFault_; }
+  std::uint64_t rejectedSamples() const { return portChecks_.rejectedSamples(); }
+  const drivers::SampleFault& lastSampleFault() const { return portChecks_.lastFault(); }
   const core::GraspEstimator& estimator() const { return *estimator_; }
   const core::GripController& gripController() const { return grip_; }
   const core::ForceNoiseCheck& noiseCheck() const { return noiseCheck_; }
@@ -130,10 +102,17 @@ class RobotController {
   bool stateWasOverdue() const noexcept { return overdueEver_; }
 
  private:
-  core::fsm::FsmOutput stepMachine(const core::fsm::FsmInputs& inputs) noexcept;
-  std::uint8_t machineState() const noexcept;
-  // The state's name when it waits on the robot's own action (see longestWaitInState), or null.
-  const char* waitingStateName() const noexcept;
+  // The stages of step() (controller_stages.hpp).
+  SensedTick sense() noexcept;
+  HoldReason watch(const SensedTick& sensed, const ControllerTickInputs& inputs) noexcept;
+  void estimate(const SensedTick& sensed, ControllerTick& tick) noexcept;
+  void decide(const SensedTick& sensed, ControllerTick& tick, ControllerEvents& events) noexcept;
+  void act(ControllerTick& tick, ControllerEvents& events) noexcept;
+  void handOverMachine(double time) noexcept;
+
+  // The machine of a kind (nullptr for None), and the one running.
+  core::fsm::HandoverMachine* machineOf(MachineKind kind) noexcept;
+  const core::fsm::HandoverMachine* active() const noexcept { return active_; }
   void watchState(bool inContact, bool holding, double gripForce, double period, double time,
                   ControllerEvents& events) noexcept;
   void setHold(HoldReason reason, double time, ControllerEvents& events) noexcept;
@@ -154,21 +133,14 @@ class RobotController {
   core::fsm::R2hFsm r2h_;
   core::fsm::R2rGiverFsm giver_;
   core::fsm::R2rReceiverFsm receiver_;
+  core::fsm::HandoverMachine* active_ = nullptr;  // machineOf(machine_)
   core::ForceNoiseCheck noiseCheck_;  // SPEC §6 live: a refusal holds the robot (ForceNoise)
   core::fsm::FsmOutput decision_;
-  std::uint32_t lastSequence_ = 0;
-  int staleTicks_ = 0;
-  int nonFiniteTicks_ = 0;
+  PortChecks portChecks_;
+  WatchdogCounters counters_;
   HoldReason hold_ = HoldReason::None;
-  // The port checks (drivers/ports/sample_check.hpp): the last stamps accepted, the last fault,
-  // plausible ticks since it, and the arm orientation of the last accepted sample.
-  double lastFingertipStamp_ = -std::numeric_limits<double>::infinity();
-  double lastGripperStamp_ = -std::numeric_limits<double>::infinity();
-  double lastArmStamp_ = -std::numeric_limits<double>::infinity();
-  drivers::SampleFault lastSampleFault_;
-  int plausibleTicks_ = 1 << 20;
-  std::uint64_t rejectedSamples_ = 0;
-  Eigen::Matrix3d lastWorldFromGrasp_ = Eigen::Matrix3d::Identity();
+  bool estimateTrusted_ = false;  // this tick's: the fingertips can be believed
+  Eigen::Matrix3d lastWorldFromGrasp_ = Eigen::Matrix3d::Identity();  // of the last accepted tick
   double holdingSince_ = -1.0;
   // The state watch (longestWaitInState): the state being timed, its time in contact.
   std::uint8_t watchedMachine_ = 0, watchedState_ = 0xff;

@@ -52,7 +52,7 @@ double CueGripFloor::update(double carriedLoad, bool moving, double period,
 
 H2rFsm::H2rFsm(const ControlParameters& parameters) : parameters_(parameters) {}
 
-void H2rFsm::reset() {
+void H2rFsm::reset() noexcept {
   state_ = H2rState::Init;
   moveBack_.clear();
   settle_.reset();

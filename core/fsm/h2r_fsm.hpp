@@ -6,6 +6,7 @@
 
 #include "core/fsm/fsm_support.hpp"
 #include "core/fsm/fsm_types.hpp"
+#include "core/fsm/handover_machine.hpp"
 #include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
@@ -42,22 +43,36 @@ class CueGripFloor {
   detail::SettleTimer rise_;  // −f_z^w over baseLoad_ by Δ_h, held for the contact confirm time
 };
 
-class H2rFsm {
+class H2rFsm final : public HandoverMachine {
  public:
   static constexpr const char* kMachineName = "H2R";
 
   explicit H2rFsm(const ControlParameters& parameters = {});
 
   // New thresholds take effect at the next step() (the runtime swaps snapshots between ticks).
-  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setParameters(const ControlParameters& parameters) noexcept override {
+    parameters_ = parameters;
+  }
   const ControlParameters& parameters() const { return parameters_; }
 
-  void reset();
+  void reset() noexcept override;
   // One tick: guards on the tick's estimates, then the directive of the (possibly new) state.
-  FsmOutput step(const FsmInputs& in) noexcept;
+  FsmOutput step(const FsmInputs& in) noexcept override;
 
   H2rState state() const { return state_; }
-  bool finished() const { return state_ == H2rState::Holding; }
+  bool finished() const noexcept override { return state_ == H2rState::Holding; }
+  const char* machineName() const noexcept override { return kMachineName; }
+  std::uint8_t stateValue() const noexcept override { return static_cast<std::uint8_t>(state_); }
+  bool cameraServoing() const noexcept override {
+    return state_ == H2rState::Init || state_ == H2rState::Grasp;
+  }
+  bool closing() const noexcept override { return state_ == H2rState::Grasp; }
+  const char* waitingStateName() const noexcept override {
+    return state_ == H2rState::Grasp      ? "H2R Grasp"
+           : state_ == H2rState::MoveBack ? "H2R MoveBack"
+                                          : nullptr;
+  }
+
   std::uint32_t moveBackMotionId() const { return moveBack_.activeId(); }
 
  private:

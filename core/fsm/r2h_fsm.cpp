@@ -27,7 +27,7 @@ const char* stateName(R2hState state) {
 R2hFsm::R2hFsm(const ControlParameters& parameters)
     : parameters_(parameters), initialVerticalForce_(std::numeric_limits<double>::quiet_NaN()) {}
 
-void R2hFsm::reset() {
+void R2hFsm::reset() noexcept {
   state_ = R2hState::Init;
   initPhase_ = R2hInitPhase::Pivoting;
   phaseTime_ = 0.0;

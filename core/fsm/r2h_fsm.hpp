@@ -6,6 +6,7 @@
 
 #include "core/fsm/fsm_support.hpp"
 #include "core/fsm/fsm_types.hpp"
+#include "core/fsm/handover_machine.hpp"
 #include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
@@ -26,21 +27,26 @@ enum class R2hInitPhase : std::uint8_t {
 
 const char* stateName(R2hState state);
 
-class R2hFsm {
+class R2hFsm final : public HandoverMachine {
  public:
   static constexpr const char* kMachineName = "R2H";
 
   explicit R2hFsm(const ControlParameters& parameters = {});
 
-  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setParameters(const ControlParameters& parameters) noexcept override {
+    parameters_ = parameters;
+  }
   const ControlParameters& parameters() const { return parameters_; }
 
-  void reset();
-  FsmOutput step(const FsmInputs& in) noexcept;
+  void reset() noexcept override;
+  FsmOutput step(const FsmInputs& in) noexcept override;
 
   R2hState state() const { return state_; }
   R2hInitPhase initPhase() const { return initPhase_; }
-  bool finished() const { return state_ == R2hState::End; }
+  bool finished() const noexcept override { return state_ == R2hState::End; }
+  const char* machineName() const noexcept override { return kMachineName; }
+  std::uint8_t stateValue() const noexcept override { return static_cast<std::uint8_t>(state_); }
+
   // f_z,i^w captured at the end of Init (N, negative); NaN before.
   double initialVerticalForce() const { return initialVerticalForce_; }
   // The longest Init phase since reset (s) and whether it was Pivoting, and how often Weighing

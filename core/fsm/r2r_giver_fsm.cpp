@@ -26,7 +26,7 @@ const char* stateName(R2rGiverState state) {
 R2rGiverFsm::R2rGiverFsm(const ControlParameters& parameters)
     : parameters_(parameters), initialGripForce_(std::numeric_limits<double>::quiet_NaN()) {}
 
-void R2rGiverFsm::reset() {
+void R2rGiverFsm::reset() noexcept {
   state_ = R2rGiverState::Init;
   initPhase_ = R2rGiverInitPhase::Settling;
   waitPhase_ = R2rGiverWaitPhase::Ready;

@@ -10,6 +10,7 @@
 #include "core/estimation/slip_observer.hpp"
 #include "core/fsm/fsm_support.hpp"
 #include "core/fsm/fsm_types.hpp"
+#include "core/fsm/handover_machine.hpp"
 #include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
@@ -44,23 +45,28 @@ const char* stateName(R2rGiverState state);
 
 // ϑ_g is integrated here from FsmInputs::virtualSlipVelocity (ω_g) with core::SlipAngleIntegrator,
 // on the good ticks of Release only, and reset when Release is entered.
-class R2rGiverFsm {
+class R2rGiverFsm final : public HandoverMachine {
  public:
   static constexpr const char* kMachineName = "R2R giver";
 
   explicit R2rGiverFsm(const ControlParameters& parameters = {});
 
-  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setParameters(const ControlParameters& parameters) noexcept override {
+    parameters_ = parameters;
+  }
   const ControlParameters& parameters() const { return parameters_; }
 
-  void reset();
-  FsmOutput step(const FsmInputs& in) noexcept;
+  void reset() noexcept override;
+  FsmOutput step(const FsmInputs& in) noexcept override;
 
   R2rGiverState state() const { return state_; }
   R2rGiverInitPhase initPhase() const { return initPhase_; }
   R2rGiverReleasePhase releasePhase() const { return releasePhase_; }
   R2rGiverWaitPhase waitPhase() const { return waitPhase_; }
-  bool finished() const { return state_ == R2rGiverState::End; }
+  bool finished() const noexcept override { return state_ == R2rGiverState::End; }
+  const char* machineName() const noexcept override { return kMachineName; }
+  std::uint8_t stateValue() const noexcept override { return static_cast<std::uint8_t>(state_); }
+
   // f_n,i (N): the grip when Release was last entered; NaN before the first Release.
   double initialGripForce() const { return initialGripForce_; }
   double virtualAngle() const { return virtualAngle_.angle(); }  // ϑ_g (rad)

@@ -25,7 +25,7 @@ const char* stateName(R2rReceiverState state) {
 
 R2rReceiverFsm::R2rReceiverFsm(const ControlParameters& parameters) : parameters_(parameters) {}
 
-void R2rReceiverFsm::reset() {
+void R2rReceiverFsm::reset() noexcept {
   state_ = R2rReceiverState::Init;
   enterInitPhase(R2rReceiverInitPhase::Servoing);
   regrasps_ = 0;

@@ -7,6 +7,7 @@
 
 #include "core/fsm/fsm_support.hpp"
 #include "core/fsm/fsm_types.hpp"
+#include "core/fsm/handover_machine.hpp"
 #include "core/params/control_parameters.hpp"
 
 namespace handover::core::fsm {
@@ -31,21 +32,36 @@ const char* stateName(R2rReceiverState state);
 
 // After Regrasp, Init restarts at Unloading (the fingers already hold the object at the new place;
 // the slide leaves a preload of about μ·f_n between the grasps).
-class R2rReceiverFsm {
+class R2rReceiverFsm final : public HandoverMachine {
  public:
   static constexpr const char* kMachineName = "R2R receiver";
 
   explicit R2rReceiverFsm(const ControlParameters& parameters = {});
 
-  void setParameters(const ControlParameters& parameters) { parameters_ = parameters; }
+  void setParameters(const ControlParameters& parameters) noexcept override {
+    parameters_ = parameters;
+  }
   const ControlParameters& parameters() const { return parameters_; }
 
-  void reset();
-  FsmOutput step(const FsmInputs& in) noexcept;
+  void reset() noexcept override;
+  FsmOutput step(const FsmInputs& in) noexcept override;
 
   R2rReceiverState state() const { return state_; }
   R2rReceiverInitPhase initPhase() const { return initPhase_; }
-  bool finished() const { return state_ == R2rReceiverState::End; }
+  bool finished() const noexcept override { return state_ == R2rReceiverState::End; }
+  const char* machineName() const noexcept override { return kMachineName; }
+  std::uint8_t stateValue() const noexcept override { return static_cast<std::uint8_t>(state_); }
+  bool cameraServoing() const noexcept override {
+    return state_ == R2rReceiverState::Init && (initPhase_ == R2rReceiverInitPhase::Servoing ||
+                                                initPhase_ == R2rReceiverInitPhase::Closing);
+  }
+  bool closing() const noexcept override {
+    return state_ == R2rReceiverState::Init && initPhase_ == R2rReceiverInitPhase::Closing;
+  }
+  const char* waitingStateName() const noexcept override {
+    return closing() ? "R2R receiver Init (closing)" : nullptr;
+  }
+
   int regrasps() const { return regrasps_; }
   std::uint32_t activeMotionId() const { return motionTracker_.activeId(); }
 
