@@ -22,14 +22,10 @@ class LockstepLoop {
   TickContext& context() noexcept { return context_; }
   const TelemetryRecord& record() const noexcept { return record_; }
 
-  // One tick alone — what the real-time worker runs — with the record's header filled as the
-  // worker fills it (Worker::runTick) before the task fills the rest.
+  // One tick alone: the worker's own tick function (runTaskTick), so that a lockstep run here and
+  // in the worker write the same records.
   const TelemetryRecord& tick() noexcept {
-    record_ = TelemetryRecord{};
-    record_.tick = context_.tick;
-    record_.time = task_.time();
-    record_.period = context_.measuredPeriod;
-    task_.tick(context_, record_);
+    runTaskTick(task_, context_, 0, false, record_);
     return record_;
   }
   // The work a lockstep driver does between two ticks (TickTask::betweenTicks: may allocate).

@@ -1,7 +1,19 @@
-// Names of the safe-hold reasons and what each does with the grip.
+// The one tick function of the loops; the names of the safe-hold reasons and what each does
+// with the grip.
 #include "app/runtime/tick_task.hpp"
 
 namespace handover::app {
+
+void runTaskTick(TickTask& task, const TickContext& context, std::uint32_t parameterVersion,
+                 bool overrun, TelemetryRecord& record) noexcept {
+  record = TelemetryRecord{};
+  record.tick = context.tick;
+  record.time = task.time();
+  record.parameterVersion = parameterVersion;
+  record.period = context.measuredPeriod;
+  record.overrun = overrun;
+  task.tick(context, record);
+}
 
 const char* holdReasonName(HoldReason reason) {
   switch (reason) {

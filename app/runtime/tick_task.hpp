@@ -106,6 +106,14 @@ struct TickContext {
 
 // Implementations must not allocate, lock, block, throw or do I/O in tick(), adopt() or
 // command(). Events go to the sink the worker provides.
+class TickTask;
+
+// The one tick of every loop — the real-time worker, its lockstep mode and the lockstep loop of
+// the headless runner, the tests and the benchmarks: the record's header as the loop knows it
+// (tick, the task's time, the parameter version, the measured period, late or not), then the
+// task's tick, which fills the rest. The same context and task give the same record.
+void runTaskTick(TickTask& task, const TickContext& context, std::uint32_t parameterVersion,
+                 bool overrun, TelemetryRecord& record) noexcept;
 class TickTask {
  public:
   virtual ~TickTask() = default;

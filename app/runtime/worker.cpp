@@ -384,13 +384,7 @@ void Worker::runTick(std::int64_t startNs, bool late, double measuredPeriod) noe
   context.deadlineMissStreak = streak_;
   context.deadlineMissLimit = options_.deadlineMissLimit;
 
-  record_ = TelemetryRecord{};
-  record_.tick = current_.ticks;
-  record_.time = task_.time();
-  record_.parameterVersion = parameterVersion_;
-  record_.period = measuredPeriod;
-  record_.overrun = late;
-  task_.tick(context, record_);
+  runTaskTick(task_, context, parameterVersion_, late, record_);
   record_.execution = static_cast<double>(monotonicNow() - startNs) * 1e-9;
   for (auto& ring : telemetry_) ring->push(record_);
 

@@ -68,7 +68,7 @@ handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handov
 add_dependencies(test_vision_wiring handover_object_targets)
 
 # The window's live run: lockstep speeds, the owner's ring, finish() and its recording.
-handover_add_gtest(test_live_run SOURCES test_live_run.cpp LIBS handover_session)
+handover_add_gtest(test_live_run SOURCES test_live_run.cpp LIBS handover_session handover_headless)
 add_dependencies(test_live_run handover_object_targets)
 
 # Studies on the simulated world: a two-point grid in one process and in three shards, their

@@ -6,10 +6,13 @@
 #include <QDir>
 #include <QTemporaryDir>
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <thread>
 #include <vector>
 
+#include "app/headless/headless_runner.hpp"
+#include "app/headless/recording_observer.hpp"
 #include "app/recording/recording_reader.hpp"
 #include "app/session/live_run.hpp"
 #include "scenario_runner_support.hpp"
@@ -67,6 +70,54 @@ TEST(LiveRun, UnpacedRunToItsEndRecordsEveryTickTheOwnerSaw) {
   ASSERT_EQ(recording.records.size(), records.size());
   EXPECT_EQ(recording.records.back().time, records.back().time);
   EXPECT_EQ(recording.records.back().robots[0].gripForce, records.back().robots[0].gripForce);
+}
+
+// The window's lockstep run (the worker's loop in LoopMode::Lockstep, camera between ticks) and
+// the headless run of the same scenario and seed run the one tick function and write the same
+// recording, row for row and column for column (but the tick's wall-clock execution time).
+TEST(LiveRun, ALockstepRunInTheWindowRecordsWhatTheHeadlessRunRecords) {
+  drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
+  spec.duration = 9.0;  // servo, grasp and move back: the camera and the controller at work
+  const core::ControlParameters parameters = testing::defaultParameters();
+  QTemporaryDir folder;
+  LiveRunOptions options;
+  options.speed = RunSpeed::AsFastAsPossible;
+  options.recordPath = QDir(folder.path()).filePath(QStringLiteral("window.csv"));
+  options.cameraSnapshots = false;
+  {
+    LiveRun run(spec, parameters, curves(), options);
+    run.start();
+    std::vector<TelemetryRecord> records;
+    drainUntil(run, records,
+               [&](const auto&) { return run.workerFinished() && run.telemetry().size() == 0; });
+    ASSERT_TRUE(run.workerFinished());
+    EXPECT_FALSE(run.finish(true).has_value());
+  }
+  const QString headless = QDir(folder.path()).filePath(QStringLiteral("headless.csv"));
+  {
+    RecordingObserver observer(headless, QStringLiteral("h2r_r2h_object_A.json"));
+    runScenarioOnce(spec, parameters, curves(), &observer);
+  }
+  const Recording window = readRecording(options.recordPath);
+  const Recording batch = readRecording(headless);
+  ASSERT_GT(batch.records.size(), 4000u);
+  ASSERT_EQ(window.records.size(), batch.records.size());
+  const std::vector<TelemetryColumn> columns = telemetryColumns(spec.robots.size() > 1 ? 2 : 1);
+  int differing = 0;
+  for (std::size_t row = 0; row < batch.records.size(); ++row) {
+    for (const TelemetryColumn& column : columns) {
+      if (column.name == "loop_execution") continue;  // the wall clock
+      const int robot = column.robot < 0 ? 0 : column.robot;
+      const double a = column.read(window.records[row], robot);
+      const double b = column.read(batch.records[row], robot);
+      if (a == b || (std::isnan(a) && std::isnan(b))) continue;
+      if (differing++ < 3) {
+        ADD_FAILURE() << "row " << row << " " << column.name << ": window " << a << ", headless "
+                      << b;
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 TEST(LiveRun, FinishMidRunHoldsTheObjectFirstAndCompletesTheRecording) {
