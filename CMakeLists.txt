@@ -91,6 +91,12 @@ if(HANDOVER_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The controller and the hardware rig stand without the simulated world and its camera renderer.
+include(cmake/link_checks.cmake)
+handover_forbid_links(handover_controller handover_sim handover_sim_camera)
+handover_forbid_links(handover_hardware handover_sim handover_sim_camera)
+handover_forbid_links(handover_recording handover_sim handover_sim_camera)
+
 # Unity build (HANDOVER_UNITY_BUILD): every target is declared by now.
 handover_targets_below("${CMAKE_SOURCE_DIR}" handover_all_targets)
 handover_unity_build(${handover_all_targets})

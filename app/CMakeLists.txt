@@ -1,31 +1,53 @@
-# handover_app: configuration loading, task controller with its simulated camera stage (vision/),
-# runtime and headless runner; handover-studio: main().
+# The application's libraries, each only on what it needs (docs/architecture.md "Libraries"):
+#   handover_controller    one robot's controller on the device ports (app/control), the tick's
+#                          contract and telemetry (app/runtime): no simulator, no camera renderer
+#   handover_config        the JSON loaders (parameters, objects) and operator scripts
+#   handover_camera_servo  the eye-in-hand servo on a camera port: mount, twist, vision thread
+#   handover_app           the simulated world's task: scenarios, the simulated camera's stage
 find_package(Threads REQUIRED)
-add_library(handover_app STATIC
-  config/json_fields.cpp
-  config/parameter_schema.cpp
-  config/object_database.cpp
-  config/scenario_file.cpp
-  config/scenario_catalog.cpp
+add_library(handover_controller STATIC
   control/controller_stages.cpp
   control/robot_controller.cpp
-  core_demo.cpp
   runtime/telemetry.cpp
   runtime/tick_task.cpp
   runtime/machine_kind.cpp
+)
+target_include_directories(handover_controller PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(handover_controller PUBLIC handover_core handover_fsm handover_drivers
+  PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_controller)
+
+add_library(handover_config STATIC
+  config/json_fields.cpp
+  config/parameter_schema.cpp
+  config/object_database.cpp
   session/operator_script.cpp
-  task/sim_handover_task.cpp
+)
+target_link_libraries(handover_config PUBLIC handover_controller Qt6::Core PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_config)
+
+add_library(handover_camera_servo STATIC
+  vision/camera_mount.cpp
   vision/camera_servo.cpp
   vision/camera_snapshot.cpp
+  vision/port_vision_thread.cpp
+)
+target_link_libraries(handover_camera_servo PUBLIC handover_controller handover_vision
+  Threads::Threads PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_camera_servo)
+
+add_library(handover_app STATIC
+  config/scenario_file.cpp
+  config/scenario_catalog.cpp
+  core_demo.cpp
+  task/sim_handover_task.cpp
   vision/eye_in_hand.cpp
   vision/object_targets.cpp
-  vision/port_vision_thread.cpp
   vision/sim_vision_stage.cpp
   vision/vision_thread.cpp
 )
-target_include_directories(handover_app PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(handover_app PUBLIC handover_core handover_fsm handover_drivers handover_sim
-  handover_sim_camera Qt6::Core Threads::Threads PRIVATE handover_warnings)
+target_link_libraries(handover_app PUBLIC handover_controller handover_config handover_camera_servo
+  handover_sim handover_sim_camera Qt6::Core Threads::Threads PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_app)
 # The build's folders (resources, target images; app/build_folders.hpp): the one generated source
 # that holds this checkout's absolute paths, in a library of its own, so that every other
@@ -72,8 +94,9 @@ add_library(handover_hardware STATIC
   hardware/hardware_rig.cpp
   hardware/hardware_command.cpp
 )
-target_link_libraries(handover_hardware PUBLIC handover_app handover_recording handover_runtime
-  handover_wsg handover_suntouch handover_camera PRIVATE handover_warnings)
+target_link_libraries(handover_hardware PUBLIC handover_controller handover_config
+  handover_camera_servo handover_recording handover_runtime handover_wsg handover_suntouch
+  handover_camera handover_virtual_arm handover_build_folders PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_hardware)
 
 add_executable(handover-studio main.cpp)

@@ -47,6 +47,7 @@ endif()
 # The libraries below which a target needs no Qt (core, drivers, test support without Qt).
 set(HANDOVER_CORE_LEVEL_LIBRARIES handover_core handover_fsm handover_vision handover_drivers
   handover_sim handover_sim_camera handover_wsg handover_suntouch handover_camera
+  handover_virtual_arm handover_controller handover_runtime handover_camera_servo
   handover_allocation_counter benchmark::benchmark)
 
 # handover_use_precompiled_headers(TARGET [LEVEL core|app]): TARGET reuses its level's set (tests:

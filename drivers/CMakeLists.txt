@@ -9,6 +9,7 @@ target_include_directories(handover_drivers PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_drivers PUBLIC handover_core handover_visp PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_drivers)
 
+add_subdirectory(virtual_arm)
 add_subdirectory(sim)
 add_subdirectory(sim_camera)
 add_subdirectory(wsg)

@@ -3,8 +3,8 @@
 
 #include <thread>
 
+#include "app/vision/camera_mount.hpp"
 #include "app/vision/camera_servo.hpp"
-#include "app/vision/eye_in_hand.hpp"
 #include "drivers/camera/frame_folder.hpp"
 #include "drivers/camera/image_conversion.hpp"
 #include "drivers/camera/uvc_rgbd_camera.hpp"
@@ -114,10 +114,10 @@ HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
     robot.fingertips =
         std::make_unique<drivers::suntouch::SunTouchFingertips>(fingertips, calibrations);
 
-    drivers::sim::PlanarPose start;
-    start.position = drivers::sim::Vector2(spec.arm.position[0], spec.arm.position[1]);
+    core::PlanarPose start;
+    start.position = core::Vector2(spec.arm.position[0], spec.arm.position[1]);
     start.angle = spec.arm.angle;
-    robot.arm = std::make_unique<drivers::sim::ArmModel>(drivers::sim::ArmModelParameters{}, start);
+    robot.arm = std::make_unique<drivers::VirtualArm>(drivers::VirtualArmParameters{}, start);
 
     robot.controller = std::make_unique<RobotController>(
         index, curves, parameters, rigControllerConfig(profile, index), *robot.fingertips,

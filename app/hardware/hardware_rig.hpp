@@ -19,9 +19,9 @@
 #include "app/recording/recording_format.hpp"
 #include "app/runtime/tick_task.hpp"
 #include "app/vision/port_vision_thread.hpp"
-#include "drivers/sim/arm_model.hpp"
 #include "drivers/sim/scenario_spec.hpp"
 #include "drivers/suntouch/suntouch_fingertips.hpp"
+#include "drivers/virtual_arm/virtual_arm.hpp"
 #include "drivers/wsg/wsg_gripper.hpp"
 
 namespace handover::app {
@@ -79,7 +79,7 @@ class HardwareRigTask : public TickTask {
     long biasFrames = 0;  // frames a fingertip reads before its bias is taken (discard + average)
     std::unique_ptr<drivers::wsg::WsgGripper> gripper;
     std::unique_ptr<drivers::suntouch::SunTouchFingertips> fingertips;
-    std::unique_ptr<drivers::sim::ArmModel> arm;
+    std::unique_ptr<drivers::VirtualArm> arm;
     std::unique_ptr<RobotController> controller;
     // robots[0]'s eye-in-hand camera when it servos (H2R, R2R receiver): opened by connect().
     std::string cameraName;

@@ -10,6 +10,6 @@ add_library(handover_recording STATIC
 )
 target_include_directories(handover_recording PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(handover_recording PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
-target_link_libraries(handover_recording PUBLIC handover_app handover_fsm handover_camera Qt6::Core
+target_link_libraries(handover_recording PUBLIC handover_controller handover_config handover_camera Qt6::Core
   PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_recording)

@@ -5,5 +5,6 @@ add_library(handover_runtime STATIC
   loop_statistics.cpp
   worker.cpp
 )
-target_link_libraries(handover_runtime PUBLIC handover_app Threads::Threads PRIVATE handover_warnings)
+target_link_libraries(handover_runtime PUBLIC handover_controller Threads::Threads
+  PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_runtime)

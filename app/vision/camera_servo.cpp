@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "app/vision/eye_in_hand.hpp"
-#include "drivers/sim/planar.hpp"
+#include "app/vision/camera_mount.hpp"
+#include "core/geometry/planar.hpp"
 
 namespace handover::app {
 
@@ -24,7 +24,7 @@ core::VisionPipelineConfig cameraServoPipelineConfig(const core::ControlParamete
 }
 
 double planarAngleOf(const Eigen::Isometry3d& armPose) noexcept {
-  const Eigen::Matrix3d r = drivers::sim::worldFromPlane().transpose() * armPose.linear();
+  const Eigen::Matrix3d r = core::worldFromPlane().transpose() * armPose.linear();
   return std::atan2(r(1, 0), r(0, 0));
 }
 
@@ -37,11 +37,11 @@ void applyCameraServo(const core::VisionOutput& vision, double now, double stale
   inputs.servoErrorNorm = vision.errorNorm;
   inputs.servoTrajectoryEnded = vision.trajectoryEnded;
   if (inputs.servoAvailable) {
-    const drivers::sim::PlanarTwist twist =
+    const core::PlanarTwist twist =
         gripperTwistFromCamera(vision.twist, planarAngleOf(armPose), gripperFromCamera);
-    inputs.servoTwist << drivers::sim::worldFromPlane() *
+    inputs.servoTwist << core::worldFromPlane() *
                              Eigen::Vector3d(twist.linear.x(), twist.linear.y(), 0.0),
-        drivers::sim::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, twist.angular);
+        core::worldFromPlane() * Eigen::Vector3d(0.0, 0.0, twist.angular);
   }
   out.visionFrames = vision.frameCount;
   out.visionStamp = vision.stamp;

@@ -5,10 +5,9 @@ add_library(handover_sim STATIC
   contact_patch.cpp
   grasp_plant.cpp
   gripper_model.cpp
-  arm_model.cpp
   fingertip_sensor_model.cpp
   human_partner.cpp
   sim_world.cpp
 )
-target_link_libraries(handover_sim PUBLIC handover_drivers PRIVATE handover_warnings)
+target_link_libraries(handover_sim PUBLIC handover_drivers handover_virtual_arm PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_sim)

@@ -1,49 +1,13 @@
-// The simulated arm: a kinematic end effector in the plane with velocity and acceleration limits
-// and a first-order lag, following a commanded twist or a short relative motion (haptic cue,
-// move back, regrasp). Its motion loads the object through the contacts. Implements the ArmPort.
+// The simulated world's arm: the virtual arm (drivers/virtual_arm), whose motion loads the object
+// through the contacts.
 #pragma once
 
-#include "drivers/ports/arm_port.hpp"
 #include "drivers/sim/planar.hpp"
+#include "drivers/virtual_arm/virtual_arm.hpp"
 
 namespace handover::drivers::sim {
 
-struct ArmModelParameters {
-  double lagTimeConstant = 0.03;         // s
-  double maxLinearSpeed = 0.5;           // m/s
-  double maxAngularSpeed = 1.5;          // rad/s
-  double maxLinearAcceleration = 3.0;    // m/s²
-  double maxAngularAcceleration = 10.0;  // rad/s²
-};
-
-class ArmModel : public ArmPort {
- public:
-  ArmModel(ArmModelParameters parameters, const PlanarPose& initialPose);
-
-  void command(const ArmCommand& command) override;
-  ArmState state() const override { return state_; }
-
-  // Advance by h to time t.
-  void step(double t, double h);
-
-  // The commanded (reference) pose and twist the arm's controller tracks.
-  const PlanarPose& pose() const { return pose_; }
-  const PlanarTwist& twist() const { return twist_; }
-  void setStatus(DeviceStatus status) { state_.status = status; }
-  // What the robot measures of its end effector (a compliant arm deflects under contact forces).
-  void setMeasured(const PlanarPose& pose, const PlanarTwist& twist);
-
- private:
-  PlanarTwist commandedTwist(double t) const;
-
-  ArmModelParameters parameters_;
-  PlanarPose pose_;
-  PlanarTwist twist_;
-  ArmCommand active_;
-  double motionStart_ = -1.0;  // s, start of the active relative motion (< 0: none)
-  bool motionPending_ = false;
-  std::uint32_t lastMotionId_ = 0;
-  ArmState state_;
-};
+using ArmModel = VirtualArm;
+using ArmModelParameters = VirtualArmParameters;
 
 }  // namespace handover::drivers::sim

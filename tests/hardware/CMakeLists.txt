@@ -30,7 +30,7 @@ target_link_libraries(world-peer PRIVATE handover_app handover_sim Threads::Thre
 # The rig backend and --hardware on those peers (hardware profiles, device checks by name, the
 # controller in real time on the devices).
 handover_add_gtest(test_hardware_rig SOURCES test_hardware_rig.cpp
-  LIBS handover_hardware handover_allocation_counter LABELS realtime)
+  LIBS handover_hardware handover_app handover_allocation_counter LABELS realtime)
 add_dependencies(test_hardware_rig wsg-peer suntouch-peer world-peer handover_object_targets)
 target_include_directories(test_hardware_rig PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration)
 

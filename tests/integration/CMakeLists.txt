@@ -63,7 +63,7 @@ endforeach()
 
 # The vision stage wired to the task: the real-time vision thread (label realtime: proven on a
 # loaded machine), object lost, stale outputs counted.
-handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime
+handover_add_gtest(test_vision_wiring SOURCES test_vision_wiring.cpp LIBS handover_runtime handover_app
   LABELS realtime)
 add_dependencies(test_vision_wiring handover_object_targets)
 

@@ -1,35 +1,36 @@
-// Simulated arm kinematics with limits, lag and relative motions.
-#include "drivers/sim/arm_model.hpp"
+// The virtual arm: kinematics with limits, lag and relative motions.
+#include "drivers/virtual_arm/virtual_arm.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace handover::drivers::sim {
+namespace handover::drivers {
 namespace {
 
 // Projection of a world-frame twist on the plane (plane x = world x, plane y = world z).
-PlanarTwist planarPart(const Vector6d& twist) {
-  const Eigen::Matrix3d r = worldFromPlane();
+core::PlanarTwist planarPart(const Vector6d& twist) {
+  const Eigen::Matrix3d r = core::worldFromPlane();
   const Eigen::Vector3d linear = r.transpose() * twist.head<3>();
   const Eigen::Vector3d angular = r.transpose() * twist.tail<3>();
-  return {Vector2(linear.x(), linear.y()), angular.z()};
+  return {core::Vector2(linear.x(), linear.y()), angular.z()};
 }
 
-Vector2 limitRate(const Vector2& current, const Vector2& target, double maxRate, double h) {
-  const Vector2 change = target - current;
+core::Vector2 limitRate(const core::Vector2& current, const core::Vector2& target, double maxRate,
+                        double h) {
+  const core::Vector2 change = target - current;
   const double limit = maxRate * h;
   return change.norm() > limit ? current + change * (limit / change.norm()) : target;
 }
 
 }  // namespace
 
-ArmModel::ArmModel(ArmModelParameters parameters, const PlanarPose& initialPose)
+VirtualArm::VirtualArm(VirtualArmParameters parameters, const core::PlanarPose& initialPose)
     : parameters_(parameters), pose_(initialPose) {
-  state_.pose = worldPose(pose_);
+  state_.pose = core::worldPose(pose_);
 }
 
-void ArmModel::command(const ArmCommand& command) {
+void VirtualArm::command(const ArmCommand& command) {
   // A relative motion starts once per id: repeating the same command does not restart it.
   if (command.kind == ArmCommand::Kind::RelativeMotion) {
     if (command.motionId == lastMotionId_) return;
@@ -39,7 +40,7 @@ void ArmModel::command(const ArmCommand& command) {
   active_ = command;
 }
 
-PlanarTwist ArmModel::commandedTwist(double t) const {
+core::PlanarTwist VirtualArm::commandedTwist(double t) const {
   switch (active_.kind) {
     case ArmCommand::Kind::Twist:
       return planarPart(active_.twist);
@@ -52,29 +53,30 @@ PlanarTwist ArmModel::commandedTwist(double t) const {
       const double elapsed = t - motionStart_;
       const int legs = active_.returnToStart ? 2 : 1;
       if (elapsed >= legs * leg) return {};
-      const Eigen::Vector3d d = worldFromPlane().transpose() * active_.displacement;
+      const Eigen::Vector3d d = core::worldFromPlane().transpose() * active_.displacement;
       const double phase = std::fmod(elapsed, leg) / leg;
       const double sign = elapsed < leg ? 1.0 : -1.0;
       const double speed = std::numbers::pi / (2.0 * leg) * std::sin(std::numbers::pi * phase);
-      return {sign * speed * Vector2(d.x(), d.y()), 0.0};
+      return {sign * speed * core::Vector2(d.x(), d.y()), 0.0};
     }
   }
   return {};
 }
 
-void ArmModel::setMeasured(const PlanarPose& pose, const PlanarTwist& twist) {
-  state_.pose = worldPose(pose);
-  const Eigen::Matrix3d r = worldFromPlane();
+void VirtualArm::setMeasured(const core::PlanarPose& pose, const core::PlanarTwist& twist) {
+  state_.pose = core::worldPose(pose);
+  const Eigen::Matrix3d r = core::worldFromPlane();
   state_.twist.head<3>() = r * Eigen::Vector3d(twist.linear.x(), twist.linear.y(), 0.0);
   state_.twist.tail<3>() = r * Eigen::Vector3d(0.0, 0.0, twist.angular);
 }
 
-void ArmModel::step(double t, double h) {
+void VirtualArm::step(double t, double h) {
   if (motionPending_) {
     motionStart_ = t - h;
     motionPending_ = false;
   }
-  PlanarTwist target = state_.status == DeviceStatus::Ok ? commandedTwist(t) : PlanarTwist{};
+  core::PlanarTwist target =
+      state_.status == DeviceStatus::Ok ? commandedTwist(t) : core::PlanarTwist{};
   // Velocity limits, then the first-order lag, then the acceleration limits.
   if (target.linear.norm() > parameters_.maxLinearSpeed) {
     target.linear *= parameters_.maxLinearSpeed / target.linear.norm();
@@ -82,7 +84,7 @@ void ArmModel::step(double t, double h) {
   target.angular =
       std::clamp(target.angular, -parameters_.maxAngularSpeed, parameters_.maxAngularSpeed);
   const double blend = 1.0 - std::exp(-h / parameters_.lagTimeConstant);
-  const Vector2 lagged = twist_.linear + blend * (target.linear - twist_.linear);
+  const core::Vector2 lagged = twist_.linear + blend * (target.linear - twist_.linear);
   const double laggedAngular = twist_.angular + blend * (target.angular - twist_.angular);
   twist_.linear = limitRate(twist_.linear, lagged, parameters_.maxLinearAcceleration, h);
   twist_.angular = twist_.angular + std::clamp(laggedAngular - twist_.angular,
@@ -100,10 +102,10 @@ void ArmModel::step(double t, double h) {
     }
   }
   state_.stamp = t;
-  state_.pose = worldPose(pose_);
-  const Eigen::Matrix3d r = worldFromPlane();
+  state_.pose = core::worldPose(pose_);
+  const Eigen::Matrix3d r = core::worldFromPlane();
   state_.twist.head<3>() = r * Eigen::Vector3d(twist_.linear.x(), twist_.linear.y(), 0.0);
   state_.twist.tail<3>() = r * Eigen::Vector3d(0.0, 0.0, twist_.angular);
 }
 
-}  // namespace handover::drivers::sim
+}  // namespace handover::drivers
