@@ -2,6 +2,7 @@
 #   handover_controller    one robot's controller on the device ports (app/control), the tick's
 #                          contract and telemetry (app/runtime): no simulator, no camera renderer
 #   handover_config        the JSON loaders (parameters, objects) and operator scripts
+#   handover_cli           the commands' parser, usage errors and --help
 #   handover_camera_servo  the eye-in-hand servo on a camera port: mount, twist, vision thread
 #   handover_app           the simulated world's task: scenarios, the simulated camera's stage
 find_package(Threads REQUIRED)
@@ -25,6 +26,11 @@ add_library(handover_config STATIC
 )
 target_link_libraries(handover_config PUBLIC handover_controller Qt6::Core PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_config)
+
+# The commands' one parser on QCommandLineParser, their usage errors and --help (handover_cli).
+add_library(handover_cli STATIC cli/command_line.cpp)
+target_link_libraries(handover_cli PUBLIC handover_config Qt6::Core PRIVATE handover_warnings)
+handover_use_precompiled_headers(handover_cli)
 
 add_library(handover_camera_servo STATIC
   vision/camera_mount.cpp
@@ -96,14 +102,15 @@ add_library(handover_hardware STATIC
 )
 target_link_libraries(handover_hardware PUBLIC handover_controller handover_config
   handover_camera_servo handover_recording handover_runtime handover_wsg handover_suntouch
-  handover_camera handover_virtual_arm handover_build_folders PRIVATE handover_warnings)
+  handover_camera handover_virtual_arm handover_build_folders handover_cli
+  PRIVATE handover_warnings)
 handover_use_precompiled_headers(handover_hardware)
 
 add_executable(handover-studio main.cpp)
 target_compile_definitions(handover-studio PRIVATE HANDOVER_VERSION="${PROJECT_VERSION}")
 add_dependencies(handover-studio handover_object_targets)
 target_link_libraries(handover-studio PRIVATE handover_headless handover_study handover_hardware
-  handover_app handover_ui handover_warnings)
+  handover_app handover_cli handover_ui handover_warnings)
 handover_use_precompiled_headers(handover-studio)
 
 # cmake --install: the program, its resources and target images (found beside the binary as

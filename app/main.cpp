@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "app/build_folders.hpp"
+#include "app/cli/command_line.hpp"
 #include "app/config/object_database.hpp"
 #include "app/config/parameter_schema.hpp"
 #include "app/core_demo.hpp"
@@ -35,39 +36,52 @@ constexpr const char* kNoDisplay =
     "set, or the display cannot be reached); run without the window with --headless, e.g. "
     "handover-studio --headless --scenario h2r_r2h_object_A.json\n";
 
-void printUsage() {
-  std::cout << "usage: handover-studio [--scenario FILE] [--speed S] [--start]\n"
-               "                                       (the operator window, simulated world)\n"
-               "       handover-studio --profile PROFILE [--start]\n"
-               "                                       (the window on a hardware rig)\n"
-               "       handover-studio RECORDING.csv   (the window on a recorded run)\n"
-               "       handover-studio --headless --scenario FILE [options]"
-               " (see --headless --help)\n"
-               "       handover-studio --hardware PROFILE [options]   (the controller on real"
-               " devices, headless; see --hardware --help)\n"
-               "       handover-studio --replay RECORDING.csv [--set key=value ...]"
-               " (see --replay --help)\n"
-               "       handover-studio --study FILE [--shard I/N] [--jobs N] [--report F]"
-               " (see --study --help)\n"
-               "       handover-studio --merge OUT.json SHARD.json... (see --study --help)\n"
-               "       handover-studio --figure KIND --recording F.csv --out F.png"
-               " (see --figure --help)\n"
-               "       handover-studio --demo [--resources DIR] [--set key=value ...]\n"
-               "\n"
-               "  --scenario FILE   the window opens on this scenario (a file, or the name of\n"
-               "                    a shipped one, e.g. r2r_object_C.json)\n"
-               "  --speed S         realtime, 2, 5 or max (as fast as possible)\n"
-               "  --profile FILE    the window opens on this hardware profile (Source: Hardware\n"
-               "                    profile); Start connects its devices, then runs\n"
-               "  --start           start the run as soon as the window is open\n"
-               "  --demo            print the grip force the control core computes for each\n"
-               "                    Table 1 object under a few loads\n"
-               "  --resources DIR   folder with parameters.json, objects.json and scenarios/\n"
-               "                    (default: "
-            << handover::app::buildResourceDir()
-            << ")\n"
-               "  --set key=value   override a parameter of resources/parameters.json\n"
-               "  --help            this text\n";
+// The window's options; its --help is the program's, so its usage lists every command.
+const handover::app::CommandSpec& windowCommand() {
+  static const handover::app::CommandSpec spec{
+      QString(),
+      {QStringLiteral("[--scenario FILE] [--speed S] [--start]   (the window, simulated world)"),
+       QStringLiteral("--profile PROFILE [--start]   (the window on a hardware rig)"),
+       QStringLiteral("RECORDING.csv   (the window on a recorded run)"),
+       QStringLiteral("--headless --scenario FILE [options]   (a run or a batch, no window)"),
+       QStringLiteral("--hardware PROFILE [options]   (the controller on real devices, headless)"),
+       QStringLiteral("--replay RECORDING.csv [--set key=value ...]   (what if, on a recording)"),
+       QStringLiteral("--study FILE [--shard I/N] [--jobs N] [--report F]   (a parameter study)"),
+       QStringLiteral("--merge OUT.json SHARD.json...   (a study's shards in one report)"),
+       QStringLiteral("--figure KIND --recording F.csv --out F.png   (a paper-style figure)"),
+       QStringLiteral("--demo [--resources DIR] [--set key=value ...]   (the core's grip forces)")},
+      QStringLiteral("Each command has its own --help, e.g. handover-studio --headless --help. "
+                     "The window's options:"),
+      {{QStringLiteral("scenario"), QStringLiteral("FILE"),
+        QStringLiteral("the window opens on this scenario (a file, or the name of a shipped "
+                       "one, e.g. r2r_object_C.json)")},
+       {QStringLiteral("speed"), QStringLiteral("S"),
+        QStringLiteral("realtime, 2, 5 or max (as fast as possible)")},
+       {QStringLiteral("profile"), QStringLiteral("FILE"),
+        QStringLiteral("the window opens on this hardware profile (Source: Hardware profile); "
+                       "Start connects its devices, then runs")},
+       {QStringLiteral("start"), QString(),
+        QStringLiteral("start the run as soon as the window is open")}},
+      1,
+      QString()};
+  return spec;
+}
+
+const handover::app::CommandSpec& demoCommand() {
+  static const handover::app::CommandSpec spec{
+      QStringLiteral("--demo"),
+      {QStringLiteral("--demo [--resources DIR] [--set key=value ...]")},
+      QStringLiteral("Prints the grip force the control core computes for each Table 1 object "
+                     "under a few loads."),
+      {{QStringLiteral("demo"), QString(), QStringLiteral("print the core's demonstration")},
+       {QStringLiteral("resources"), QStringLiteral("DIR"),
+        QStringLiteral("folder with parameters.json and objects.json (default: ") +
+            QString::fromUtf8(handover::app::buildResourceDir()) + QStringLiteral(")")},
+       {QStringLiteral("set"), QStringLiteral("key=value"),
+        QStringLiteral("override a parameter of resources/parameters.json (repeatable)")}},
+      0,
+      QString()};
+  return spec;
 }
 
 // Where the resources are: beside an installed binary (<prefix>/share/handover-studio), else
@@ -115,42 +129,45 @@ struct WindowArguments {
 };
 
 // The window's own options; nullopt (after a message) for anything else.
-std::optional<WindowArguments> parseWindowArguments(const std::vector<std::string>& arguments) {
-  WindowArguments parsed;
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    const std::string& a = arguments[i];
-    const bool hasValue = i + 1 < arguments.size();
-    if (a == "--start") {
-      parsed.start = true;
-    } else if (a.size() > 4 && a.compare(a.size() - 4, 4, ".csv") == 0 && a[0] != '-' &&
-               parsed.recording.isEmpty()) {
-      parsed.recording = QString::fromStdString(a);
-    } else if (a == "--scenario" && hasValue) {
-      parsed.scenario = QString::fromStdString(arguments[++i]);
-    } else if (a == "--profile" && hasValue) {
-      parsed.profile = QString::fromStdString(arguments[++i]);
-    } else if (a == "--speed" && hasValue) {
-      const std::string& v = arguments[++i];
+std::optional<WindowArguments> parseWindowArguments(const QStringList& arguments) {
+  try {
+    const handover::app::ParsedCommand command =
+        handover::app::parseCommand(windowCommand(), arguments);
+    WindowArguments parsed;
+    parsed.start = command.isSet(QStringLiteral("start"));
+    parsed.scenario = command.text(QStringLiteral("scenario"));
+    parsed.profile = command.text(QStringLiteral("profile"));
+    if (!command.positionals().isEmpty()) {
+      const QString& recording = command.positionals().front();
+      if (!recording.endsWith(QStringLiteral(".csv"))) {
+        handover::app::usageError(
+            QStringLiteral("unknown argument \"") + recording +
+            QStringLiteral("\"; a recording to open ends in .csv; try --help"));
+      }
+      parsed.recording = recording;
+    }
+    if (command.isSet(QStringLiteral("speed"))) {
+      const QString v = command.text(QStringLiteral("speed"));
       using handover::app::RunSpeed;
-      if (v == "realtime") {
+      if (v == QStringLiteral("realtime")) {
         parsed.speed = RunSpeed::RealTime;
-      } else if (v == "2") {
+      } else if (v == QStringLiteral("2")) {
         parsed.speed = RunSpeed::Double;
-      } else if (v == "5") {
+      } else if (v == QStringLiteral("5")) {
         parsed.speed = RunSpeed::Quintuple;
-      } else if (v == "max") {
+      } else if (v == QStringLiteral("max")) {
         parsed.speed = RunSpeed::AsFastAsPossible;
       } else {
-        std::cerr << "handover-studio: --speed \"" << v
-                  << "\" is not allowed; allowed realtime, 2, 5 or max\n";
-        return std::nullopt;
+        handover::app::usageError(
+            QStringLiteral("--speed \"") + v +
+            QStringLiteral("\" is not allowed; allowed realtime, 2, 5 or max"));
       }
-    } else {
-      std::cerr << "handover-studio: unknown or incomplete argument \"" << a << "\"; try --help\n";
-      return std::nullopt;
     }
+    return parsed;
+  } catch (const std::exception& error) {
+    std::cerr << "handover-studio: " << error.what() << "\n";
+    return std::nullopt;
   }
-  return parsed;
 }
 
 int runWindow(int argc, char** argv, const QString& resources, const QString& targets,
@@ -228,7 +245,9 @@ int main(int argc, char** argv) {
   }
   if (!has("--headless") && !has("--hardware") && !has("--replay") && !has("--study") &&
       !has("--merge") && !has("--demo") && !has("--help") && !has("-h")) {
-    const std::optional<WindowArguments> window = parseWindowArguments(arguments);
+    QStringList list;
+    for (const std::string& a : arguments) list << QString::fromLocal8Bit(a.c_str());
+    const std::optional<WindowArguments> window = parseWindowArguments(list);
     if (!window) return 2;
     return runWindow(argc, argv, resources, targets, *window);
   }
@@ -251,25 +270,21 @@ int main(int argc, char** argv) {
   if (list.contains(QStringLiteral("--replay"))) {
     return handover::app::runReplayCommand(list.mid(1), resources, std::cout, std::cerr);
   }
+  if (handover::app::asksForHelp(list)) {
+    handover::app::printCommandHelp(
+        list.contains(QStringLiteral("--demo")) ? demoCommand() : windowCommand(), std::cout);
+    return 0;
+  }
   std::vector<std::string> assignments;
-  for (int i = 1; i < list.size(); ++i) {
-    const QString& argument = list[i];
-    if (argument == QStringLiteral("--help") || argument == QStringLiteral("-h")) {
-      printUsage();
-      return 0;
+  try {
+    const handover::app::ParsedCommand command =
+        handover::app::parseCommand(demoCommand(), list.mid(1));
+    resources = command.text(QStringLiteral("resources"), resources);
+    for (const QString& assignment : command.texts(QStringLiteral("set"))) {
+      assignments.push_back(assignment.toStdString());
     }
-    if (argument == QStringLiteral("--demo")) continue;
-    if ((argument == QStringLiteral("--resources") || argument == QStringLiteral("--set")) &&
-        i + 1 < list.size()) {
-      if (argument == QStringLiteral("--resources")) {
-        resources = list[++i];
-      } else {
-        assignments.push_back(list[++i].toStdString());
-      }
-      continue;
-    }
-    std::cerr << "handover-studio: unknown or incomplete argument \"" << argument.toStdString()
-              << "\"; try --help\n";
+  } catch (const std::exception& error) {
+    std::cerr << "handover-studio: " << error.what() << "\n";
     return 2;
   }
   try {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <thread>
 
+#include "app/cli/command_line.hpp"
 #include "app/config/parameter_schema.hpp"
 #include "app/hardware/hardware_rig.hpp"
 #include "app/recording/recording_writer.hpp"
@@ -16,70 +17,64 @@
 namespace handover::app {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: handover-studio [--headless] --hardware PROFILE [--set key=value ...]\n"
-    "                       [--record FILE] [--connect-timeout S] [--deadline-miss-limit N]\n"
-    "                       [--resources DIR]\n"
-    "\n"
-    "  --hardware PROFILE  hardware profile (resources/hardware/*.json): the devices, their\n"
-    "                      addresses and limits, Table 1 per robot\n"
-    "  --set key=value     override a parameter of resources/parameters.json\n"
-    "  --record FILE       record the run (CSV + JSON sidecar; a camera's frames in\n"
-    "                      FILE without .csv + .frames/, which a folder camera replays)\n"
-    "  --connect-timeout S seconds to wait for every device before giving up (default 5)\n"
-    "  --deadline-miss-limit N  missed loop deadlines in a row that put the task in its safe\n"
-    "                      hold (default 5)\n"
-    "exit status: 0 ran, 2 usage, configuration error, or a device that did not answer\n";
+// The command's options (--help is generated from them).
+const CommandSpec& hardwareCommand() {
+  static const CommandSpec spec{
+      QStringLiteral("--hardware"),
+      {QStringLiteral("[--headless] --hardware PROFILE [--set key=value ...] [--record FILE]"),
+       QStringLiteral("    [--connect-timeout S] [--deadline-miss-limit N] [--resources DIR]")},
+      QStringLiteral("Runs the controller on the devices of a hardware profile without the "
+                     "window; events and safe holds are printed as they happen."),
+      {{QStringLiteral("hardware"), QStringLiteral("PROFILE"),
+        QStringLiteral("hardware profile (resources/hardware/*.json): the devices, their "
+                       "addresses and limits, Table 1 per robot")},
+       {QStringLiteral("headless"), QString(), QStringLiteral("(the default for --hardware)")},
+       {QStringLiteral("set"), QStringLiteral("key=value"),
+        QStringLiteral("override a parameter of resources/parameters.json (repeatable)")},
+       {QStringLiteral("record"), QStringLiteral("FILE"),
+        QStringLiteral("record the run (CSV + JSON sidecar; a camera's frames in FILE without "
+                       ".csv + .frames/, which a folder camera replays)")},
+       {QStringLiteral("connect-timeout"), QStringLiteral("S"),
+        QStringLiteral("seconds to wait for every device before giving up (default 5)")},
+       {QStringLiteral("deadline-miss-limit"), QStringLiteral("N"),
+        QStringLiteral("missed loop deadlines in a row that put the task in its safe hold "
+                       "(default 5)")},
+       {QStringLiteral("resources"), QStringLiteral("DIR"),
+        QStringLiteral("folder with parameters.json")}},
+      0,
+      QStringLiteral("exit status: 0 ran, 2 usage, configuration error, or a device that did not "
+                     "answer\n")};
+  return spec;
+}
 
 }  // namespace
 
 int runHardwareCommand(const QStringList& arguments, const QString& defaultResources,
                        std::ostream& out, std::ostream& err) {
-  QString profilePath, recordPath, resources = defaultResources;
+  if (asksForHelp(arguments)) {
+    printCommandHelp(hardwareCommand(), out);
+    return 0;
+  }
+  QString profilePath, recordPath, resources;
   std::vector<std::string> assignments;
   double connectTimeout = 5.0;
   int deadlineMissLimit = WorkerOptions{}.deadlineMissLimit;
-  for (int i = 0; i < arguments.size(); ++i) {
-    const QString& a = arguments[i];
-    const bool hasValue = i + 1 < arguments.size();
-    if (a == QStringLiteral("--headless")) continue;
-    if (a == QStringLiteral("--help") || a == QStringLiteral("-h")) {
-      out << kUsage;
-      return 0;
+  try {
+    const ParsedCommand command = parseCommand(hardwareCommand(), arguments);
+    profilePath = command.text(QStringLiteral("hardware"));
+    recordPath = command.text(QStringLiteral("record"));
+    resources = command.text(QStringLiteral("resources"), defaultResources);
+    for (const QString& assignment : command.texts(QStringLiteral("set"))) {
+      assignments.push_back(assignment.toStdString());
     }
-    if (a == QStringLiteral("--hardware") && hasValue) {
-      profilePath = arguments[++i];
-    } else if (a == QStringLiteral("--set") && hasValue) {
-      assignments.push_back(arguments[++i].toStdString());
-    } else if (a == QStringLiteral("--record") && hasValue) {
-      recordPath = arguments[++i];
-    } else if (a == QStringLiteral("--resources") && hasValue) {
-      resources = arguments[++i];
-    } else if (a == QStringLiteral("--deadline-miss-limit") && hasValue) {
-      bool ok = false;
-      deadlineMissLimit = arguments[++i].toInt(&ok);
-      if (!ok || deadlineMissLimit < 1) {
-        err << "handover-studio: --deadline-miss-limit wants a whole number ≥ 1, got \""
-            << arguments[i].toStdString() << "\"\n";
-        return 2;
-      }
-    } else if (a == QStringLiteral("--connect-timeout") && hasValue) {
-      bool ok = false;
-      connectTimeout = arguments[++i].toDouble(&ok);
-      if (!ok || !(connectTimeout > 0.0) || connectTimeout > 600.0) {
-        err << "handover-studio: --connect-timeout wants seconds in (0, 600], got \""
-            << arguments[i].toStdString() << "\"\n";
-        return 2;
-      }
-    } else {
-      err << "handover-studio: unknown or incomplete argument \"" << a.toStdString()
-          << "\" for --hardware\n"
-          << kUsage;
-      return 2;
+    connectTimeout = command.number(QStringLiteral("connect-timeout"), 5.0, 0.001, 600.0);
+    deadlineMissLimit = static_cast<int>(
+        command.integer(QStringLiteral("deadline-miss-limit"), deadlineMissLimit, 1, 1000000));
+    if (profilePath.isEmpty()) {
+      usageError(QStringLiteral("--hardware needs a profile file; try --hardware --help"));
     }
-  }
-  if (profilePath.isEmpty()) {
-    err << "handover-studio: --hardware needs a profile file\n" << kUsage;
+  } catch (const std::exception& error) {
+    err << "handover-studio: " << error.what() << "\n";
     return 2;
   }
   core::ControlParameters parameters;

@@ -15,11 +15,11 @@
 #include <map>
 #include <ostream>
 
+#include "app/cli/command_line.hpp"
 #include "app/config/json_fields.hpp"
 #include "app/config/object_database.hpp"
 #include "app/config/parameter_schema.hpp"
 #include "app/config/scenario_file.hpp"
-#include "app/headless/command_line.hpp"
 #include "app/headless/recording_observer.hpp"
 #include "app/headless/seed_batch.hpp"
 #include "app/runtime/lockstep_loop.hpp"
@@ -210,69 +210,80 @@ std::vector<MetricSummary> summarizeMetrics(const std::vector<RunResult>& runs) 
   return summaries;
 }
 
+namespace {
+
+// The command's options (--help is generated from them).
+const CommandSpec& headlessCommand() {
+  static const CommandSpec spec{
+      QStringLiteral("--headless"),
+      {QStringLiteral("--headless --scenario FILE [--set key=value ...] [--seeds N] [--seed S]"),
+       QStringLiteral("    [--record FILE] [--report FILE] [--fail-on-failure] [--jobs N]"),
+       QStringLiteral("    [--operator TEXT | --operator-random] [--resources DIR]")},
+      QStringLiteral("Runs a scenario on the simulated world without the window, once or over "
+                     "seeds, and prints each run's score and the batch's summary."),
+      {{QStringLiteral("headless"), QString(), QStringLiteral("run without the window")},
+       {QStringLiteral("scenario"), QStringLiteral("FILE"),
+        QStringLiteral("scenario JSON (a bare name is also looked up in resources/scenarios/)")},
+       {QStringLiteral("set"), QStringLiteral("key=value"),
+        QStringLiteral("override a parameter of resources/parameters.json (repeatable)")},
+       {QStringLiteral("seeds"), QStringLiteral("N"),
+        QStringLiteral("run N times with seeds S, S+1, ... (partner timing randomised: receiver "
+                       "timing_jitter 0.2 s when the scenario has none)")},
+       {QStringLiteral("seed"), QStringLiteral("S"),
+        QStringLiteral("first seed (default: the scenario's)")},
+       {QStringLiteral("record"), QStringLiteral("FILE"),
+        QStringLiteral("record each run (CSV + JSON sidecar; a batch writes FILE_seed<S>.csv per "
+                       "run)")},
+       {QStringLiteral("report"), QStringLiteral("FILE"),
+        QStringLiteral("write the JSON report (atomically)")},
+       {QStringLiteral("fail-on-failure"), QString(),
+        QStringLiteral("exit 1 when any handover failed")},
+       {QStringLiteral("jobs"), QStringLiteral("N"),
+        QStringLiteral("runs in parallel (1 or 2; default 1)")},
+       {QStringLiteral("resources"), QStringLiteral("DIR"),
+        QStringLiteral("folder with parameters.json, objects.json and scenarios/")},
+       {QStringLiteral("operator"), QStringLiteral("TEXT"),
+        QStringLiteral("an operator's actions at times of the run, comma separated: hold@T, "
+                       "resume@T, estop@T (nothing resumes), stop@T and set:KEY=VALUE@T (a live "
+                       "parameter, as a slider), e.g. "
+                       "\"hold@7.5,resume@11,set:fsm.lift_threshold=1.5@9\"")},
+       {QStringLiteral("operator-random"), QString(),
+        QStringLiteral("a random operator per run, drawn from its seed: holds and resumes, "
+                       "sometimes an e-stop or a stop, threshold sliders moved by up to 25 % (the "
+                       "report gives each run's script)")}},
+      0,
+      QStringLiteral(
+          "exit status: 0 ran, 1 a handover failed (with --fail-on-failure), 2 usage or\n"
+          "configuration error\n")};
+  return spec;
+}
+
+}  // namespace
+
 void printHeadlessUsage(std::ostream& out) {
-  out << "usage: handover-studio --headless --scenario FILE [--set key=value ...] [--seeds N]\n"
-         "                       [--seed S] [--record FILE] [--report FILE] [--fail-on-failure]\n"
-         "                       [--jobs N] [--resources DIR]\n"
-         "\n"
-         "  --scenario FILE    scenario JSON (a bare name is also looked up in\n"
-         "                     resources/scenarios/)\n"
-         "  --set key=value    override a parameter of resources/parameters.json\n"
-         "  --seeds N          run N times with seeds S, S+1, ... (partner timing randomised:\n"
-         "                     receiver timing_jitter 0.2 s when the scenario has none)\n"
-         "  --seed S           first seed (default: the scenario's)\n"
-         "  --record FILE      record each run (CSV + JSON sidecar; a batch writes\n"
-         "                     FILE_seed<S>.csv per run)\n"
-         "  --report FILE      write the JSON report (atomically)\n"
-         "  --fail-on-failure  exit 1 when any handover failed\n"
-         "  --jobs N           runs in parallel (1 or 2; default 1)\n"
-         "  --resources DIR    folder with parameters.json, objects.json and scenarios/\n"
-         "  --operator TEXT    an operator's actions at times of the run, comma separated:\n"
-         "                     hold@T, resume@T, estop@T (nothing resumes), stop@T and\n"
-         "                     set:KEY=VALUE@T (a live parameter, as a slider), e.g.\n"
-         "                     \"hold@7.5,resume@11,set:fsm.lift_threshold=1.5@9\"\n"
-         "  --operator-random  a random operator per run, drawn from its seed: holds and\n"
-         "                     resumes, sometimes an e-stop or a stop, threshold sliders\n"
-         "                     moved by up to 25 % (the report gives each run's script)\n"
-         "exit status: 0 ran, 1 a handover failed (with --fail-on-failure), 2 usage or\n"
-         "configuration error\n";
+  printCommandHelp(headlessCommand(), out);
 }
 
 HeadlessOptions parseHeadlessArguments(const QStringList& arguments,
                                        const QString& defaultResources) {
+  const ParsedCommand command = parseCommand(headlessCommand(), arguments);
   HeadlessOptions options;
-  options.resources = defaultResources;
-  for (int i = 0; i < arguments.size(); ++i) {
-    const QString& a = arguments[i];
-    if (a == QStringLiteral("--headless")) {
-      continue;
-    } else if (a == QStringLiteral("--scenario")) {
-      options.scenarioPath = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--set")) {
-      options.assignments.push_back(optionText(arguments, i, a).toStdString());
-    } else if (a == QStringLiteral("--seeds")) {
-      options.seeds = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxSeeds));
-    } else if (a == QStringLiteral("--seed")) {
-      options.seed = static_cast<std::uint64_t>(optionInteger(arguments, i, a, 0, 4294967295LL));
-    } else if (a == QStringLiteral("--record")) {
-      options.recordPath = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--report")) {
-      options.reportPath = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--fail-on-failure")) {
-      options.failOnFailure = true;
-    } else if (a == QStringLiteral("--jobs")) {
-      options.jobs = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxJobs));
-    } else if (a == QStringLiteral("--resources")) {
-      options.resources = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--operator")) {
-      options.operatorScript = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--operator-random")) {
-      options.randomOperator = true;
-    } else {
-      usageError(QStringLiteral("unknown argument \"") + a +
-                 QStringLiteral("\" for --headless; try --headless --help"));
-    }
+  options.resources = command.text(QStringLiteral("resources"), defaultResources);
+  options.scenarioPath = command.text(QStringLiteral("scenario"));
+  for (const QString& assignment : command.texts(QStringLiteral("set"))) {
+    options.assignments.push_back(assignment.toStdString());
   }
+  options.seeds = static_cast<int>(command.integer(QStringLiteral("seeds"), 1, 1, kMaxSeeds));
+  if (command.isSet(QStringLiteral("seed"))) {
+    options.seed =
+        static_cast<std::uint64_t>(command.integer(QStringLiteral("seed"), 0, 0, 4294967295LL));
+  }
+  options.recordPath = command.text(QStringLiteral("record"));
+  options.reportPath = command.text(QStringLiteral("report"));
+  options.failOnFailure = command.isSet(QStringLiteral("fail-on-failure"));
+  options.jobs = static_cast<int>(command.integer(QStringLiteral("jobs"), 1, 1, kMaxJobs));
+  options.operatorScript = command.text(QStringLiteral("operator"));
+  options.randomOperator = command.isSet(QStringLiteral("operator-random"));
   if (options.scenarioPath.isEmpty()) {
     usageError(QStringLiteral("--headless needs --scenario FILE; try --headless --help"));
   }
@@ -284,7 +295,7 @@ HeadlessOptions parseHeadlessArguments(const QStringList& arguments,
 
 int runHeadless(const QStringList& arguments, const QString& defaultResources, std::ostream& out,
                 std::ostream& err) {
-  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+  if (asksForHelp(arguments)) {
     printHeadlessUsage(out);
     return 0;
   }

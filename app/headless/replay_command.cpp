@@ -12,9 +12,9 @@
 #include <exception>
 #include <memory>
 
+#include "app/cli/command_line.hpp"
 #include "app/config/json_fields.hpp"
 #include "app/config/parameter_schema.hpp"
-#include "app/headless/command_line.hpp"
 #include "app/recording/recording_reader.hpp"
 #include "app/recording/replay.hpp"
 
@@ -66,27 +66,44 @@ QJsonObject replayReportJson(const QString& recordingPath, const core::ControlPa
                      {QStringLiteral("notes"), notes}};
 }
 
+// The command's options (--help is generated from them).
+const CommandSpec& replayCommand() {
+  static const CommandSpec spec{
+      QStringLiteral("--replay"),
+      {QStringLiteral("--replay RECORDING.csv [--set key=value ...] [--report FILE]"),
+       QStringLiteral("    [--resources DIR]")},
+      QStringLiteral("Feeds the recorded sensor signals through the estimators and state machines "
+                     "with the recording's parameters, changed by --set, and lists every "
+                     "transition: same, moved (with the shift in seconds), appeared or "
+                     "disappeared. The arm is open loop (its recorded motions), so a changed "
+                     "parameter is judged on the recorded world."),
+      {{QStringLiteral("replay"), QStringLiteral("RECORDING.csv"),
+        QStringLiteral("the recording (its JSON sidecar beside it)")},
+       {QStringLiteral("set"), QStringLiteral("key=value"),
+        QStringLiteral("change a parameter (keys and ranges: resources/parameters.json; motion.* "
+                       "keys change the state machines' arm motions); repeatable")},
+       {QStringLiteral("report"), QStringLiteral("FILE"),
+        QStringLiteral("also write the comparison as JSON (written whole or not at all)")},
+       {QStringLiteral("resources"), QStringLiteral("DIR"),
+        QStringLiteral("folder with parameters.json")}},
+      0,
+      QStringLiteral(
+          "exit status: 0 when the replay ran, 2 for a bad argument, parameter or recording\n")};
+  return spec;
+}
+
 }  // namespace
 
 ReplayCommandOptions parseReplayArguments(const QStringList& arguments,
                                           const QString& defaultResources) {
+  const ParsedCommand command = parseCommand(replayCommand(), arguments);
   ReplayCommandOptions options;
-  options.resources = defaultResources;
-  for (int i = 0; i < arguments.size(); ++i) {
-    const QString& a = arguments[i];
-    if (a == QStringLiteral("--replay")) {
-      options.recordingPath = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--set")) {
-      options.assignments.push_back(optionText(arguments, i, a).toStdString());
-    } else if (a == QStringLiteral("--report")) {
-      options.reportPath = optionText(arguments, i, a);
-    } else if (a == QStringLiteral("--resources")) {
-      options.resources = optionText(arguments, i, a);
-    } else {
-      usageError(QStringLiteral("unknown argument \"") + a +
-                 QStringLiteral("\" for --replay; try --replay --help"));
-    }
+  options.resources = command.text(QStringLiteral("resources"), defaultResources);
+  options.recordingPath = command.text(QStringLiteral("replay"));
+  for (const QString& assignment : command.texts(QStringLiteral("set"))) {
+    options.assignments.push_back(assignment.toStdString());
   }
+  options.reportPath = command.text(QStringLiteral("report"));
   if (options.recordingPath.isEmpty()) {
     usageError(QStringLiteral("--replay needs a recording (the .csv file)"));
   }
@@ -94,24 +111,12 @@ ReplayCommandOptions parseReplayArguments(const QStringList& arguments,
 }
 
 void printReplayUsage(std::ostream& out) {
-  out << "usage: handover-studio --replay RECORDING.csv [--set key=value ...] [--report FILE]\n"
-         "\n"
-         "Feeds the recorded sensor signals through the estimators and state machines with the\n"
-         "recording's parameters, changed by --set, and lists every transition: same, moved\n"
-         "(with the shift in seconds), appeared or disappeared. The arm is open loop (its\n"
-         "recorded motions), so a changed parameter is judged on the recorded world.\n"
-         "\n"
-         "  --set key=value   change a parameter (keys and ranges: resources/parameters.json;\n"
-         "                    motion.* keys change the state machines' arm motions)\n"
-         "  --report FILE     also write the comparison as JSON (written whole or not at all)\n"
-         "  --resources DIR   folder with parameters.json\n"
-         "\n"
-         "Exit status: 0 when the replay ran, 2 for a bad argument, parameter or recording.\n";
+  printCommandHelp(replayCommand(), out);
 }
 
 int runReplayCommand(const QStringList& arguments, const QString& defaultResources,
                      std::ostream& out, std::ostream& err) {
-  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+  if (asksForHelp(arguments)) {
     printReplayUsage(out);
     return 0;
   }

@@ -16,8 +16,8 @@
 #include <memory>
 #include <ostream>
 
+#include "app/cli/command_line.hpp"
 #include "app/config/json_fields.hpp"
-#include "app/headless/command_line.hpp"
 #include "app/study/study_report.hpp"
 
 namespace handover::app {
@@ -143,32 +143,66 @@ void printPoints(const QJsonObject& report, std::ostream& out) {
   }
 }
 
+// The commands' options (--help is generated from them).
+const CommandSpec& studyCommand() {
+  static const CommandSpec spec{
+      QStringLiteral("--study"),
+      {QStringLiteral("--study FILE [--shard I/N] [--jobs N] [--report FILE] [--csv FILE]"),
+       QStringLiteral("    [--resources DIR] [--quiet] [--check]"),
+       QStringLiteral("--merge OUT.json SHARD.json... [--csv FILE]")},
+      QString(),
+      {{QStringLiteral("study"), QStringLiteral("FILE"),
+        QStringLiteral("a study: scenarios, a parameter grid and seeds per point "
+                       "(docs/studies.md); a bare name is also looked up in resources/studies/")},
+       {QStringLiteral("shard"), QStringLiteral("I/N"),
+        QStringLiteral("run only shard I of N (1 <= I <= N): the runs whose number is I-1 modulo "
+                       "N, the same on every machine")},
+       {QStringLiteral("jobs"), QStringLiteral("N"),
+        QStringLiteral("runs in parallel (default 1)")},
+       {QStringLiteral("report"), QStringLiteral("FILE"),
+        QStringLiteral("the JSON report (written atomically, also after Ctrl-C)")},
+       {QStringLiteral("csv"), QStringLiteral("FILE"),
+        QStringLiteral("the points' summaries as CSV")},
+       {QStringLiteral("resources"), QStringLiteral("DIR"),
+        QStringLiteral("folder with parameters.json, objects.json, scenarios/ and studies/")},
+       {QStringLiteral("quiet"), QString(), QStringLiteral("no progress line")},
+       {QStringLiteral("check"), QString(),
+        QStringLiteral("check the study file (and the shard), run nothing")}},
+      0,
+      QStringLiteral(
+          "--merge OUT SHARD...: combine shard reports of one study into OUT (refuses shards of\n"
+          "another study or software version, and a run held twice).\n"
+          "Ctrl-C (or SIGTERM) stops: no new run starts and the runs in progress finish; a second\n"
+          "one abandons them. The report then holds the finished runs (\"complete\": false).\n"
+          "exit status: 0 ran, 130 stopped by a signal, 2 usage or configuration error\n")};
+  return spec;
+}
+
+const CommandSpec& mergeCommand() {
+  static const CommandSpec spec{
+      QStringLiteral("--merge"),
+      {QStringLiteral("--merge OUT.json SHARD.json... [--csv FILE]")},
+      QStringLiteral("Combines the shard reports of one study (--study --shard I/N) into one "
+                     "report; refuses shards of another study or software version, and a run "
+                     "held twice."),
+      {{QStringLiteral("merge"), QStringLiteral("OUT.json"),
+        QStringLiteral("the merged report (written atomically)")},
+       {QStringLiteral("csv"), QStringLiteral("FILE"),
+        QStringLiteral("the points' summaries as CSV")}},
+      -1,
+      QStringLiteral("exit status: 0 merged, 2 usage error or a shard refused\n")};
+  return spec;
+}
+
 }  // namespace
 
 void printStudyUsage(std::ostream& out) {
-  out << "usage: handover-studio --study FILE [--shard I/N] [--jobs N] [--report FILE]\n"
-         "                       [--csv FILE] [--resources DIR] [--quiet] [--check]\n"
-         "       handover-studio --merge OUT.json SHARD.json... [--csv FILE]\n"
-         "\n"
-         "  --study FILE     a study: scenarios, a parameter grid and seeds per point (README,\n"
-         "                   \"Studies\"); a bare name is also looked up in resources/studies/\n"
-         "  --shard I/N      run only shard I of N (1 <= I <= N): the runs whose number is\n"
-         "                   I-1 modulo N, the same on every machine\n"
-         "  --jobs N         runs in parallel (default 1)\n"
-         "  --report FILE    the JSON report (written atomically, also after Ctrl-C)\n"
-         "  --csv FILE       the points' summaries as CSV\n"
-         "  --quiet          no progress line\n"
-         "  --check          check the study file (and the shard), run nothing\n"
-         "  --merge OUT ...  combine shard reports of one study into OUT (refuses shards of\n"
-         "                   another study or software version, and a run held twice)\n"
-         "Ctrl-C (or SIGTERM) stops: no new run starts and the runs in progress finish; a second\n"
-         "one abandons them. The report then holds the finished runs (\"complete\": false).\n"
-         "exit status: 0 ran, 130 stopped by a signal, 2 usage or configuration error\n";
+  printCommandHelp(studyCommand(), out);
 }
 
 int runStudyCommand(const QStringList& arguments, const QString& defaultResources,
                     std::ostream& out, std::ostream& err, bool terminal) {
-  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+  if (asksForHelp(arguments)) {
     printStudyUsage(out);
     return 0;
   }
@@ -184,29 +218,17 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
     QString resources = defaultResources;
     QString reportPath;
     QString csvPath;
-    for (int i = 0; i < arguments.size(); ++i) {
-      const QString& a = arguments[i];
-      if (a == QStringLiteral("--study")) {
-        studyPath = optionText(arguments, i, a);
-      } else if (a == QStringLiteral("--shard")) {
-        shard = parseStudyShard(optionText(arguments, i, a), a);
-      } else if (a == QStringLiteral("--jobs")) {
-        jobs = static_cast<int>(optionInteger(arguments, i, a, 1, kMaxStudyJobs));
-      } else if (a == QStringLiteral("--report")) {
-        reportPath = optionText(arguments, i, a);
-      } else if (a == QStringLiteral("--csv")) {
-        csvPath = optionText(arguments, i, a);
-      } else if (a == QStringLiteral("--resources")) {
-        resources = optionText(arguments, i, a);
-      } else if (a == QStringLiteral("--quiet")) {
-        quiet = true;
-      } else if (a == QStringLiteral("--check")) {
-        checkOnly = true;
-      } else {
-        usageError(QStringLiteral("unknown argument \"") + a +
-                   QStringLiteral("\" for --study; try --study --help"));
-      }
+    const ParsedCommand command = parseCommand(studyCommand(), arguments);
+    studyPath = command.text(QStringLiteral("study"));
+    if (command.isSet(QStringLiteral("shard"))) {
+      shard = parseStudyShard(command.text(QStringLiteral("shard")), QStringLiteral("--shard"));
     }
+    jobs = static_cast<int>(command.integer(QStringLiteral("jobs"), 1, 1, kMaxStudyJobs));
+    reportPath = command.text(QStringLiteral("report"));
+    csvPath = command.text(QStringLiteral("csv"));
+    resources = command.text(QStringLiteral("resources"), defaultResources);
+    quiet = command.isSet(QStringLiteral("quiet"));
+    checkOnly = command.isSet(QStringLiteral("check"));
     if (studyPath.isEmpty()) usageError(QStringLiteral("--study needs a study file"));
     // A bare name is also looked up among the shipped studies.
     const QString shipped = QDir(resources).filePath(QStringLiteral("studies/") + studyPath);
@@ -272,8 +294,8 @@ int runStudyCommand(const QStringList& arguments, const QString& defaultResource
 }
 
 int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostream& err) {
-  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
-    printStudyUsage(out);
+  if (asksForHelp(arguments)) {
+    printCommandHelp(mergeCommand(), out);
     return 0;
   }
   QJsonObject merged;
@@ -284,19 +306,10 @@ int runMergeCommand(const QStringList& arguments, std::ostream& out, std::ostrea
     QString outputPath;
     QString csvPath;
     QStringList shards;
-    for (int i = 0; i < arguments.size(); ++i) {
-      const QString& a = arguments[i];
-      if (a == QStringLiteral("--merge")) {
-        outputPath = optionText(arguments, i, a);
-      } else if (a == QStringLiteral("--csv")) {
-        csvPath = optionText(arguments, i, a);
-      } else if (a.startsWith(QStringLiteral("--"))) {
-        usageError(QStringLiteral("unknown argument \"") + a +
-                   QStringLiteral("\" for --merge; try --merge --help"));
-      } else {
-        shards << a;
-      }
-    }
+    const ParsedCommand command = parseCommand(mergeCommand(), arguments);
+    outputPath = command.text(QStringLiteral("merge"));
+    csvPath = command.text(QStringLiteral("csv"));
+    shards = command.positionals();
     if (outputPath.isEmpty() || shards.isEmpty()) {
       usageError(QStringLiteral("--merge needs OUT.json and at least one shard report"));
     }

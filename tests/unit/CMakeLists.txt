@@ -9,6 +9,8 @@ handover_add_gtest(test_grasp_estimation SOURCES test_grasp_estimation.cpp LIBS 
 handover_add_gtest(test_sensor_noise SOURCES test_sensor_noise.cpp LIBS handover_core)
 handover_add_gtest(test_tick_allocation SOURCES test_tick_allocation.cpp LIBS handover_core handover_allocation_counter)
 handover_add_gtest(test_config SOURCES test_config.cpp LIBS handover_app)
+# The commands' one parser: values, refusals and the generated --help (app/cli).
+handover_add_gtest(test_command_line SOURCES test_command_line.cpp LIBS handover_cli)
 # The stages of a controller tick, each alone (app/control/controller_stages.hpp).
 handover_add_gtest(test_controller_stages SOURCES test_controller_stages.cpp LIBS handover_app)
 # Each safe hold's grip rule on a controller of fake ports (docs/safety.md).

@@ -10,8 +10,8 @@
 #include <ostream>
 #include <set>
 
+#include "app/cli/command_line.hpp"
 #include "app/config/json_fields.hpp"
-#include "app/headless/command_line.hpp"
 #include "ui/plots/plot_export.hpp"
 
 namespace handover::ui {
@@ -235,84 +235,89 @@ bool SweepFigure::exportTo(const QString& path, QString* error) {
   return exportPlot(*plot_, path, QStringLiteral("Handover Studio study sweep"), error);
 }
 
+namespace {
+
+// The command's options (--help is generated from them).
+const app::CommandSpec& figureCommand() {
+  static const app::CommandSpec spec{
+      QStringLiteral("--figure"),
+      {QStringLiteral("--figure forces|handover|slip --recording FILE.csv --out F [--from S]"),
+       QStringLiteral("    [--to S] [--size WxH]"),
+       QStringLiteral("--figure sweep --study-report R.json --metric K --out F [--size WxH]")},
+      QStringLiteral("Draws a figure offscreen. forces: forces and torque with the thresholds and "
+                     "the state band (Figures 7, 10, 14), the whole run; handover: the same "
+                     "around the physical handover, 1.5 s either side of the first release cue "
+                     "(Figure 8); slip: the slip velocity with its thresholds; sweep: a study "
+                     "report's metric K (a metric key, or success_rate) with its 95 % interval "
+                     "over the grid, one series per scenario."),
+      {{QStringLiteral("figure"), QStringLiteral("KIND"),
+        QStringLiteral("forces, handover, slip or sweep")},
+       {QStringLiteral("recording"), QStringLiteral("FILE.csv"),
+        QStringLiteral("the recorded run (forces, handover, slip)")},
+       {QStringLiteral("study-report"), QStringLiteral("R.json"),
+        QStringLiteral("a study's report (sweep)")},
+       {QStringLiteral("metric"), QStringLiteral("K"), QStringLiteral("the metric swept (sweep)")},
+       {QStringLiteral("out"), QStringLiteral("F"), QStringLiteral(".png, .pdf or .svg")},
+       {QStringLiteral("from"), QStringLiteral("S"), QStringLiteral("the first second shown")},
+       {QStringLiteral("to"), QStringLiteral("S"), QStringLiteral("the last second shown")},
+       {QStringLiteral("size"), QStringLiteral("WxH"),
+        QStringLiteral("the figure in pixels (default 1400x800)")}},
+      0,
+      QStringLiteral("exit status: 0 drawn (the file's path is printed), 2 usage error or an "
+                     "unreadable input\n")};
+  return spec;
+}
+
+}  // namespace
+
 void printFigureUsage(std::ostream& out) {
-  out << "usage: handover-studio --figure forces|handover|slip --recording FILE.csv --out F\n"
-         "                       [--from S] [--to S] [--size WxH]\n"
-         "       handover-studio --figure sweep --study-report R.json --metric K --out F\n"
-         "                       [--size WxH]\n"
-         "\n"
-         "  forces     forces and torque with the thresholds and the state band (Figures 7, 10,\n"
-         "             14), the whole run\n"
-         "  handover   the same around the physical handover: 1.5 s either side of the first\n"
-         "             release cue (Figure 8)\n"
-         "  slip       the slip velocity with its thresholds\n"
-         "  sweep      a study report's metric K (a metric key, or success_rate) with its 95 %\n"
-         "             interval over the grid, one series per scenario\n"
-         "  --out F    .png, .pdf or .svg\n"
-         "  --size WxH the figure in pixels (default 1400x800)\n";
+  app::printCommandHelp(figureCommand(), out);
 }
 
 int runFigureCommand(const QStringList& arguments, std::ostream& out, std::ostream& err) {
-  if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+  if (app::asksForHelp(arguments)) {
     printFigureUsage(out);
     return 0;
   }
   try {
+    const app::ParsedCommand command = app::parseCommand(figureCommand(), arguments);
     std::optional<FigureKind> kind;
-    QString recording, report, metric, output;
     FigureOptions options;
-    // The options' values as the other commands read them (headless/command_line.hpp).
-    const auto value = [&](int& i) { return app::optionText(arguments, i, arguments[i]); };
-    const auto seconds = [&](int& i) {
-      const QString option = arguments[i];
-      bool ok = false;
-      const double v = value(i).toDouble(&ok);
-      if (!ok || !std::isfinite(v)) {
-        throw FigureError((option + QStringLiteral(": a time in seconds, not \"") + arguments[i] +
-                           QStringLiteral("\""))
+    if (command.isSet(QStringLiteral("figure"))) {
+      const QString name = command.text(QStringLiteral("figure"));
+      kind = figureKindFromName(name);
+      if (!kind) {
+        throw FigureError((QStringLiteral("--figure \"") + name +
+                           QStringLiteral("\": allowed forces, handover, slip, sweep"))
                               .toStdString());
       }
-      return v;
-    };
-    for (int i = 0; i < arguments.size(); ++i) {
-      const QString& a = arguments[i];
-      if (a == QStringLiteral("--figure")) {
-        const QString name = value(i);
-        kind = figureKindFromName(name);
-        if (!kind) {
-          throw FigureError((QStringLiteral("--figure \"") + name +
-                             QStringLiteral("\": allowed forces, handover, slip, sweep"))
-                                .toStdString());
-        }
-      } else if (a == QStringLiteral("--recording")) {
-        recording = value(i);
-      } else if (a == QStringLiteral("--study-report")) {
-        report = value(i);
-      } else if (a == QStringLiteral("--metric")) {
-        metric = value(i);
-      } else if (a == QStringLiteral("--out")) {
-        output = value(i);
-      } else if (a == QStringLiteral("--from")) {
-        options.from = seconds(i);
-      } else if (a == QStringLiteral("--to")) {
-        options.to = seconds(i);
-      } else if (a == QStringLiteral("--size")) {
-        const QStringList parts = value(i).split(QLatin1Char('x'));
-        bool okW = false;
-        bool okH = false;
-        const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
-        const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
-        if (!okW || !okH || w < 200 || h < 150 || w > 8000 || h > 8000) {
-          throw FigureError((QStringLiteral("--size \"") + arguments[i] +
-                             QStringLiteral("\": WxH with 200 ≤ W ≤ 8000, 150 ≤ H ≤ 8000"))
-                                .toStdString());
-        }
-        options.width = w;
-        options.height = h;
-      } else {
-        app::usageError(QStringLiteral("unknown argument \"") + a +
-                        QStringLiteral("\" for --figure; try --figure --help"));
+    }
+    const QString recording = command.text(QStringLiteral("recording"));
+    const QString report = command.text(QStringLiteral("study-report"));
+    const QString metric = command.text(QStringLiteral("metric"));
+    const QString output = command.text(QStringLiteral("out"));
+    // Seconds of the run: any finite time (a window outside the run draws an empty figure).
+    constexpr double kLongestRun = 1e9;
+    if (command.isSet(QStringLiteral("from"))) {
+      options.from = command.number(QStringLiteral("from"), 0.0, -kLongestRun, kLongestRun);
+    }
+    if (command.isSet(QStringLiteral("to"))) {
+      options.to = command.number(QStringLiteral("to"), 0.0, -kLongestRun, kLongestRun);
+    }
+    if (command.isSet(QStringLiteral("size"))) {
+      const QString size = command.text(QStringLiteral("size"));
+      const QStringList parts = size.split(QLatin1Char('x'));
+      bool okW = false;
+      bool okH = false;
+      const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
+      const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+      if (!okW || !okH || w < 200 || h < 150 || w > 8000 || h > 8000) {
+        throw FigureError((QStringLiteral("--size \"") + size +
+                           QStringLiteral("\": WxH with 200 ≤ W ≤ 8000, 150 ≤ H ≤ 8000"))
+                              .toStdString());
       }
+      options.width = w;
+      options.height = h;
     }
     if (!kind) throw FigureError("--figure needs a kind: forces, handover, slip or sweep");
     if (output.isEmpty()) throw FigureError("--figure needs --out FILE (.png, .pdf or .svg)");
