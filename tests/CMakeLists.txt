@@ -2,7 +2,7 @@
 # GoogleTest for its model, Qt Test for the window), bench/ (Google Benchmark, run by
 # scripts/bench, smoke-run by ctest).
 #
-# Every ctest test carries labels (README, "Test labels"): its folder's kind, one of
+# Every ctest test carries labels (docs/testing.md, "Test labels"): its folder's kind, one of
 #   unit         fast tests of one area (the inner loop: scripts/test -L unit)
 #   integration  whole runs on the simulated world, the headless and replay commands
 #   gui          the Qt widgets (offscreen)

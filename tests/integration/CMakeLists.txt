@@ -1,5 +1,6 @@
 # End-to-end tests: every shipped scenario through the task controller on the simulated world,
-# the headless and replay commands. Labelled `integration`; the longest also `slow` (README).
+# the headless and replay commands. Labelled `integration`; the longest also `slow`
+# (docs/testing.md, "Test labels").
 set(HANDOVER_TEST_KIND integration)
 
 # A tool for exploring the shipped scenarios by hand (not a test).
