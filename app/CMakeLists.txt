@@ -86,7 +86,7 @@ add_custom_target(handover_object_targets ALL
   DEPENDS "${HANDOVER_TARGET_DIR}/object_targets.stamp")
 
 add_subdirectory(recording)
-# The headless runner and the SPEC §8 score (handover_headless).
+# The headless runner and the docs/method.md §8 score (handover_headless).
 add_subdirectory(headless)
 # Studies: parameter grids over seeds, shards and their merge (handover_study).
 add_subdirectory(study)

@@ -69,7 +69,7 @@ void printCoreDemo(std::ostream& out, const ObjectDatabase& objects,
   const double hysteresis = core::sharingHysteresis(parameters, lightest);
   std::snprintf(line, sizeof line,
                 "\nR2H hysteresis (nu_w - nu_s)*|f_z,i| for the lightest object (%.3f N): %.3f N"
-                " %s the force noise %.2f N (SPEC §6)\n",
+                " %s the force noise %.2f N (docs/method.md §6)\n",
                 lightest, hysteresis,
                 hysteresis > parameters.forceNoise ? "exceeds" : "DOES NOT exceed",
                 parameters.forceNoise);

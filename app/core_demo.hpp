@@ -1,5 +1,5 @@
 // A headless demonstration of the grip-control core: the minimum grip force f_nLS it computes for
-// each Table 1 object under a few loads, and the ν_w − ν_s hysteresis check of SPEC §6.
+// each Table 1 object under a few loads, and the ν_w − ν_s hysteresis check of docs/method.md §6.
 #pragma once
 
 #include <ostream>

@@ -6,10 +6,10 @@
 #   app       core + Qt Core (strings, files, JSON)              (app/ and its executables)
 #   test_core core + GoogleTest/GoogleMock                       (tests of core-level libraries)
 #   test_app  app + GoogleTest/GoogleMock                        (every other test)
-# Measured on the ASan build (README, "Build and test times"): a test translation unit compiles
-# about 15-25 % faster. Ceres, ViSP and OpenCV are not in the sets: each is parsed by a handful of
-# files only, and with them the .gch grew to 230 MB and cost more to load in every translation
-# unit than it saved. So the ViSP C++20 compatibility header (top-level CMakeLists.txt) is never
+# A test translation unit compiles faster with them (docs/testing.md, "Build and test times").
+# Ceres, ViSP and OpenCV are not in the sets: each is parsed by a handful of files only, and with
+# them the .gch grows to hundreds of MB and costs more to load in every translation unit than it
+# saves. So the ViSP C++20 compatibility header (top-level CMakeLists.txt) is never
 # precompiled: every file that includes ViSP still finds the patched vpArray2D.h first.
 # Only angle-bracket headers are listed, so the generated cmake_pch.hxx holds no path of this
 # checkout (ccache then shares the .gch and its users between clones). -Winvalid-pch with -Werror

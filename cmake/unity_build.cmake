@@ -2,7 +2,7 @@
 # in one translation unit, so that the headers they share (Eigen, Qt, QCustomPlot, GoogleTest) are
 # parsed, and their inline functions instantiated and instrumented by the sanitizers, once per
 # batch instead of once per file. A cold build of the test configuration: 293 s instead of 411 s
-# (side by side, no ccache; README "Build and test times").
+# (side by side, no ccache; docs/testing.md, "Build and test times").
 #
 # CMake's own UNITY_BUILD writes `#include "/absolute/path/file.cpp"`: the checkout's folder is then
 # in the text of every batch, and a clone in another folder misses every ccache entry. Our batches

@@ -12,6 +12,12 @@ add_library(handover_ui STATIC
   model/run_snapshot.cpp
   model/batch_controller.cpp
   plots/time_plots.cpp
+  plots/time_plot_grid.cpp
+  plots/time_series_layer.cpp
+  plots/threshold_layer.cpp
+  plots/state_band_layer.cpp
+  plots/marker_layer.cpp
+  plots/cursor_layer.cpp
   plots/plot_export.cpp
   plots/limit_surface_plot.cpp
   panels/parameter_editor.cpp

@@ -17,7 +17,7 @@ struct ObjectFriction {
   double mu = 0.0;              // μ (Eq. 8)
   double viscousPerArea = 0.0;  // β_a (Eq. 11, N·s/m³)
   double delta = 0.0;           // δ (m·N^−γ)
-  double sigma1 = 0.0;  // σ1 at c̃ = 0 (N·m·s/rad, SPEC §9.1, × (1 + 2c̃²)); 0: Eq. 11
+  double sigma1 = 0.0;  // σ1 at c̃ = 0 (N·m·s/rad, docs/method.md §9.1, × (1 + 2c̃²)); 0: Eq. 11
 };
 
 struct ObjectSpec {

@@ -65,10 +65,10 @@ void readSensor(const JsonFields& f, sim::FingertipSensorParameters& s) {
   s.torqueRange = f.optionalNumber(QStringLiteral("torque_range"), 0.01, 100.0, s.torqueRange);
 }
 
-// The plant's own friction (SPEC §9.2): by default the object database's μ, δ and β_a; where the
-// entry has a constant σ1, the plant's β_a is the one for which Eq. 11 gives that σ1 at the grip
-// the scenario holds with (pure rotation: σ1 = β_a·π·ρ⁴/2, ρ = δ·(f_n/2)^γ per fingertip). A
-// scenario's pad may override each (the world differs from what the controller believes).
+// The plant's own friction (docs/method.md §9.2): by default the object database's μ, δ and β_a;
+// where the entry has a constant σ1, the plant's β_a is the one for which Eq. 11 gives that σ1 at
+// the grip the scenario holds with (pure rotation: σ1 = β_a·π·ρ⁴/2, ρ = δ·(f_n/2)^γ per fingertip).
+// A scenario's pad may override each (the world differs from what the controller believes).
 double viscousPerAreaForSigma1(const sim::PadProperties& pad, double sigma1, double grip) {
   const double rho = pad.radiusScale * std::pow(0.5 * grip, pad.radiusExponent);
   return sigma1 / (0.5 * M_PI * std::pow(rho, 4.0));

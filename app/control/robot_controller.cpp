@@ -58,7 +58,7 @@ RobotController::RobotController(int index, std::shared_ptr<const core::LimitSur
       machine_(config.machine),
       centreOfGravity_(config.centreOfGravityInGrasp) {
   // The table is shared between robots and runs to save building it; parameters that name
-  // another pressure exponent k (SPEC §1; a --set, a study's grid point) get their own.
+  // another pressure exponent k (docs/method.md §1; a --set, a study's grid point) get their own.
   if (!curves_ || curves_->constants().exponent != parameters.pressureExponent) {
     curves_ = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
   }
@@ -182,12 +182,14 @@ SensedTick RobotController::sense() noexcept {
                            config_.staleTicks + 1);
 }
 
-// Watch: the watchdog's counters, SPEC §6's noise check, and the hold reason of this tick.
+// Watch: the watchdog's counters, docs/method.md §6's noise check, and the hold reason of this
+// tick.
 HoldReason RobotController::watch(const SensedTick& sensed,
                                   const ControllerTickInputs& inputs) noexcept {
   counters_.update(sensed);
-  // SPEC §6 checked live (core::ForceNoiseCheck): the run's first T_n of fresh samples, then
-  // ψ_p — and for R2H, once Init has acquired f_z,i^w, the band of Eqs. 14–15 — against k_n·σ_g.
+  // docs/method.md §6 checked live (core::ForceNoiseCheck): the run's first T_n of fresh samples,
+  // then ψ_p — and for R2H, once Init has acquired f_z,i^w, the band of Eqs. 14–15 — against
+  // k_n·σ_g.
   const bool countNoise = sensed.fresh && sensed.finite && !sensed.rejected;
   noiseCheck_.step(countNoise ? &sensed.sample.fingers[0] : nullptr,
                    countNoise ? &sensed.sample.fingers[1] : nullptr, parameters_, inputs.period);
@@ -208,8 +210,8 @@ HoldReason RobotController::watch(const SensedTick& sensed,
   return holdReasonFor(facts);
 }
 
-// Estimate (SPEC §1–2): the finger offset is the gripper's measured opening. A rejected tick
-// leaves the estimator as it was (the last estimate, marked invalid). Whether the estimate is
+// Estimate (docs/method.md §1–2): the finger offset is the gripper's measured opening. A rejected
+// tick leaves the estimator as it was (the last estimate, marked invalid). Whether the estimate is
 // trusted follows the fingertips, whatever the hold (an operator hold over a faulted fingertip
 // freezes the grip too), and whether the robot grasps the object by it.
 void RobotController::estimate(const SensedTick& sensed, ControllerTick& tick) noexcept {
@@ -280,9 +282,9 @@ void RobotController::decide(const SensedTick& sensed, ControllerTick& tick,
   }
 }
 
-// Act: the grip force reference (SPEC §3) and the arm's motion, to the ports. A hold keeps the
-// object (docs/safety.md): the reference never falls — a closing goes on at its light closing
-// force and completes after the hold — and slip avoidance stays on while the fingertips are
+// Act: the grip force reference (docs/method.md §3) and the arm's motion, to the ports. A hold
+// keeps the object (docs/safety.md): the reference never falls — a closing goes on at its light
+// closing force and completes after the hold — and slip avoidance stays on while the fingertips are
 // trusted; when they are not, the reference is frozen.
 void RobotController::act(ControllerTick& tick, ControllerEvents& events) noexcept {
   const core::GraspEstimate& e = tick.estimate;

@@ -36,7 +36,7 @@ struct RobotControllerConfig {
   // lasted carryPause, the robot switches to R2H.
   bool presentAfterReceiving = false;
   double carryPause = 2.0;  // s
-  // The fingertip–object friction the controller believes (objects.json; SPEC §9.1's σ1).
+  // The fingertip–object friction the controller believes (objects.json; docs/method.md §9.1's σ1).
   double mu = 0.85, delta = 1.83e-3, viscousPerArea = 3.47e8, sigma1 = 0.0;
   double objectWidth = 0.05;      // m, the finger offset until the gripper reports its opening
   double gripperMaxForce = 80.0;  // N, the device's limit (the grip reference never exceeds it)
@@ -134,7 +134,8 @@ class RobotController {
   core::fsm::R2rGiverFsm giver_;
   core::fsm::R2rReceiverFsm receiver_;
   core::fsm::HandoverMachine* active_ = nullptr;  // machineOf(machine_)
-  core::ForceNoiseCheck noiseCheck_;  // SPEC §6 live: a refusal holds the robot (ForceNoise)
+  core::ForceNoiseCheck
+      noiseCheck_;  // docs/method.md §6 live: a refusal holds the robot (ForceNoise)
   core::fsm::FsmOutput decision_;
   PortChecks portChecks_;
   WatchdogCounters counters_;

@@ -48,8 +48,8 @@ struct HardwareCameraProfile {
 };
 
 struct HardwareArmProfile {
-  // "simulated": a simulated arm at a start pose in the handover plane (no arm driver is in
-  // this build yet; the rig tests use one).
+  // "simulated": a simulated arm at a start pose in the handover plane (the rig has no arm
+  // driver; the rig tests use one).
   std::string kind = "simulated";
   std::array<double, 2> position{};  // m, in the handover plane (x right, y up)
   double angle = 0.0;                // rad, the grasp frame's angle in that plane
@@ -62,7 +62,7 @@ struct HardwareRobotProfile {
   HardwareCameraProfile camera;  // the eye-in-hand camera of a robot that servos (robots[0])
   HardwareArmProfile arm;
   // Table 1 for this robot's fingertips on the object (what its controller believes).
-  // sigma1: σ1 at c̃ = 0 (N·m·s/rad, × (1 + 2c̃²), SPEC §9.1); 0: Eq. 11 with β_a
+  // sigma1: σ1 at c̃ = 0 (N·m·s/rad, × (1 + 2c̃²), docs/method.md §9.1); 0: Eq. 11 with β_a
   double mu = 0.85, delta = 1.83e-3, viscousPerArea = 3.47e8, sigma1 = 0.0;
   double objectWidth = 0.05;  // m, the finger offset until the gripper reports its opening
   double initialGrip = 0.0;   // N, the grip reference when the robot starts holding

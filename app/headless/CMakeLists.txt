@@ -1,4 +1,4 @@
-# handover_headless: the SPEC §8 score of a run (RunMetrics), seed batches (seed_batch: the
+# handover_headless: the docs/method.md §8 score of a run (RunMetrics), seed batches (seed_batch: the
 # headless command's and the window's), the headless runner behind `handover-studio --headless`
 # and its recording observer (--record, via handover_recording), and the `--replay` command.
 add_library(handover_headless STATIC

@@ -1,6 +1,7 @@
 // The headless runner: `handover-studio --headless --scenario FILE …` runs one scenario or a
-// batch over seeds on the simulated world as fast as the CPU allows, scores every run (SPEC §8),
-// prints progress and a summary, and writes a JSON report. Also the hook a recorder plugs into.
+// batch over seeds on the simulated world as fast as the CPU allows, scores every run
+// (docs/method.md §8), prints progress and a summary, and writes a JSON report. Also the hook a
+// recorder plugs into.
 #pragma once
 
 #include <QJsonObject>

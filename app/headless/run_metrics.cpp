@@ -1,4 +1,4 @@
-// The SPEC §8 score of a run, accumulated tick by tick from telemetry records and events.
+// The docs/method.md §8 score of a run, accumulated tick by tick from telemetry records and events.
 #include "app/headless/run_metrics.hpp"
 
 #include <algorithm>

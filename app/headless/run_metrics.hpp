@@ -1,6 +1,6 @@
-// The score of one simulated handover run (SPEC §8): an online accumulator fed every telemetry
-// record and runtime event, with fixed memory, that yields per-phase success, failure kind and
-// figures (times, latency, premature releases, grip, margin, slip, observer error).
+// The score of one simulated handover run (docs/method.md §8): an online accumulator fed every
+// telemetry record and runtime event, with fixed memory, that yields per-phase success, failure
+// kind and figures (times, latency, premature releases, grip, margin, slip, observer error).
 #pragma once
 
 #include <cstdint>
@@ -25,9 +25,9 @@ const char* failureKindName(FailureKind kind);
 enum class HandoverPhase : std::uint8_t { H2R, R2H, R2R };
 const char* handoverPhaseName(HandoverPhase phase);  // "h2r", "r2h", "r2r"
 
-// Thresholds of the score (SPEC §1 contact threshold, §8 criteria).
+// Thresholds of the score (docs/method.md §1 contact threshold, §8 criteria).
 struct ScoreThresholds {
-  double contactForce = 0.03;    // N: a grip below this is released (SPEC §1)
+  double contactForce = 0.03;    // N: a grip below this is released (docs/method.md §1)
   double holdTime = 0.1;         // s the receiver must hold after the giver's full release
   double carriedFraction = 0.9;  // of the weight the partner must carry at a release
   // N, per robot: the most the grip reference can ask (grip.max_force and the gripper's own
@@ -133,7 +133,7 @@ class RunMetrics {
   const std::vector<TransitionEntry>& transitions() const { return transitions_; }
   int droppedTransitions() const { return droppedTransitions_; }
 
-  // Every figure as "<phase>.<name>_<unit>" (see README "Headless runs and reports").
+  // Every figure as "<phase>.<name>_<unit>" (docs/headless.md, "Headless runs and reports").
   std::vector<MetricValue> metrics() const;
 
  private:

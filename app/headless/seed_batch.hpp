@@ -1,6 +1,7 @@
 // Seed batches as a library: one scenario run over seeds S, S+1, … on one or two threads, scored
-// (SPEC §8), summarised (success rate with its Wilson interval, per-metric statistics) and turned
-// into the headless --report JSON. The headless command and the window's batch both run on it.
+// (docs/method.md §8), summarised (success rate with its Wilson interval, per-metric statistics)
+// and turned into the headless --report JSON. The headless command and the window's batch both run
+// on it.
 #pragma once
 
 #include <QJsonObject>

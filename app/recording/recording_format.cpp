@@ -378,7 +378,7 @@ Sidecar parseSidecar(const QJsonObject& json, const QString& file) {
             plant.number(QStringLiteral("viscous_per_area"), 0.0, kAnyNumber);
         info.plantViscousSaturation =
             plant.number(QStringLiteral("viscous_saturation"), 0.0, kAnyNumber);
-        // Not in sidecars before 2026-12-22.
+        // Optional: older sidecars do not have it (the plant's default then).
         info.plantBristleStiffnessPerArea =
             plant.optionalNumber(QStringLiteral("bristle_stiffness_per_area"), 0.0, kAnyNumber,
                                  std::numeric_limits<double>::quiet_NaN());

@@ -62,8 +62,8 @@ struct RobotRunInfo {
   double viscousPerArea = 3.47e8;  // β_a
   double sigma1 = 0.0;         // σ1 at c̃ = 0 (N·m·s/rad; × (1 + 2c̃²)); 0: Eq. 11 with β_a
   double fingerOffset = 0.05;  // m, distance between the contact centres
-  // The simulated world's own pad (SPEC §9.2), for the record only: a replay never reads it.
-  // NaN when the run had no simulated world or the sidecar predates it.
+  // The simulated world's own pad (docs/method.md §9.2), for the record only: a replay never reads
+  // it. NaN when the run had no simulated world or the sidecar predates it.
   double plantMu = std::numeric_limits<double>::quiet_NaN();
   double plantDelta = std::numeric_limits<double>::quiet_NaN();
   double plantViscousPerArea = std::numeric_limits<double>::quiet_NaN();

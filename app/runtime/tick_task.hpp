@@ -21,13 +21,13 @@ namespace handover::app {
 // reference (docs/safety.md). Values are recorded: new ones go at the end.
 enum class HoldReason : std::uint8_t {
   None,
-  Operator,           // the operator pressed Hold
-  EmergencyStop,      // e-stop: nothing resumes until Stop
-  SensorSilent,       // no fresh fingertip sample for more than the staleness limit
-  DeviceFault,        // the gripper or the arm reported a fault or disconnection
-  DeadlineMisses,     // the loop missed too many deadlines in a row
-  NonFiniteInput,     // a sample or estimate was NaN/∞ for too long
-  ForceNoise,         // SPEC §6 live: the measured force noise hides a force a guard must see
+  Operator,        // the operator pressed Hold
+  EmergencyStop,   // e-stop: nothing resumes until Stop
+  SensorSilent,    // no fresh fingertip sample for more than the staleness limit
+  DeviceFault,     // the gripper or the arm reported a fault or disconnection
+  DeadlineMisses,  // the loop missed too many deadlines in a row
+  NonFiniteInput,  // a sample or estimate was NaN/∞ for too long
+  ForceNoise,  // docs/method.md §6 live: the measured force noise hides a force a guard must see
   FingertipFault,     // the fingertip sensor reported a fault or disconnection
   ImplausibleSample,  // a device reported a value no such device can produce
 };

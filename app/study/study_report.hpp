@@ -1,6 +1,6 @@
 // Running a study (or one shard of it) on worker threads, its JSON report — per grid point the
-// SPEC §8 summary with 95 % intervals and the success rate with its Wilson interval —, the merge
-// of shard reports into the report of the whole study, and the CSV of the points.
+// docs/method.md §8 summary with 95 % intervals and the success rate with its Wilson interval —,
+// the merge of shard reports into the report of the whole study, and the CSV of the points.
 #pragma once
 
 #include <QJsonObject>

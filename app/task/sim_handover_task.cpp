@@ -97,7 +97,7 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
       options_(options),
       world_(scenario) {
   // The table is shared between runs to save building it; a run whose parameters name another
-  // pressure exponent k (SPEC §1; a --set, a study's grid point) builds its own.
+  // pressure exponent k (docs/method.md §1; a --set, a study's grid point) builds its own.
   if (!curves_ || curves_->constants().exponent != parameters.pressureExponent) {
     curves_ = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
   }
@@ -112,7 +112,7 @@ SimHandoverTask::SimHandoverTask(const sim::ScenarioSpec& scenario,
   }
   parameterVersion_ = 0;
   // robots[0] servos to its grasp through its eye-in-hand camera as the H2R robot and as the R2R
-  // receiver (SPEC §4); the R2H robot starts holding and has no servo phase.
+  // receiver (docs/method.md §4); the R2H robot starts holding and has no servo phase.
   if (robotCount_ > 0 && taskServosThroughCamera(scenario.task)) {
     visionRobot_ = 0;
     vision_ = makeVisionStage(scenario, parameters, options_);
@@ -203,8 +203,8 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
   ControllerTickInputs inputs = ControllerTickInputs::of(now, context, operatorState_);
 
   // The servo (robots[0] as the H2R robot or the R2R receiver): the camera's newest VisionOutput
-  // (SPEC §4), its Eq. 4 twist turned into the gripper's planar twist; a missing, stale or lost
-  // output is no servo (the FSM stops the arm and does not close).
+  // (docs/method.md §4), its Eq. 4 twist turned into the gripper's planar twist; a missing, stale
+  // or lost output is no servo (the FSM stops the arm and does not close).
   if (index == visionRobot_) {
     applyCameraServo(vision_->latestOutput(), now, visionStaleLimit_, controller.cameraServoing(),
                      world_.arm(index).state().pose, vision_->gripperFromCamera(), inputs, out,
@@ -222,8 +222,8 @@ void SimHandoverTask::stepRobot(int index, const TickContext& context,
 
   // Truth the controller never reads: the plant's own minimum grip, searched again every
   // trueMinimumInterval and in every tick in which the grip is at or under the last value (so a
-  // grip under it is scored against the load of that tick). At 0.1 s the score compared the grip
-  // with a load up to 0.1 s old, which after a hand-off changes by 20–80 % within that time.
+  // grip under it is scored against the load of that tick: after a hand-off the load changes
+  // faster than the search interval).
   RobotTruth& truth = truth_[index];
   const sim::GripperBody& body = world_.plant().gripper(index);
   const sim::ContactPatch& pad = body.pads[0];

@@ -70,8 +70,8 @@ class SimHandoverTask : public TickTask {
     return controllers_[robot]->estimator();
   }
   HoldReason holdReason(int robot) const { return controllers_[robot]->holdReason(); }
-  // A ForceNoise hold in words (SPEC §6 live: σ_g, the force it hides, k_n·σ_g, what the robot
-  // does); empty while the robot is not refused.
+  // A ForceNoise hold in words (docs/method.md §6 live: σ_g, the force it hides, k_n·σ_g, what the
+  // robot does); empty while the robot is not refused.
   std::string forceNoiseMessage(int robot) const;
   // An R2H robot that spent kUnsettledReportTime or more in one Init phase (its load did not stay
   // quiet long enough to weigh it: typically a noisy slip estimate) in words; empty otherwise.

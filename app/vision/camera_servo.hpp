@@ -1,8 +1,9 @@
 // The servo's inputs from the camera, for any task (the simulated world's, a hardware rig's): the
 // pipeline's configuration from the parameters (t_f, λ, ε_v; Eq. 4 solved for the planar arm's
-// three motions), and each tick the newest VisionOutput (SPEC §4) — its Eq. 4 camera twist turned
-// into the gripper's world twist for the arm, a missing, stale or lost output no servo (the FSM
-// stops the arm and does not close), a stale one while the servo needs it counted and shown.
+// three motions), and each tick the newest VisionOutput (docs/method.md §4) — its Eq. 4 camera
+// twist turned into the gripper's world twist for the arm, a missing, stale or lost output no servo
+// (the FSM stops the arm and does not close), a stale one while the servo needs it counted and
+// shown.
 #pragma once
 
 #include <Eigen/Geometry>

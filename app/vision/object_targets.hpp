@@ -1,6 +1,7 @@
-// The objects' target images (SPEC §4, the offline grasp views): the grasps they are rendered at
-// by handover_make_object_targets, their file names, and finding the target of a robot's grasp
-// in a target folder (with the message that names the grasps there when none matches).
+// The objects' target images (docs/method.md §4, the offline grasp views): the grasps they are
+// rendered at by handover_make_object_targets, their file names, and finding the target of a
+// robot's grasp in a target folder (with the message that names the grasps there when none
+// matches).
 #pragma once
 
 #include <string>

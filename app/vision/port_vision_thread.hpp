@@ -1,9 +1,9 @@
 // The vision side of a camera port (a hardware rig's RGB-D camera, or a folder of recorded
 // frames): from the task's first tick on (the origin it sets), its own thread grabs every frame
 // the port delivers, stamps it on the task's clock (s since that origin), runs the VisionPipeline
-// (SPEC §4) on it while the task's servo wants frames, and publishes the output through a triple
-// buffer the task's tick reads without waiting. A frame the port does not deliver is counted with
-// its status and the port's message.
+// (docs/method.md §4) on it while the task's servo wants frames, and publishes the output through a
+// triple buffer the task's tick reads without waiting. A frame the port does not deliver is counted
+// with its status and the port's message.
 #pragma once
 
 #include <atomic>

@@ -1,7 +1,7 @@
 // The vision stage on the simulated world: the task publishes the poses the eye-in-hand camera
 // renders from each tick, one step renders a frame from the newest poses and runs the
-// VisionPipeline (SPEC §4), and the VisionOutput is published after the frame latency; the
-// task reads the newest one each tick. Both exchanges are lock-free triple buffers.
+// VisionPipeline (docs/method.md §4), and the VisionOutput is published after the frame latency;
+// the task reads the newest one each tick. Both exchanges are lock-free triple buffers.
 #pragma once
 
 #include <array>

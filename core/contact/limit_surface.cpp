@@ -1,4 +1,5 @@
-// Limit-surface table, CoR root find and the per-contact LS evaluation (SPEC §1, Eqs. 8–11).
+// Limit-surface table, CoR root find and the per-contact LS evaluation (docs/method.md §1, Eqs.
+// 8–11).
 #include "core/contact/limit_surface.hpp"
 
 #include <algorithm>
@@ -54,7 +55,7 @@ double LimitSurfaceCurves::normalisedForce(double cor) const {
   const Interpolation at = locate(std::abs(cor));
   const double magnitude =
       force_[at.index] + at.fraction * (force_[at.index + 1] - force_[at.index]);
-  return -std::copysign(magnitude, cor);  // f̃_LS < 0 for c̃ > 0 (SPEC §1)
+  return -std::copysign(magnitude, cor);  // f̃_LS < 0 for c̃ > 0 (docs/method.md §1)
 }
 
 double LimitSurfaceCurves::normalisedTorque(double cor) const {
@@ -183,11 +184,11 @@ ContactLimitSurface evaluateContact(const LimitSurfaceCurves& curves,
       std::abs(contact.corDistance * contact.limitForce) + std::abs(contact.limitTorque);
   contact.generalizedTorque = tau - contact.corDistance * ft;
   const double rho2 = contact.contactRadius * contact.contactRadius;
-  // σ1 (Eq. 11) = π·ρ⁴·β_a·(c̃² + 1/2). With a fingertip's constant σ1,0 (SPEC §9.1, the SIA5F
-  // rows) the constant stands for Eq. 11 at c̃ = 0 and the CoR factor is kept:
-  // σ1 = σ1,0·(1 + 2c̃²). A constant for every CoR would make the rotational damping about a
-  // far CoR (a load that is mostly a force) 2c̃² times too small — up to 2·10⁴ at the c̃ clamp —
-  // so ω jumped by ±1 rad/s as the torsion's noise flipped the CoR's side (issue 11).
+  // σ1 (Eq. 11) = π·ρ⁴·β_a·(c̃² + 1/2). With a fingertip's constant σ1,0 (docs/method.md §9.1, the
+  // SIA5F rows) the constant stands for Eq. 11 at c̃ = 0 and the CoR factor is kept: σ1 = σ1,0·(1 +
+  // 2c̃²). A constant for every CoR would make the rotational damping about a far CoR (a load that
+  // is mostly a force) 2c̃² times too small — up to 2·10⁴ at the c̃ clamp — and ω would jump by about
+  // 1 rad/s whenever the torsion's noise flips the CoR's side.
   contact.viscousCoefficient =
       friction.viscousCoefficient > 0.0
           ? friction.viscousCoefficient * (1.0 + 2.0 * cor * cor)

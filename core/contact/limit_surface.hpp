@@ -1,5 +1,5 @@
-// The soft-finger limit surface (LS) of SPEC §1 and Eq. 8: normalised curves f̃_LS(c̃), τ̃_LS(c̃)
-// tabulated once, the centre of rotation (CoR) from a measured load, and the per-contact
+// The soft-finger limit surface (LS) of docs/method.md §1 and Eq. 8: normalised curves f̃_LS(c̃),
+// τ̃_LS(c̃) tabulated once, the centre of rotation (CoR) from a measured load, and the per-contact
 // quantities the controller and the slip observer use (f_nLS, f_tLS, τ_nLS, g, y, σ1).
 #pragma once
 
@@ -15,7 +15,7 @@ namespace handover::core {
 // construction and safe to share between threads.
 class LimitSurfaceCurves {
  public:
-  static constexpr double kMaxCor = 100.0;  // |c̃| is clamped to this (SPEC §1)
+  static constexpr double kMaxCor = 100.0;  // |c̃| is clamped to this (docs/method.md §1)
 
   explicit LimitSurfaceCurves(double pressureExponent = 4.0);
 
@@ -60,9 +60,9 @@ struct ContactFriction {
   double gamma = 0.254;            // γ, contact radius exponent
   double viscousPerArea = 3.47e8;  // β_a, viscous friction per unit area (Eq. 11)
   double contactThreshold = 0.03;  // below this normal force (N) the finger is not in contact
-  // σ1 at c̃ = 0 as one constant per fingertip (N·m·s/rad, SPEC §9.1: the authors' released
-  // observer runs it as a constant), with Eq. 11's CoR factor: σ1 = σ1,0·(1 + 2c̃²) (ours, issue
-  // 11); 0: σ1 from Eq. 11 with β_a.
+  // σ1 at c̃ = 0 as one constant per fingertip (N·m·s/rad, docs/method.md §9.1: the authors'
+  // released observer runs it as a constant), with Eq. 11's CoR factor: σ1 = σ1,0·(1 + 2c̃²) (ours,
+  // issue 11); 0: σ1 from Eq. 11 with β_a.
   double viscousCoefficient = 0.0;
 };
 
@@ -80,8 +80,9 @@ enum class ContactStatus : std::uint8_t {
   InvalidInput,  // non-finite input or negative f_t: fields zero, CoR kept; callers must hold
 };
 
-// The LS state of one contact for one measured load (SPEC §1, Eqs. 8–11). Documented results:
-// NoLoad, NoContact and InvalidInput set every force/torque field to 0 and keep the previous c̃.
+// The LS state of one contact for one measured load (docs/method.md §1, Eqs. 8–11). Documented
+// results: NoLoad, NoContact and InvalidInput set every force/torque field to 0 and keep the
+// previous c̃.
 struct ContactLimitSurface {
   ContactStatus status = ContactStatus::NoContact;
   double cor = 0.0;                  // c̃, signed CoR distance normalised by ρ, |c̃| ≤ 100

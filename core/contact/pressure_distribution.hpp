@@ -1,10 +1,11 @@
-// Constants of the axisymmetric soft-finger pressure p(r) = p0·(1 − (r/ρ)^k)^(1/k) (SPEC §1) and
-// the numerical quadrature over the contact disc that the limit-surface curves are built from.
+// Constants of the axisymmetric soft-finger pressure p(r) = p0·(1 − (r/ρ)^k)^(1/k) (docs/method.md
+// §1) and the numerical quadrature over the contact disc that the limit-surface curves are built
+// from.
 #pragma once
 
 namespace handover::core {
 
-// Ξ_k, ν_k and ξ = 2·Ξ_k·ν_k of SPEC §1 (ξ is the ξ of Eq. 8).
+// Ξ_k, ν_k and ξ = 2·Ξ_k·ν_k of docs/method.md §1 (ξ is the ξ of Eq. 8).
 struct PressureConstants {
   double exponent = 4.0;    // k
   double forceScale = 0.0;  // Ξ_k = (3/2)·k·Γ(3/k) / (Γ(1/k)·Γ(2/k))
@@ -19,7 +20,8 @@ PressureConstants pressureConstants(double exponent);
 // Normalised pressure p̂(r) = (1 − r^k)^(1/k) on r ∈ [0, 1]; 0 outside.
 double normalisedPressure(double radius, double exponent);
 
-// The two normalised limit-surface integrals of SPEC §1 for one CoR distance c̃ ≥ 0, by quadrature:
+// The two normalised limit-surface integrals of docs/method.md §1 for one CoR distance c̃ ≥ 0, by
+// quadrature:
 //   f̃_LS(c̃) = (Ξ_k/π) ∬ (r·cosθ − c̃)/D · r·p̂(r) dθ dr
 //   τ̃_LS(c̃) = 1/(2π·ν_k) ∬ (r − c̃·cosθ)/D · r²·p̂(r) dθ dr
 // The θ integral is done in closed form with complete elliptic integrals, the r integral with

@@ -1,6 +1,6 @@
-// The grip-force controller of paper §2.2 and SPEC §3: slipping avoidance (Eq. 12, static and
-// dynamic), pivoting (Eq. 13), the R2R release ramp, controlled sliding and holding. It turns the
-// state machine's grip directive and the tick's estimates into a grip-force reference.
+// The grip-force controller of paper §2.2 and docs/method.md §3: slipping avoidance (Eq. 12, static
+// and dynamic), pivoting (Eq. 13), the R2R release ramp, controlled sliding and holding. It turns
+// the state machine's grip directive and the tick's estimates into a grip-force reference.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +16,8 @@ enum class GripMode : std::uint8_t {
   SlippingAvoidanceStatic,   // f_n = f_nLS (Eq. 12 with f_nd = 0)
   SlippingAvoidanceDynamic,  // f_n = f_nLS + |K_p·ω + I(ω)| (Eq. 12)
   Pivoting,                  // f_n → f_t/μ through the first-order filter of Eq. 13
-  ReleaseRamp,  // reference ramps to 0 at the release rate (R2R giver, SPEC §3), from at most
-                // GripDirective::fixedForce when that is > 0 (f_n,i: the grip, not a reference
+  ReleaseRamp,  // reference ramps to 0 at the release rate (R2R giver, docs/method.md §3), from at
+                // most GripDirective::fixedForce when that is > 0 (f_n,i: the grip, not a reference
                 // that a slip spike has just raised)
   ControlledSliding,  // hold the sliding force while the arm slides the fingers (R2R Regrasp)
   FixedForce,         // go to a given force (closing, R2R giver back to f_n,i); with a valid

@@ -37,7 +37,7 @@ struct FingerEstimate {
 
 struct GraspEstimate {
   std::array<FingerEstimate, 2> fingers;
-  double gripForce = 0.0;                  // f_n = f_n,0 + f_n,1 (SPEC §1)
+  double gripForce = 0.0;                  // f_n = f_n,0 + f_n,1 (docs/method.md §1)
   double tangentialForce = 0.0;            // f_t,0 + f_t,1
   double minGripForce = 0.0;               // f_nLS = m_s·(f_nLS,0 + f_nLS,1)
   double freePivotForce = 0.0;             // (f_t,0 + f_t,1)/μ

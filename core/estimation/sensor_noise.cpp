@@ -1,5 +1,5 @@
 // The fingertips' force bias and noise over a run's first samples, and the noise of the guards'
-// signals (SPEC §6).
+// signals (docs/method.md §6).
 #include "core/estimation/sensor_noise.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
-// SPEC §6's constraint checked live: the fingertips' force noise, estimated from a run's first
-// samples (while the bias is taken), the noise it leaves on the signals the guards compare with
-// ψ_p and (ν_w − ν_s)·|f_z,i^w|, and the check of those two forces against it.
+// docs/method.md §6's constraint checked live: the fingertips' force noise, estimated from a run's
+// first samples (while the bias is taken), the noise it leaves on the signals the guards compare
+// with ψ_p and (ν_w − ν_s)·|f_z,i^w|, and the check of those two forces against it.
 #pragma once
 
 #include <array>
@@ -53,10 +53,10 @@ double guardSignalNoise(double forceSigma, double filterTime, double period);
 enum class NoiseRefusal : std::uint8_t { None, PullThreshold, SharingBand };
 const char* noiseRefusalName(NoiseRefusal refusal);
 
-// SPEC §6's constraint checked on the measured noise: over the window (T_n of fresh samples) the
-// noise, then ψ_p — and, once R2H's Init has acquired f_z,i^w, its band — against k_n·σ_g. The
-// first force found hidden stays the verdict (the noise measured stays what it was). k_n ≤ 0:
-// σ_g measured, nothing refused. Fixed storage: every call is allocation-free.
+// docs/method.md §6's constraint checked on the measured noise: over the window (T_n of fresh
+// samples) the noise, then ψ_p — and, once R2H's Init has acquired f_z,i^w, its band — against
+// k_n·σ_g. The first force found hidden stays the verdict (the noise measured stays what it was).
+// k_n ≤ 0: σ_g measured, nothing refused. Fixed storage: every call is allocation-free.
 class ForceNoiseCheck {
  public:
   void reset(const ControlParameters& p);  // the window: T_n at the loop rate

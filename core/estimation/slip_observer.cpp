@@ -86,10 +86,10 @@ SlipObserverStatus SlipObserver::step(const SlipObserverInput& input, double per
                             std::max(input.frictionTorqueBound, kMinFrictionTorqueBound),
                             input.generalizedTorque, std::max(input.viscousCoefficient, 0.0)};
   if (!started_) {
-    // Initial state ω = 0, ζ = y/σ0 (SPEC §2), with the bristle force σ0·ζ limited to the dry
-    // friction g: for a load inside the LS this is SPEC's state exactly; for a load already
-    // outside it, ζ = y/σ0 would be a (non-physical) resting equilibrium of Eqs. 9–10 that never
-    // slips, while the saturated bristle lets the slip build up as it must.
+    // Initial state ω = 0, ζ = y/σ0 (docs/method.md §2), with the bristle force σ0·ζ limited to the
+    // dry friction g: for a load inside the LS this is that initial state exactly; for a load
+    // already outside it, ζ = y/σ0 would be a (non-physical) resting equilibrium of Eqs. 9–10 that
+    // never slips, while the saturated bristle lets the slip build up as it must.
     zeta_ = std::clamp(model.torque, -model.bound, model.bound) / model.stiffness;
     omega_ = 0.0;
     started_ = true;

@@ -6,7 +6,7 @@
 
 namespace handover::core {
 
-// Inputs of one observer step, held constant over the step (SPEC §2).
+// Inputs of one observer step, held constant over the step (docs/method.md §2).
 struct SlipObserverInput {
   double frictionTorqueBound = 0.0;  // g(f_n, c) = |c·f_tLS| + |τ_nLS| (Eq. 9), floored at 1e-3
   double generalizedTorque = 0.0;    // y = τ_n − c·f_t (Eq. 10)
@@ -30,7 +30,7 @@ enum class SlipObserverStatus : std::uint8_t {
 // (Rosenbrock–Euler, L-stable), which still settles on the right quasi-steady slip velocity.
 class SlipObserver {
  public:
-  static constexpr double kMinFrictionTorqueBound = 1e-3;  // floor of g (SPEC §2)
+  static constexpr double kMinFrictionTorqueBound = 1e-3;  // floor of g (docs/method.md §2)
   static constexpr int kMaxSubsteps = 16;
 
   explicit SlipObserver(SlipObserverParameters parameters = {}) : parameters_(parameters) {}

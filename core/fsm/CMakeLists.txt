@@ -1,4 +1,4 @@
-# handover_fsm: the H2R, R2H and R2R state machines and their guards (SPEC §5, paper §3).
+# handover_fsm: the H2R, R2H and R2R state machines and their guards (docs/method.md §5, paper §3).
 # Headers are included as "fsm/xxx.hpp" through handover_core's include root (core/).
 add_library(handover_fsm STATIC
   fsm_support.cpp

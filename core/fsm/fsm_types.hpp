@@ -1,5 +1,6 @@
-// The value types shared by the four handover state machines of SPEC §5 / paper §3 (Figure 4):
-// what they read each tick (FsmInputs), what they return (FsmOutput) and how they log a transition.
+// The value types shared by the four handover state machines of docs/method.md §5 / paper §3
+// (Figure 4): what they read each tick (FsmInputs), what they return (FsmOutput) and how they log a
+// transition.
 //
 // FsmInputs — one tick's estimates, SI units, filled by the runtime before step():
 //   time                 s    the tick's time on the source's monotonic clock (stamps events)
@@ -112,7 +113,7 @@ struct GuardValue {
   double value = 0.0;
 };
 
-// A logged transition (SPEC §5: time, guard and the values that fired it). Fixed size.
+// A logged transition (docs/method.md §5: time, guard and the values that fired it). Fixed size.
 struct TransitionEvent {
   static constexpr int kMaxValues = 3;
   double time = 0.0;           // s, FsmInputs::time of the tick

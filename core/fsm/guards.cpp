@@ -1,4 +1,4 @@
-// Guards of SPEC §5. Each first rejects non-finite arguments, then compares.
+// Guards of docs/method.md §5. Each first rejects non-finite arguments, then compares.
 #include "core/fsm/guards.hpp"
 
 #include <cmath>

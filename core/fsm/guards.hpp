@@ -1,6 +1,6 @@
-// The transition guards of the handover state machines (paper §3, SPEC §5), one free function per
-// condition, named after what it detects. Every guard is false when any argument is NaN or ±∞, so
-// a corrupt sample can never fire a transition.
+// The transition guards of the handover state machines (paper §3, docs/method.md §5), one free
+// function per condition, named after what it detects. Every guard is false when any argument is
+// NaN or ±∞, so a corrupt sample can never fire a transition.
 #pragma once
 
 namespace handover::core::fsm {
@@ -35,7 +35,7 @@ bool receiverAbortCueDetected(double pullForce, double pullThreshold);
 bool fullLoadArrived(double pullForce, double slipVelocity, double pullThreshold,
                      double slipVelocityThreshold);
 
-// "grasp reached" (paper §3.1, SPEC §4): the Eq. 5 trajectory ended and ‖e‖ < ε_v.
+// "grasp reached" (paper §3.1, docs/method.md §4): the Eq. 5 trajectory ended and ‖e‖ < ε_v.
 bool graspPoseReached(bool trajectoryEnded, double servoErrorNorm, double servoTolerance);
 
 // "contact at min grip force" (paper §3.1): both fingers touch and f_n ≥ the contact force, which

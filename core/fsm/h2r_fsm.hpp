@@ -1,5 +1,6 @@
-// The H2R state machine (paper §3.1, SPEC §5, Figure 4 top left): the robot receives an object
-// from a human — visual servo to the grasp, close, slipping avoidance, move back as the haptic cue.
+// The H2R state machine (paper §3.1, docs/method.md §5, Figure 4 top left): the robot receives an
+// object from a human — visual servo to the grasp, close, slipping avoidance, move back as the
+// haptic cue.
 #pragma once
 
 #include <cstdint>
@@ -24,8 +25,8 @@ const char* stateName(H2rState state);
 // the giver's hand-off — until the carried load −f_z^w has risen by Δ_h (for the contact confirm
 // time) over the most it carried while the MoveBack moved (the move's own couple changes it by up
 // to ≈ 0.4 N), and T_h more have passed; or T_w after the cue, whichever comes first. It outlives
-// the MoveBack: SPEC §5's "load stable" (|ω| < ψ_ω) holds while the giver's hand keeps the object
-// still, so Holding can come before the giver lets go.
+// the MoveBack: docs/method.md §5's "load stable" (|ω| < ψ_ω) holds while the giver's hand keeps
+// the object still, so Holding can come before the giver lets go.
 class CueGripFloor {
  public:
   void clear() { *this = CueGripFloor{}; }

@@ -1,5 +1,5 @@
-// The four handover state machines of SPEC §5 in one include: H2R, R2H, R2R giver and receiver.
-// FsmInputs (fields, units, sign conventions, faults) is documented in fsm/fsm_types.hpp.
+// The four handover state machines of docs/method.md §5 in one include: H2R, R2H, R2R giver and
+// receiver. FsmInputs (fields, units, sign conventions, faults) is documented in fsm/fsm_types.hpp.
 #pragma once
 
 #include "core/fsm/fsm_types.hpp"

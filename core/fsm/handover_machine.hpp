@@ -1,6 +1,6 @@
-// What every handover state machine of SPEC §5 offers the controller that runs it, so that the
-// controller asks its one active machine instead of switching over the four (H2R, R2H, R2R giver
-// and receiver implement it). Every call is allocation-free.
+// What every handover state machine of docs/method.md §5 offers the controller that runs it, so
+// that the controller asks its one active machine instead of switching over the four (H2R, R2H, R2R
+// giver and receiver implement it). Every call is allocation-free.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
-// The R2H state machine (paper §3.2, SPEC §5, Figure 4 top right): the robot gives an object to a
-// human — pivot to vertical, weigh, wait for load sharing (Eq. 14), release on the pull (Eq. 16).
+// The R2H state machine (paper §3.2, docs/method.md §5, Figure 4 top right): the robot gives an
+// object to a human — pivot to vertical, weigh, wait for load sharing (Eq. 14), release on the pull
+// (Eq. 16).
 #pragma once
 
 #include <cstdint>

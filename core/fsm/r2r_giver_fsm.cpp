@@ -50,8 +50,8 @@ void R2rGiverFsm::enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out,
   if (next == R2rGiverState::Release) {
     releasePhase_ = R2rGiverReleasePhase::CueEnding;
     releaseConfirm_.reset();
-    virtualAngle_.reset();             // ϑ_g from 0 (SPEC §2)
-    initialGripForce_ = in.gripForce;  // f_n,i: the grip the ramp starts from (SPEC §9.3)
+    virtualAngle_.reset();             // ϑ_g from 0 (docs/method.md §2)
+    initialGripForce_ = in.gripForce;  // f_n,i: the grip the ramp starts from (docs/method.md §9.3)
   }
 }
 
@@ -157,8 +157,8 @@ void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {
       }
       break;
     case R2rGiverState::Release:
-      // From f_n,i, the grip when Release was entered (SPEC §9.3): a slip spike in the tick
-      // before (the receiver's cue) may have raised the reference far above it.
+      // From f_n,i, the grip when Release was entered (docs/method.md §9.3): a slip spike in the
+      // tick before (the receiver's cue) may have raised the reference far above it.
       out.grip = releasePhase_ == R2rGiverReleasePhase::CueEnding
                      ? detail::gripMode(GripMode::FixedForce, initialGripForce_)
                      : detail::gripMode(GripMode::ReleaseRamp, initialGripForce_);

@@ -1,8 +1,8 @@
-// The R2R giver state machine (paper §3.3, SPEC §5 and §9.3, Figure 4 bottom): hold in SA,
-// present, wait in SA (the grip follows the load once the receiver shares it); on the receiver's
-// pull cue (Eq. 17) record f_n,i and ramp the grip down, watching the virtual sliding angle ϑ_g
-// (Eq. 18): grip at 0 first → End; ϑ_g over ψ_ϑ first → abort: back to f_n,i while the abort cue
-// runs, then SA again in Wait while the receiver regrasps.
+// The R2R giver state machine (paper §3.3, docs/method.md §5 and §9.3, Figure 4 bottom): hold in
+// SA, present, wait in SA (the grip follows the load once the receiver shares it); on the
+// receiver's pull cue (Eq. 17) record f_n,i and ramp the grip down, watching the virtual sliding
+// angle ϑ_g (Eq. 18): grip at 0 first → End; ϑ_g over ψ_ϑ first → abort: back to f_n,i while the
+// abort cue runs, then SA again in Wait while the receiver regrasps.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +31,7 @@ enum class R2rGiverInitPhase : std::uint8_t {
 enum class R2rGiverWaitPhase : std::uint8_t {
   Ready,     // SA dynamic, Eq. 17 armed (from Init, and after an abort cue)
   AbortCue,  // after Eq. 18: grip back to f_n,i (FixedForce) and the forward-and-back cue to the
-             // receiver; Eq. 17 not armed; then Ready (SPEC §9.3)
+             // receiver; Eq. 17 not armed; then Ready (docs/method.md §9.3)
 };
 
 enum class R2rGiverReleasePhase : std::uint8_t {

@@ -1,6 +1,6 @@
-// The R2R receiver state machine (paper §3.3, SPEC §5, Figure 4 bottom): servo to the grasp,
-// grasp in SA and send the backward-and-forward cue; then either the giver's abort cue (Eq. 19)
-// → Regrasp 2.5 cm towards the centre of gravity, or the full load arrives (Eq. 20) → End.
+// The R2R receiver state machine (paper §3.3, docs/method.md §5, Figure 4 bottom): servo to the
+// grasp, grasp in SA and send the backward-and-forward cue; then either the giver's abort cue (Eq.
+// 19) → Regrasp 2.5 cm towards the centre of gravity, or the full load arrives (Eq. 20) → End.
 #pragma once
 
 #include <cstdint>

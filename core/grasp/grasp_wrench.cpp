@@ -1,4 +1,5 @@
-// Finger-to-grasp-to-world wrench transformations (SPEC §1 two fingers, §5 world signals).
+// Finger-to-grasp-to-world wrench transformations (docs/method.md §1 two fingers, §5 world
+// signals).
 #include "core/grasp/grasp_wrench.hpp"
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // From the two fingertip 6-D wrenches to the object load in the grasp frame and to the world-frame
-// signals of the state machines (SPEC §1 "Two fingers", §5: f_z^w and f_pull).
+// signals of the state machines (docs/method.md §1 "Two fingers", §5: f_z^w and f_pull).
 //
 // Conventions (the drivers follow them):
 // - Each fingertip measures the wrench that the object applies to it, in its own frame, whose

@@ -1,5 +1,5 @@
-// Every tunable number of the controller in one flat value type (SPEC §6), the binding of each
-// to its key in resources/parameters.json, and the views the individual components take.
+// Every tunable number of the controller in one flat value type (docs/method.md §6), the binding of
+// each to its key in resources/parameters.json, and the views the individual components take.
 // Object-dependent friction (μ, β_a, δ) comes from the object database, not from here.
 #pragma once
 
@@ -12,16 +12,16 @@
 namespace handover::core {
 
 struct ControlParameters {
-  // contact model (SPEC §1)
+  // contact model (docs/method.md §1)
   double pressureExponent = 4.0;   // k
   double radiusExponent = 0.254;   // γ
-  double staticMargin = 1.1;       // m_s (the authors' 1.1; SPEC §1)
+  double staticMargin = 1.1;       // m_s (the authors' 1.1; docs/method.md §1)
   double contactThreshold = 0.03;  // N
-  // observer (SPEC §2)
+  // observer (docs/method.md §2)
   double observerGain = 4000.0;       // l
   double bristleStiffness = 50.0;     // σ0
   double virtualFrictionScale = 0.9;  // κ
-  // grip control (SPEC §3)
+  // grip control (docs/method.md §3)
   double proportionalGain = 13.0;  // K_p
   double integralGain = 50.0;      // K_i
   double integratorDcGain = 35.0;  // K_dc
@@ -43,11 +43,11 @@ struct ControlParameters {
   // time constant (a load that swings faster than the 50 Hz gripper loop is held at its peaks).
   double gripRelaxTime = 0.0;
   double loopRate = 500.0;  // Hz
-  // visual servo (SPEC §4)
+  // visual servo (docs/method.md §4)
   double servoGain = 1.0;            // λ
   double servoTolerance = 0.002;     // ε_v (m)
   double servoTrajectoryTime = 3.0;  // t_f (s)
-  // state machines (SPEC §5)
+  // state machines (docs/method.md §5)
   double shareRatio = 0.5;               // ν_s (Eq. 14)
   double withdrawRatio = 0.98;           // ν_w (Eq. 15)
   double liftThreshold = 1.0;            // ψ_z (Eq. 16, N)
@@ -56,10 +56,12 @@ struct ControlParameters {
   double slipVelocityThreshold = 0.05;   // ψ_ω (Eq. 20, rad/s)
   double regraspDistance = 0.025;        // m, R2R receiver Regrasp
   double cueBaselineTime = 0.5;  // s, T_b: the R2R cue guards' f_pull baseline lag (≤ 0: absolute)
-  // state-machine arm motions and timers (SPEC §5: cues, MoveBack, Regrasp, "load stable")
-  double cueDistance = 0.002;        // m, each haptic cue (out and back)
-  double cueDuration = 0.2;          // s, each way of a cue
-  double moveBackDistance = 0.005;   // m, H2R MoveBack (SPEC §5 "short move"; see parameters.json)
+  // state-machine arm motions and timers (docs/method.md §5: cues, MoveBack, Regrasp, "load
+  // stable")
+  double cueDistance = 0.002;  // m, each haptic cue (out and back)
+  double cueDuration = 0.2;    // s, each way of a cue
+  double moveBackDistance =
+      0.005;  // m, H2R MoveBack (docs/method.md §5 "short move"; see parameters.json)
   double moveBackDuration = 0.1;     // s (see parameters.json)
   double regraspDuration = 4.0;      // s, R2R receiver Regrasp slide (paper: 2.5 cm in ≈ 4 s)
   double presentDuration = 1.0;      // s, R2R giver presentation
@@ -109,7 +111,7 @@ GraspEstimatorParameters graspEstimatorParameters(const ControlParameters& p, do
                                                   double sigma1, double fingerOffset);
 
 // (ν_w − ν_s)·|f_z,i^w|: the hysteresis of Eqs. 14–15 for an object of this weight (N); it must
-// exceed the force noise (SPEC §6).
+// exceed the force noise (docs/method.md §6).
 double sharingHysteresis(const ControlParameters& p, double objectWeight);
 
 }  // namespace handover::core

@@ -1,5 +1,5 @@
 # handover_vision: keypoints, rigid fit (Eq. 6), outlier removal (Eq. 7), reference (Eq. 5) and
-# servo (Eq. 4), KLT tracking, target images and the per-frame VisionPipeline (SPEC §4).
+# servo (Eq. 4), KLT tracking, target images and the per-frame VisionPipeline (docs/method.md §4).
 add_library(handover_vision STATIC
   rigid_fit.cpp
   servo_reference.cpp

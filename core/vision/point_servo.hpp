@@ -18,7 +18,7 @@ class vpFeaturePoint3D;
 
 namespace handover::core {
 
-// How ‖e‖ is reported (SPEC §4: "tunable norm definition"); compared against ε_v.
+// How ‖e‖ is reported (docs/method.md §4: "tunable norm definition"); compared against ε_v.
 enum class ServoErrorNorm : std::uint8_t {
   RmsPerFeature,  // sqrt(Σ‖p_i − p*_i‖² / N_f): independent of N_f (default)
   MaxPerFeature,  // max_i ‖p_i − p*_i‖

@@ -1,5 +1,6 @@
-// The offline target image of a grasp configuration (SPEC §4): colour, depth (m) and intrinsics,
-// stored per object in resources/targets/<object>.hvt; loading validates sizes and intrinsics.
+// The offline target image of a grasp configuration (docs/method.md §4): colour, depth (m) and
+// intrinsics, stored per object in resources/targets/<object>.hvt; loading validates sizes and
+// intrinsics.
 #pragma once
 
 #include <visp3/core/vpCameraParameters.h>

@@ -1,6 +1,6 @@
-// The per-frame visual-servo pipeline of SPEC §4: initial keypoint matching against the target,
-// Eq. 6/7 fit, Eq. 5 reference, KLT tracking, Eq. 4 servo; called by the vision thread (app/)
-// with each RGB-D frame, it produces a fixed-size VisionOutput for the triple buffer.
+// The per-frame visual-servo pipeline of docs/method.md §4: initial keypoint matching against the
+// target, Eq. 6/7 fit, Eq. 5 reference, KLT tracking, Eq. 4 servo; called by the vision thread
+// (app/) with each RGB-D frame, it produces a fixed-size VisionOutput for the triple buffer.
 #pragma once
 
 #include <visp3/core/vpCameraParameters.h>

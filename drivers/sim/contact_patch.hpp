@@ -1,9 +1,9 @@
 // One soft fingertip contact of the simulated world: the contact disc (radius ρ = δ·f_n^γ,
 // pressure p(r) ∝ (1 − (r/ρ)^k)^(1/k)) split into elements, each with its own LuGre bristle
 // state, local Coulomb limit and a viscous stress that is β_a·v at slow slip and saturates at a
-// multiple of the local Coulomb stress (SPEC §9.2). The contact's force and torque are the sum
-// over the elements, so the limit surface is an outcome, not an input.
-// Written independently of the controller's model (core/contact): no code is shared.
+// multiple of the local Coulomb stress (docs/method.md §9.2). The contact's force and torque are
+// the sum over the elements, so the limit surface is an outcome, not an input. Written
+// independently of the controller's model (core/contact): no code is shared.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,10 +21,9 @@ struct PadProperties {
   double viscousPerArea = 3.47e8;  // β_a (N·s/m³): viscous stress β_a·v at slow slip
   // c: the viscous stress of an element saturates at c·μ·p (p its pressure), as
   // c·μ·p·tanh(β_a·v / (c·μ·p)) — rubber-like, so that a contact slides at a few times its
-  // Coulomb force however fast (SPEC §9.2). 0: no saturation, the linear β_a·v. Off by default
-  // for now: with it on, object C's R2H support at release falls from 0.90–0.92 to 0.88 of its
-  // weight (premature by the 0.9 metric; the thin margin of issue 13). The R2R scenario turns it
-  // on (pad.viscous_saturation 1.2); A and B succeed with it too.
+  // Coulomb force however fast (docs/method.md §9.2). 0: no saturation, the linear β_a·v. Off by
+  // default: with it on, object C's R2H support at release falls under the 0.9 of its weight the
+  // score asks (docs/results.md). The R2R scenario turns it on (pad.viscous_saturation 1.2).
   double viscousSaturation = 0.0;
   double bristleStiffnessPerArea = 5e9;  // k_b (N/m³): element stiffness k_b·A
   int rings = 8;                         // radial divisions of the disc

@@ -34,7 +34,7 @@ struct FrictionBelief {
   double mu = 0.85;                // μ (Eq. 8)
   double delta = 1.83e-3;          // δ (m·N^−γ)
   double viscousPerArea = 3.47e8;  // β_a (Eq. 11, N·s/m³)
-  double sigma1 = 0.0;  // σ1 at c̃ = 0 (N·m·s/rad, SPEC §9.1, × (1 + 2c̃²)); 0: Eq. 11
+  double sigma1 = 0.0;  // σ1 at c̃ = 0 (N·m·s/rad, docs/method.md §9.1, × (1 + 2c̃²)); 0: Eq. 11
 };
 
 struct RobotSpec {

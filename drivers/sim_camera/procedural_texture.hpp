@@ -1,5 +1,6 @@
 // Procedural, texture-rich face images for the simulated object (fixed seed): random blobs,
-// lines, boxes and rows of text-like glyphs, so ORB finds many corners (SPEC §4 matching).
+// lines, boxes and rows of text-like glyphs, so ORB finds many corners (docs/method.md §4
+// matching).
 #pragma once
 
 #include <visp3/core/vpImage.h>

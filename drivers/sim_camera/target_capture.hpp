@@ -1,6 +1,6 @@
-// The offline target image of SPEC §4 from the simulated camera: the noise-free ("averaged")
-// capture of an object seen at its grasp configuration, written as a target file. Both target
-// generators use it (the simulated catalogue's and the objects of resources/objects.json).
+// The offline target image of docs/method.md §4 from the simulated camera: the noise-free
+// ("averaged") capture of an object seen at its grasp configuration, written as a target file. Both
+// target generators use it (the simulated catalogue's and the objects of resources/objects.json).
 #pragma once
 
 #include <visp3/core/vpHomogeneousMatrix.h>

@@ -2,7 +2,7 @@
 // fingertip frame (force N, torque N·m; core/grasp/grasp_wrench.hpp), as a linear map or a small
 // dense network (inputs min/max-scaled to [−1, 1], tanh hidden layers, linear output scaled back
 // from [−1, 1] to each component's min/max) — the authors fit such a network per finger.
-// The file format is ours, plain text (resources/hardware/README.md, "Fingertip calibration"):
+// The file format is ours, plain text (docs/hardware.md, "Fingertip calibration"):
 //   handover-studio fingertip-calibration 1
 //   finger <name>
 //   model linear                    |  model network

@@ -1,5 +1,5 @@
 // One SUNTouch frame and what the host does with it before calibration
-// (../shared/notes/suntouch-serial.md): 25 taxels (5 × 5), 12-bit values in two little-endian
+// (docs/protocols.md): 25 taxels (5 × 5), 12-bit values in two little-endian
 // bytes each, volts = value × 3.3 / 4096; spike rejection (a taxel jumping more than 0.05 V from
 // the last accepted frame drops the frame, the 6th such frame in a row is accepted); bias removal
 // (discard 10 frames, average the next 100, again on request). Pure and allocation-free.

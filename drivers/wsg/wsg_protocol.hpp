@@ -1,5 +1,5 @@
 // The Weiss WSG-50 / WSG-32 binary protocol (command-set reference;
-// ../shared/notes/wsg-protocol.md): packet framing, the CRC-16, command ids, status codes with
+// docs/protocols.md): packet framing, the CRC-16, command ids, status codes with
 // their names, and the little-endian payload fields. Pure functions and a streaming packet reader;
 // no sockets (wsg_connection.hpp).
 #pragma once

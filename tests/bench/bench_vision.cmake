@@ -1,4 +1,4 @@
-# Vision benchmarks (SPEC §4): matching, Eq. 6/7 fit, KLT step, servo step at 640×480.
+# Vision benchmarks (docs/method.md §4): matching, Eq. 6/7 fit, KLT step, servo step at 640×480.
 add_executable(bench_vision ${CMAKE_CURRENT_SOURCE_DIR}/bench_vision.cpp)
 target_link_libraries(bench_vision PRIVATE handover_sim_camera handover_vision
   benchmark::benchmark handover_warnings)

@@ -1,6 +1,6 @@
-// Per-frame costs of the visual-servo pipeline at 640×480 (SPEC §4): the simulated camera's
-// frame (with and without its noise), initial matching, the Eq. 6/7 fit with outlier removal (50
-// and 200 points), one KLT tracking step, one servo step.
+// Per-frame costs of the visual-servo pipeline at 640×480 (docs/method.md §4): the simulated
+// camera's frame (with and without its noise), initial matching, the Eq. 6/7 fit with outlier
+// removal (50 and 200 points), one KLT tracking step, one servo step.
 #include <benchmark/benchmark.h>
 
 #include <visp3/core/vpImageConvert.h>

@@ -1,6 +1,6 @@
 // suntouch-peer: a stand-in SUNTouch fingertip on a pseudo-terminal for the driver's tests. It
 // answers every poll byte 'a' with a 50-byte frame of 25 12-bit taxel values (little endian), as
-// the sensor does, from its own description of the link (../shared/notes/suntouch-serial.md):
+// the sensor does, from its own description of the link (docs/protocols.md):
 // a resting pattern, then a load pattern added from a given poll on; on request spikes, frames
 // written in short pieces, corrupt values and unplugging.
 //

@@ -301,7 +301,7 @@ std::vector<std::string> transitionsOf(const std::vector<RecordedEvent>& events)
   return out;
 }
 
-// The end-to-end rig test: the controller on a WSG and two SUNTouch fingertips whose
+// The end-to-end rig test: the controller on a WSG and two SUNTouch fingertips whose
 // answers come from the simulated world (world-peer: R2H of object A from holding, in real time)
 // goes through the same machine transitions as the same controller on the simulated world.
 TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {

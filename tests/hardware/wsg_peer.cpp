@@ -1,5 +1,5 @@
 // wsg-peer: a stand-in WSG gripper on loopback for the driver's tests. It implements the command
-// set from the protocol description (../shared/notes/wsg-protocol.md) on its own — its framing and
+// set from the protocol description (docs/protocols.md) on its own — its framing and
 // its bit-by-bit checksum share no code with drivers/wsg — plus the two commands of our fast-mode
 // script, over a simulated finger axis squeezing a springy object. On request it misbehaves: bad
 // checksums, late or missing replies, dropped connections, error statuses, wrong reply ids.

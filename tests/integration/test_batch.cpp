@@ -1,7 +1,7 @@
 // A reduced seed batch of every shipped H2R → R2H scenario through the headless command (the
 // 50-seed figures of the notes come from the same command in release): partner timing and noise
 // randomised per seed, and over all runs zero drops, zero premature releases, every handover a
-// success, and the SPEC §8 metrics within the orders of magnitude of SPEC §7.
+// success, and the docs/method.md §8 metrics within the orders of magnitude of docs/method.md §7.
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -74,8 +74,8 @@ TEST_P(SeedBatch, NoDropsNoPrematureReleasesAndEveryHandoverSucceeds) {
         << r[QStringLiteral("failure")].toString().toStdString();
     EXPECT_EQ(m[QStringLiteral("h2r.premature_releases")].toDouble(), 0.0);
     EXPECT_EQ(m[QStringLiteral("r2h.premature_releases")].toDouble(), 0.0);
-    // SPEC §7: passing (the robot's cue to the giver's full release) and the R2H release after
-    // the pull both take a fraction of a second — 0.2 to 0.8 s here.
+    // docs/method.md §7: passing (the robot's cue to the giver's full release) and the R2H release
+    // after the pull both take a fraction of a second — 0.2 to 0.8 s here.
     EXPECT_GT(m[QStringLiteral("h2r.release_latency_s")].toDouble(), 0.2);
     EXPECT_LT(m[QStringLiteral("h2r.release_latency_s")].toDouble(), 0.8);
     EXPECT_GT(m[QStringLiteral("r2h.release_latency_s")].toDouble(), 0.2);

@@ -1,6 +1,6 @@
 // End to end on the simulated world: every shipped scenario through the task controller (grasp
 // estimator, state machines, grip controller, arm motions) against the physical plant and the
-// partner models, asserting the qualitative facts of SPEC §7 with tolerances stated here.
+// partner models, asserting the qualitative facts of docs/method.md §7 with tolerances stated here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -105,8 +105,8 @@ ScenarioRun runShipped(const std::string& file, double duration) {
   return testing::runScenario(spec, testing::defaultParameters(), 1);
 }
 
-// The H2R servo phase goes through the eye-in-hand camera (SPEC §4): Init → Grasp when the
-// vision output says the grasp is reached (t ≥ t_f of Eq. 5 and ‖e‖ < ε_v), ‖e‖ starts at 0
+// The H2R servo phase goes through the eye-in-hand camera (docs/method.md §4): Init → Grasp when
+// the vision output says the grasp is reached (t ≥ t_f of Eq. 5 and ‖e‖ < ε_v), ‖e‖ starts at 0
 // (T(0) = I) and rises to one clear maximum while the reference runs, then falls below ε_v.
 void expectServoPhaseThroughTheCamera(const ScenarioRun& run, const char* name) {
   const core::ControlParameters parameters = testing::defaultParameters();
@@ -202,14 +202,14 @@ INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rThenR2h,
                                            "h2r_r2h_object_C.json"));
 
 // The world's human giver lets go on the robot's cue, not on the grasp: with no MoveBack (a
-// 0 m move) it keeps holding. What keeps it so is its 1.5 N threshold (with 0.75 N the givers
-// of B and C let go without any MoveBack in 5 and 3 of 6 runs, issue 13's note); the 0.1 s in
-// which it puts what it feels down to the robot's contact only matters for the first ticks.
+// 0 m move) it keeps holding. What keeps it so is its 1.5 N threshold (a threshold half as high
+// lets the givers of B and C go without any MoveBack); the 0.1 s in which it puts what it feels
+// down to the robot's contact only matters for the first ticks.
 class H2rGiverWaitsForTheCue : public ::testing::TestWithParam<const char*> {};
 
 // ... and with the cue it feels the 5 mm MoveBack while the robot makes it (0.1 s): its hand is
-// off a reaction time and an opening later (paper: ≈ 0.4 s from the cue to the full load). Over
-// 0.3 s the same move was felt only 0.23 s in and the passing was 0.69 s.
+// off a reaction time and an opening later (paper: ≈ 0.4 s from the cue to the full load). A
+// slower move is felt later and makes the passing slower (docs/results.md).
 TEST_P(H2rGiverWaitsForTheCue, FeelsTheMoveBackWhileTheRobotMakesIt) {
   sim::ScenarioSpec spec = testing::shippedScenario(GetParam());
   spec.duration = 10.0;
@@ -246,7 +246,7 @@ INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rGiverWaitsForTheCue,
                          ::testing::Values("h2r_r2h_object_A.json", "h2r_r2h_object_B.json",
                                            "h2r_r2h_object_C.json"));
 
-// k_cue (ours, issue 13) in the world: the floor set at the MoveBack cue lasts through the
+// k_cue (ours) in the world: the floor set at the MoveBack cue lasts through the
 // giver's hand-off — though Holding ("load stable") comes before it — because the robot feels the
 // hand-off in its own f_z^w, and ends within T_h after it, before the time-out T_w.
 class H2rCueFloor : public ::testing::TestWithParam<const char*> {};
@@ -363,7 +363,8 @@ TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
   const HandoverFacts empty = factsOf(runShipped("h2r_r2h_object_B.json", 13.5));
   ASSERT_FALSE(std::isnan(full.holdingGrip)) << "R2H must have started";
   ASSERT_FALSE(std::isnan(empty.holdingGrip)) << "R2H must have started";
-  // Paper §4.2 / SPEC §7: after H2R, A: f_t ≈ 3.1 N, f_n ≈ 5 N; B: f_t ≈ 1 N, f_n ≈ 2.4 N.
+  // Paper §4.2 / docs/method.md §7: after H2R, A: f_t ≈ 3.1 N, f_n ≈ 5 N; B: f_t ≈ 1 N, f_n ≈ 2.4
+  // N.
   EXPECT_NEAR(full.holdingShear, 2.85, 0.6);
   EXPECT_NEAR(empty.holdingShear, 1.0, 0.4);
   EXPECT_GT(full.holdingGrip, 2.5);
@@ -373,17 +374,17 @@ TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
   EXPECT_GT(full.holdingGrip, 1.5 * empty.holdingGrip);
 }
 
-// Paper §4.3 end to end, on a plant with its own friction (SPEC §9): the receiver servos on its
-// camera, grasps, shares and cues; the giver releases on the cue, its virtual observer (σ1 = 0.02
-// per SIA5F fingertip, §9.1) passes ψ_ϑ with grip left and it aborts — back to f_n,i with its
+// Paper §4.3 end to end, on a plant with its own friction (docs/method.md §9): the receiver servos
+// on its camera, grasps, shares and cues; the giver releases on the cue, its virtual observer (σ1 =
+// 0.02 per SIA5F fingertip, §9.1) passes ψ_ϑ with grip left and it aborts — back to f_n,i with its
 // own cue, then SA (§9.3); the receiver feels that cue (Eq. 19), slides 2.5 cm toward the centre
 // of gravity at the sliding force over T_regrasp, shares and cues again; the second release is
 // not aborted, the giver's grip reaches 0 and the receiver ends on the full load (Eq. 20),
 // holding with the box turned less than 0.1 rad in its fingers, with the paper's ≈ 12.5 N (± 30 %;
 // its first grasp is 4 cm from the centre of gravity, the second ≈ 1.7 cm, where the plant needs
-// ≈ 12.9 N). Where this run is not yet the paper's (issue 11): the first abort comes ≈ 27 s into
-// the release (paper 2 s), because the release starts from the ≈ 9 N the giver still holds at
-// the first cue.
+// ≈ 12.9 N). Where this run differs from the paper (docs/method.md §9.4): the first abort comes
+// ≈ 27 s into the release (paper 2 s), because the release starts from the ≈ 9 N the giver
+// still holds at the first cue.
 TEST(EndToEnd, RobotToRobotAbortsRegraspsAndSucceedsOnTheSecondRelease) {
   sim::ScenarioSpec spec = testing::shippedScenario("r2r_object_C.json");
   spec.duration = 94.0;  // seed 1: the giver's grip is released at ≈ 89.3 s
@@ -436,7 +437,7 @@ TEST(EndToEnd, RobotToRobotAbortsRegraspsAndSucceedsOnTheSecondRelease) {
   const double fni = release->transition.value("f_n,i");
   EXPECT_GT(fni, 2.0);
   EXPECT_LT(fni, 11.0);  // below the ≈ 11 N it held the box alone with
-  // The abort with grip left on the box; today well into the ramp (see above).
+  // The abort with grip left on the box, well into the ramp (see above).
   EXPECT_GT(abort->time - release->time, 1.0);
   EXPECT_LT(abort->time - release->time, 30.0);  // 100 seeds: 26.6–28.3 s (paper: 2 s)
   EXPECT_GT(abort->transition.value("f_n"), 0.5);

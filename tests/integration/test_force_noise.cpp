@@ -1,9 +1,9 @@
-// Issue 12, SPEC §6 checked live on the simulated world: the robot measures its fingertips'
-// noise over the run's first 0.2 s; a noise that hides ψ_p (2 N per component) keeps the H2R
-// robot from starting the handover, one that hides the R2H band (ν_w − ν_s)·|f_z,i^w| of the
-// light box C (0.55 N) makes the R2H robot keep the object — in both the object is never dropped
-// and the robot says why; a noise that keeps R2H Init from ever weighing the empty bottle is
-// reported too; the shipped noise (0.125 N per component, a 0.2 N mean error) is measured and
+// Issue 12, docs/method.md §6 checked live on the simulated world: the robot measures its
+// fingertips' noise over the run's first 0.2 s; a noise that hides ψ_p (2 N per component) keeps
+// the H2R robot from starting the handover, one that hides the R2H band (ν_w − ν_s)·|f_z,i^w| of
+// the light box C (0.55 N) makes the R2H robot keep the object — in both the object is never
+// dropped and the robot says why; a noise that keeps R2H Init from ever weighing the empty bottle
+// is reported too; the shipped noise (0.125 N per component, a 0.2 N mean error) is measured and
 // refuses nothing.
 #include <gtest/gtest.h>
 

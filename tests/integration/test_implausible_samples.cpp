@@ -1,8 +1,8 @@
 // A sample no sensor can produce is a fault, not data (docs/safety.md): the shipped H2R → R2H of
 // object A recorded, ten rows of its CSV set to f_z = 1e300 N on fingertip 0 at 5 s (H2R Init, no
-// contact), and replayed. Before the port checks the replay entered R2H Sharing 2 ms after
-// "weight acquired" and released at 12.17 s instead of 23.71 s; now it holds safely for the
-// corrupt rows, names the value, and every transition is the recorded one.
+// contact), and replayed. Without the port checks the replay enters R2H Sharing right after
+// "weight acquired" and releases 11 s early; with them it holds safely for the corrupt rows,
+// names the value, and every transition is the recorded one.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -42,9 +42,10 @@ const TransitionEntry* transition(const RunResult& run, const std::string& from,
   return nullptr;
 }
 
-// The issue's sequence on the shipped H2R → R2H of object A, seed 1: Hold at 7.5 s (the robot is
-// closing on the bottle: Grasp began at 7.34 s), Resume at 11 s. Before: the robot stayed in Grasp
-// at 0.5 N for the rest of the run while the bottle slid 13 cm through the fingers.
+// An operator's Hold at the worst moment, on the shipped H2R → R2H of object A, seed 1: Hold at
+// 7.5 s (the robot is closing on the bottle: Grasp began at 7.34 s), Resume at 11 s. A closing
+// that stops at the grip it had would leave the robot in Grasp at 0.5 N while the bottle slides
+// through the fingers (docs/safety.md).
 TEST(OperatorActions, AHoldWhileClosingAndAResumeCompleteTheGraspAndKeepTheBottle) {
   const drivers::sim::ScenarioSpec spec = testing::shippedScenario("h2r_r2h_object_A.json");
   const core::ControlParameters parameters = testing::defaultParameters();
@@ -167,7 +168,7 @@ TEST(OperatorActions, ARandomOperatorIsTheSameForTheSameSeedAndStaysInRange) {
 
 // A small batch of random operators on each shipped scenario: whatever the operator does, the
 // object is never dropped, never slides 5 mm in the fingers outside a release, and the grip
-// never lags f_nLS past the grip loop's lag. (The note of issue 34 has 200 seeds of each.)
+// never lags f_nLS past the grip loop's lag (docs/results.md has larger batches).
 TEST(OperatorActions, RandomOperatorsNeverLoseTheObject) {
   const auto sharedSchema = std::make_shared<const ParameterSchema>(schema());
   const auto curves = std::make_shared<const core::LimitSurfaceCurves>(4.0);

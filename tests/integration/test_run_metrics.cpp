@@ -1,5 +1,5 @@
-// RunMetrics on synthetic record streams: each SPEC §8 figure and each failure kind computed
-// from hand-made ticks whose answer is known.
+// RunMetrics on synthetic record streams: each docs/method.md §8 figure and each failure kind
+// computed from hand-made ticks whose answer is known.
 #include <gtest/gtest.h>
 
 #include <cmath>

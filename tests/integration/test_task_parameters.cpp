@@ -1,9 +1,9 @@
 // The parameters a run is given are the ones its controller uses: the limit-surface table of the
-// robots' estimators follows contact.pressure_exponent (SPEC §1, k), whatever table the caller
-// shares (the headless runner, studies and the window share one between runs); and every schema
-// key set to another value is, read back from the running controller's parts (estimator, grip
-// controller, state machines), that value — built for a run (headless, the window), adopted live
-// (the worker's snapshot), replayed (a recording's sidecar).
+// robots' estimators follows contact.pressure_exponent (docs/method.md §1, k), whatever table the
+// caller shares (the headless runner, studies and the window share one between runs); and every
+// schema key set to another value is, read back from the running controller's parts (estimator,
+// grip controller, state machines), that value — built for a run (headless, the window), adopted
+// live (the worker's snapshot), replayed (a recording's sidecar).
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -28,7 +28,8 @@ TEST(TaskParameters, TheEstimatorsUseTheLimitSurfaceOfTheRunsPressureExponent) {
   hertz.pressureExponent = 2.0;
   const SimHandoverTask hertzTask(spec, hertz, shared);
   EXPECT_EQ(hertzTask.estimator(0).curves().constants().exponent, 2.0);
-  EXPECT_NEAR(hertzTask.estimator(0).curves().xi(), 0.5890, 1e-4);  // ξ at k = 2 (SPEC §1)
+  EXPECT_NEAR(hertzTask.estimator(0).curves().xi(), 0.5890,
+              1e-4);  // ξ at k = 2 (docs/method.md §1)
   EXPECT_NE(&hertzTask.estimator(0).curves(), shared.get());
 
   core::ControlParameters defaults = testing::defaultParameters();

@@ -152,7 +152,7 @@ void WindowRun::objectAHandoverFromTheToolbarGoesThroughThePapersSequence() {
   QVERIFY(w.loopHealthPanel()->text().contains(QStringLiteral("lockstep")));
   QVERIFY(w.loopHealthPanel()->text().contains(QStringLiteral("0 telemetry, 0 events")));
 
-  // The SPEC §8 score of both phases, in the log.
+  // The docs/method.md §8 score of both phases, in the log.
   QStringList score;
   for (const LogEntry& e : w.log().entries()) {
     if (e.text.contains(QStringLiteral("succeeded")) || e.text.contains(QStringLiteral("failed"))) {

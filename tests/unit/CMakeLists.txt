@@ -5,7 +5,7 @@ handover_add_gtest(test_limit_surface SOURCES test_limit_surface.cpp LIBS handov
 handover_add_gtest(test_slip_observer SOURCES test_slip_observer.cpp LIBS handover_core)
 handover_add_gtest(test_grip_controller SOURCES test_grip_controller.cpp LIBS handover_core)
 handover_add_gtest(test_grasp_estimation SOURCES test_grasp_estimation.cpp LIBS handover_core)
-# SPEC §6 live: the fingertips' noise and what it leaves on the guards' signals.
+# docs/method.md §6 live: the fingertips' noise and what it leaves on the guards' signals.
 handover_add_gtest(test_sensor_noise SOURCES test_sensor_noise.cpp LIBS handover_core)
 handover_add_gtest(test_tick_allocation SOURCES test_tick_allocation.cpp LIBS handover_core handover_allocation_counter)
 handover_add_gtest(test_config SOURCES test_config.cpp LIBS handover_app)

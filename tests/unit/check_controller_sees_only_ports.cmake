@@ -1,4 +1,4 @@
-# The robot controller sees only the device ports (issue 14; DESIGN.md): no file it includes,
+# The robot controller sees only the device ports (docs/architecture.md): no file it includes,
 # directly or through the project's own headers, may come from drivers/sim* (the simulated world)
 # or app/task (which owns one). Run as a test: cmake -DSOURCE_DIR=<repo> -P this file.
 cmake_minimum_required(VERSION 3.20)

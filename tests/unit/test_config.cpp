@@ -119,7 +119,7 @@ TEST(ParameterSchemaFile, ShippedSchemaLoadsAndItsDefaultsAreTheControllersDefau
     EXPECT_FALSE(spec->equation.empty());
     EXPECT_FALSE(spec->description.empty());
   }
-  // SPEC §6 values.
+  // docs/method.md §6 values.
   EXPECT_DOUBLE_EQ(fromSchema.observerGain, 4000.0);
   EXPECT_DOUBLE_EQ(fromSchema.pullThreshold, 0.6);
   EXPECT_DOUBLE_EQ(fromSchema.virtualAngleThreshold, 0.087);

@@ -26,7 +26,7 @@ struct FakeSensors final : drivers::FingertipSensorPort {
     sample.stamp = time;
   }
   // Both fingers pressed with `normal` N and pulled along their y axis with `tangential` N: a
-  // pure translation, so f_nLS = m_s·Σ f_t/μ (SPEC §1).
+  // pure translation, so f_nLS = m_s·Σ f_t/μ (docs/method.md §1).
   void load(double normal, double tangential) {
     for (int finger = 0; finger < 2; ++finger) {
       sample.fingers[finger].force = Eigen::Vector3d(0.0, tangential, normal);

@@ -1,5 +1,5 @@
 // Two fingertip wrenches → contact loads, grasp-frame object load, world-frame f_z^w and f_pull,
-// and the two-finger combination of the limit surfaces (SPEC §1 "Two fingers", §5).
+// and the two-finger combination of the limit surfaces (docs/method.md §1 "Two fingers", §5).
 #include <gtest/gtest.h>
 
 #include <cmath>

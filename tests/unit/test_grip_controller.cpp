@@ -1,5 +1,5 @@
-// Grip-force control of SPEC §3: SA static and dynamic (Eq. 12), bounds, anti-windup, pivoting
-// (Eq. 13) at two loop rates, the release ramp, controlled sliding and the safe hold.
+// Grip-force control of docs/method.md §3: SA static and dynamic (Eq. 12), bounds, anti-windup,
+// pivoting (Eq. 13) at two loop rates, the release ramp, controlled sliding and the safe hold.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,7 +152,8 @@ TEST(GripController, ReleaseRampFallsAtPointThreeNewtonsPerSecond) {
 }
 
 // The R2R giver's ramp starts from f_n,i, the grip when Release was entered, even when a slip
-// spike had just raised the reference (SPEC §9.3); a cap above the reference changes nothing.
+// spike had just raised the reference (docs/method.md §9.3); a cap above the reference changes
+// nothing.
 TEST(GripController, ReleaseRampStartsFromAtMostTheGivenGrip) {
   GripController controller;
   controller.reset(20.0);

@@ -1,5 +1,5 @@
-// Limit surface of SPEC §1: pressure constants, the normalised curves and their table, the CoR
-// solver and the per-contact evaluation, including the documented special cases.
+// Limit surface of docs/method.md §1: pressure constants, the normalised curves and their table,
+// the CoR solver and the per-contact evaluation, including the documented special cases.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -232,8 +232,8 @@ TEST(ContactQuantities, Eq8AndEq11) {
 }
 
 TEST(ContactQuantities, ConstantSigma1IsEq11AtThePureRotationWithItsCorFactor) {
-  // A fingertip's constant σ1,0 (SPEC §9.1) is Eq. 11 at c̃ = 0; about any other CoR it grows
-  // as Eq. 11 does, so it equals Eq. 11 with the β_a that gives σ1,0 at this grip.
+  // A fingertip's constant σ1,0 (docs/method.md §9.1) is Eq. 11 at c̃ = 0; about any other CoR it
+  // grows as Eq. 11 does, so it equals Eq. 11 with the β_a that gives σ1,0 at this grip.
   const double fn = 2.5, sigma10 = 0.02;
   ContactFriction constant{0.65, 4.80e-3, 0.254, 4.61e8, 0.03};
   constant.viscousCoefficient = sigma10;

@@ -127,7 +127,8 @@ TEST(StatisticsCannotBePoisoned, TheSensorNoiseEstimator) {
 }
 
 // The guard filter of f_z^w and f_pull: a NaN or ±∞ never enters; a 1e300 is clamped and has
-// left the filter within half a second (at 1e300 it stayed ≈ 17 s, the early release).
+// left the filter within half a second (an unclamped 1e300 would stay for many seconds and
+// fire a release cue early).
 TEST(StatisticsCannotBePoisoned, TheGuardFilterOfTheEstimator) {
   const core::LimitSurfaceCurves curves(4.0);
   for (const double bad : {kHuge, -kHuge, kInf, -kInf, kNaN, kDenormal}) {

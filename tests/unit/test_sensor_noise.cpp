@@ -1,5 +1,5 @@
-// SPEC §6 checked live, the core part: the fingertips' force bias and noise over a window of
-// samples (successive differences: a slowly changing load does not count as noise), and the
+// docs/method.md §6 checked live, the core part: the fingertips' force bias and noise over a window
+// of samples (successive differences: a slowly changing load does not count as noise), and the
 // noise σ_g that is left on the guards' f_z^w and f_pull — checked against the grasp estimator's
 // own guard filter —, and the check's verdict.
 #include <gtest/gtest.h>

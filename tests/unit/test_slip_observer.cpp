@@ -234,7 +234,7 @@ TEST(VirtualSlipAngle, TableOneFingertipsDecideWhetherEq18CanFireDuringARelease)
   EXPECT_LT(small.timeToThreshold, 6.0);
   EXPECT_GT(small.timeToThreshold, 0.5);
 
-  // SPEC §9.1: the SIA5F fingertips with σ1 as the authors' constant 0.02 per fingertip
+  // docs/method.md §9.1: the SIA5F fingertips with σ1 as the authors' constant 0.02 per fingertip
   // (objects.json "sigma1"): ϑ_g passes ψ_ϑ within seconds, as in the paper's Figure 14 — Eq. 18
   // can fire again.
   ContactFriction sia5fConstant = sia5f;
@@ -250,7 +250,7 @@ TEST(VirtualSlipAngle, TableOneFingertipsDecideWhetherEq18CanFireDuringARelease)
 // The virtual angle of an SIA5F giver (σ1,0 0.02 per fingertip) over `duration` s of a load that
 // is all force — on the real LS, 11 % over the contracted one (κ 0.9) — with only the torque
 // sensor's noise (2e-4 N·m) on the torsion; `constantForEveryCor` runs σ1,0 about every CoR, as
-// SPEC §9.1 read literally did.
+// docs/method.md §9.1 read literally did.
 double virtualAngleOfAForceLoad(bool constantForEveryCor, double duration) {
   ContactFriction virtualFriction{0.65 * 0.9, 4.80e-3, 0.254, 4.61e8, 0.03};
   virtualFriction.viscousCoefficient = 0.02;
@@ -281,8 +281,8 @@ double virtualAngleOfAForceLoad(bool constantForEveryCor, double duration) {
 TEST(VirtualSlipAngle, AForceLoadWithTorsionNoiseDoesNotRandomWalkOverTheThreshold) {
   // With σ1,0 about every CoR the far CoR's side flips with the torsion's noise and ϑ_g
   // random-walks (in the R2R giver's second release, with the receiver's cue on top, past ψ_ϑ
-  // within 1.5 s: issue 11); with Eq. 11's CoR factor the same load turns the contact by less
-  // than a milliradian.
+  // within seconds); with Eq. 11's CoR factor the same load turns the contact by less than a
+  // milliradian.
   const double withFactor = virtualAngleOfAForceLoad(false, 5.0);
   const double constant = virtualAngleOfAForceLoad(true, 5.0);
   std::printf("force load, 5 s: |theta_g| at most %.4f rad (CoR factor), %.4f (constant)\n",

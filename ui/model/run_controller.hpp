@@ -2,7 +2,7 @@
 // or on a hardware rig (its devices connected on a helper thread first, the window responsive),
 // drains the worker's telemetry and event rings at 60 Hz into the signal store and the event
 // log (no Qt signal per sample; the worker never waits on it in real time), forwards operator
-// commands and parameter changes, scores the run (SPEC §8) as it goes, and ends it safely
+// commands and parameter changes, scores the run (docs/method.md §8) as it goes, and ends it safely
 // (hold, stop, complete the recording) on Stop, when the task ends, or when the window closes.
 #pragma once
 

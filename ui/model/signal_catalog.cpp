@@ -29,8 +29,9 @@ const QColor kGrey(110, 110, 110);
 
 std::vector<SignalInfo> makeTable() {
   return {
-      HANDOVER_SIGNAL(GripForce, "f_n", "measured grip force, sum of both fingers (SPEC §1)", "N",
-                      1.0, Forces, false, kBlack, Qt::SolidLine, r.gripForce),
+      HANDOVER_SIGNAL(GripForce, "f_n",
+                      "measured grip force, sum of both fingers (docs/method.md §1)", "N", 1.0,
+                      Forces, false, kBlack, Qt::SolidLine, r.gripForce),
       HANDOVER_SIGNAL(GripReference, "f_n,ref", "grip force reference of the grip controller", "N",
                       1.0, Forces, false, kBlue, Qt::DashLine, r.gripReference),
       HANDOVER_SIGNAL(MinGripForce, "f_nLS", "minimum grip force to hold the load (Eq. 8)", "N",

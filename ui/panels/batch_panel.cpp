@@ -22,8 +22,8 @@ namespace {
 
 constexpr int kBins = 10;
 
-// The SPEC §8 figures worth a histogram: latencies, times, grip forces, slip and the object's
-// place in the fingers.
+// The docs/method.md §8 figures worth a histogram: latencies, times, grip forces, slip and the
+// object's place in the fingers.
 bool histogramFigure(const std::string& key) {
   return key.find("latency") != std::string::npos || key.find("grip") != std::string::npos ||
          key.find("time") != std::string::npos || key.find("slip") != std::string::npos ||
@@ -105,7 +105,7 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent) {
   auto* left = new QVBoxLayout;
   metric_ = new QComboBox(this);
   metric_->setObjectName(QStringLiteral("batchMetric"));
-  metric_->setToolTip(QStringLiteral("The figure the histogram shows (SPEC §8)"));
+  metric_->setToolTip(QStringLiteral("The figure the histogram shows (docs/method.md §8)"));
   histogram_ = new QCustomPlot(this);
   histogram_->setObjectName(QStringLiteral("batchHistogram"));
   histogram_->setMinimumSize(280, 160);

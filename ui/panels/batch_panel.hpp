@@ -1,6 +1,6 @@
 // The seed-batch panel: seeds and jobs, Run and Cancel with a progress bar, then the summary —
-// success rate with its 95 % interval, failures by kind, a histogram of any SPEC §8 figure
-// (latencies, grip forces, times) and the runs, each of which opens as a recording.
+// success rate with its 95 % interval, failures by kind, a histogram of any docs/method.md §8
+// figure (latencies, grip forces, times) and the runs, each of which opens as a recording.
 #pragma once
 
 #include <QStringList>

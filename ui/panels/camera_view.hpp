@@ -1,6 +1,6 @@
-// The camera view while robot 0 servos (H2R robot, R2R receiver; SPEC §4): the eye-in-hand
-// image, the features the servo tracks (s, green), where Eq. 5 wants them now (s*(t), blue
-// crosses) and the points Eq. 7 removed at the last matching (red ×), the servo state and ‖e‖.
+// The camera view while robot 0 servos (H2R robot, R2R receiver; docs/method.md §4): the
+// eye-in-hand image, the features the servo tracks (s, green), where Eq. 5 wants them now (s*(t),
+// blue crosses) and the points Eq. 7 removed at the last matching (red ×), the servo state and ‖e‖.
 #pragma once
 
 #include <QImage>

@@ -36,7 +36,7 @@ void showMessage(QLabel* label, const QString& text, bool error) {
 
 QString groupTitle(const std::string& group) {
   static const std::map<std::string, QString> titles{
-      {"contact", QStringLiteral("Contact model (SPEC §1)")},
+      {"contact", QStringLiteral("Contact model (docs/method.md §1)")},
       {"observer", QStringLiteral("Slip observer (Eqs. 9–11)")},
       {"grip", QStringLiteral("Grip control (Eqs. 12–13)")},
       {"loop", QStringLiteral("Loop")},

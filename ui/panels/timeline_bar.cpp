@@ -12,7 +12,7 @@
 namespace handover::ui {
 namespace {
 
-constexpr int kSliderSteps = 10000;
+constexpr int kTimelineSliderSteps = 10000;
 constexpr double kReplaySpeeds[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0};
 
 }  // namespace
@@ -28,7 +28,7 @@ TimelineBar::TimelineBar(QWidget* parent) : QWidget(parent) {
   play_->setShortcut(QKeySequence(Qt::Key_Space));
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName(QStringLiteral("timelineSlider"));
-  slider_->setRange(0, kSliderSteps);
+  slider_->setRange(0, kTimelineSliderSteps);
   slider_->setToolTip(
       QStringLiteral("Seek: the plots, the state band and the event log show the "
                      "recording up to here"));
@@ -67,7 +67,7 @@ TimelineBar::TimelineBar(QWidget* parent) : QWidget(parent) {
 }
 
 double TimelineBar::timeOf(int position) const {
-  return start_ + (end_ - start_) * static_cast<double>(position) / kSliderSteps;
+  return start_ + (end_ - start_) * static_cast<double>(position) / kTimelineSliderSteps;
 }
 
 void TimelineBar::setRange(double start, double end) {
@@ -78,7 +78,7 @@ void TimelineBar::setRange(double start, double end) {
 void TimelineBar::setPlayhead(double time) {
   updating_ = true;
   slider_->setValue(
-      static_cast<int>(std::lround((time - start_) / (end_ - start_) * kSliderSteps)));
+      static_cast<int>(std::lround((time - start_) / (end_ - start_) * kTimelineSliderSteps)));
   updating_ = false;
   time_->setText(QStringLiteral("t = %1 / %2 s").arg(time, 0, 'f', 3).arg(end_, 0, 'f', 3));
 }

@@ -1,7 +1,7 @@
 // The paper's Figure 3, live: for each finger of each robot the normalised limit surface
-// (f̃_t, τ̃_n) of SPEC §1 — the boundary (|f̃_LS(c̃)|, ±τ̃_LS(c̃)) over every centre of rotation —,
-// the LS point at the finger's current c̃, the load point with its last 2 s as a trail, coloured
-// inside (green) or outside (red) the LS, and the finger's f_nLS beside its measured f_n.
+// (f̃_t, τ̃_n) of docs/method.md §1 — the boundary (|f̃_LS(c̃)|, ±τ̃_LS(c̃)) over every centre of
+// rotation —, the LS point at the finger's current c̃, the load point with its last 2 s as a trail,
+// coloured inside (green) or outside (red) the LS, and the finger's f_nLS beside its measured f_n.
 #pragma once
 
 #include <qcustomplot.h>

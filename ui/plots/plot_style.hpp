@@ -1,6 +1,8 @@
-// What the plots share in how they look: the small fonts of their labels and titles.
+// What the plots share in how they look: the small fonts of their labels and titles, the colour
+// of a safe hold.
 #pragma once
 
+#include <QColor>
 #include <QFont>
 
 namespace handover::ui {
@@ -12,5 +14,8 @@ inline QFont smallFont(double pointSize, bool bold = false) {
   font.setBold(bold);
   return font;
 }
+
+// A safe hold: its markers on the time plots and (lighter, hatched) its spans in the state band.
+inline const QColor kHoldColour(200, 30, 30);
 
 }  // namespace handover::ui

@@ -3,7 +3,8 @@
 // error on one shared, scrolling time axis, a band under them with each machine's state over
 // time, every threshold as a line (bound to its parameter), transitions and parameter changes as
 // markers (hover: guard and values; old → new value), and a cursor. Draws straight from the
-// signal store's containers; redraws only when the store, the log or the view changed.
+// signal store's containers; redraws only when the store, the log or the view changed. A grid
+// (the rows and columns) and a layer for each kind of thing drawn in it make it up.
 #pragma once
 
 #include <qcustomplot.h>
@@ -18,23 +19,14 @@
 #include "ui/model/event_log.hpp"
 #include "ui/model/run_snapshot.hpp"
 #include "ui/model/signal_store.hpp"
-#include "ui/plots/item_pool.hpp"
+#include "ui/plots/cursor_layer.hpp"
+#include "ui/plots/marker_layer.hpp"
+#include "ui/plots/state_band_layer.hpp"
+#include "ui/plots/threshold_layer.hpp"
+#include "ui/plots/time_plot_grid.hpp"
+#include "ui/plots/time_series_layer.hpp"
 
 namespace handover::ui {
-
-// The thresholds drawn on the plots, with the guard each belongs to.
-enum class ThresholdKind : std::uint8_t {
-  ShareLevel,      // ν_s·f_z,i^w (Eq. 14), forces row, once f_z,i^w is captured
-  WithdrawLevel,   // ν_w·f_z,i^w (Eq. 15)
-  Lift,            // ψ_z (Eq. 16) on f_z^w
-  Pull,            // ψ_p (Eqs. 16, 17) on f_pull
-  PushBack,        // −ψ_p (Eq. 19, R2R receiver)
-  VirtualAngle,    // ±ψ_ϑ (Eq. 18, R2R giver) on ϑ_g
-  SlipVelocity,    // ±ψ_ω (Eq. 20, R2R receiver) on ω
-  ServoTolerance,  // ε_v (grasp guard) on ‖e‖
-};
-const char* thresholdSymbol(ThresholdKind kind);        // "ψ_p" …
-const char* thresholdParameterKey(ThresholdKind kind);  // the schema key it is bound to
 
 class TimePlots : public QCustomPlot {
   Q_OBJECT
@@ -49,7 +41,7 @@ class TimePlots : public QCustomPlot {
   // shows); `titles` heads the columns. Clears the markers and the cursor.
   void configure(const std::vector<std::vector<app::MachineKind>>& machines,
                  const QStringList& titles);
-  int columns() const { return static_cast<int>(columns_.size()); }
+  int columns() const { return grid_.columnCount(); }
 
   // Shows only these rows (and the state band); the others take no space. For figures (e.g. the
   // paper's forces-and-torque panels); configure() shows every row again.
@@ -69,7 +61,7 @@ class TimePlots : public QCustomPlot {
   void setParameters(const core::ControlParameters& parameters);
   // The cursor (a vertical line through every plot); nullopt hides it.
   void setCursorTime(std::optional<double> time);
-  std::optional<double> cursorTime() const { return cursor_; }
+  std::optional<double> cursorTime() const { return cursor_.time(); }
   // Centres the (paused) view on t.
   void centreOn(double time);
   // Pauses the view and shows [lower, upper] (a whole recording).
@@ -85,7 +77,7 @@ class TimePlots : public QCustomPlot {
   void setGhost(const std::array<std::vector<StateSpan>, app::kMaxRobots>& states,
                 std::vector<GhostTransition> transitions);
   void clearGhost();
-  bool hasGhost() const { return ghost_; }
+  bool hasGhost() const { return band_.hasGhost(); }
   int ghostMarkerCount(int robot) const;  // ghost markers drawn in the column
 
   // Another run's signals as fainter lines on the same axes, shifted by `offset` seconds (its
@@ -128,76 +120,24 @@ class TimePlots : public QCustomPlot {
   void leaveEvent(QEvent* event) override;
 
  private:
-  struct Threshold {
-    ThresholdKind kind;
-    PlotRow row;
-    bool rightAxis = false;
-    bool mirrored = false;  // ± the value
-    QColor color;
-    QCPItemStraightLine* lines[2] = {nullptr, nullptr};
-    QCPItemText* label = nullptr;
-    double value = 0.0;     // display units; NaN: hidden
-    double labelX = 0.995;  // the label's place along the row (axis-rect ratio)
-  };
-  struct Marker {
-    double time = 0.0;
-    QString text;
-    QColor color;
-  };
-  struct Column {
-    std::vector<app::MachineKind> machines;
-    std::array<QCPAxisRect*, kPlotRowCount> rects{};
-    QCPAxisRect* band = nullptr;
-    std::array<QCPGraph*, kSignalCount> graphs{};
-    std::vector<Threshold> thresholds;
-    std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1> markerLines;
-    std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1> cursorLines;
-    ItemPool<QCPItemRect> stateRects;
-    ItemPool<QCPItemText> stateLabels;
-    std::vector<Marker> markers;
-    // The what-if ghost and the compare overlay.
-    std::vector<StateSpan> ghostStates;
-    std::vector<Marker> ghostMarkers;
-    std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1> ghostLines;
-    ItemPool<QCPItemRect> ghostRects;
-    ItemPool<QCPItemText> ghostLabels;
-    std::array<QCPGraph*, kSignalCount> overlayGraphs{};
-  };
-
-  void buildColumn(int index, const QString& title);
-  void addThreshold(Column& column, ThresholdKind kind);
-  std::vector<QCPAxisRect*> rectsOf(const Column& column) const;
-  void updateThresholds();
-  void updateMarkers();
-  // One line per row for each marker inside `range`; the pool's other lines hidden.
-  void drawMarkerLines(std::array<ItemPool<QCPItemStraightLine>, kPlotRowCount + 1>& pools,
-                       const std::vector<Marker>& markers, const QCPRange& range, double width,
-                       Qt::PenStyle style);
-  void updateStateBand(Column& column, int robot);
-  template <typename Spans>
-  void drawSpanRange(Column& column, const Spans& spans, double top, double bottom,
-                     ItemPool<QCPItemRect>& rects, ItemPool<QCPItemText>& labels, bool ghost);
-  void updateCursor();
-  void rescaleValues();
-  void fitTickCounts();
-  void applyTimeRange(const QCPRange& range);
+  // A drag or zoom in one rect: every rect shows the new time range.
   void onTimeRangeChanged(const QCPRange& range);
-  int columnAt(const QPointF& position) const;
 
   const SignalStore& store_;
   const EventLog& log_;
-  core::ControlParameters parameters_;
-  std::vector<Column> columns_;
-  std::array<bool, kPlotRowCount> rowShown_{true, true, true, true};
-  QCPMarginGroup* marginGroup_ = nullptr;
+  // The rows and columns, and a layer for each kind of thing drawn in them; refresh() updates
+  // the layers in a fixed order after setting the time range.
+  TimePlotGrid grid_;
+  TimeSeriesLayer series_;
+  ThresholdLayer thresholds_;
+  StateBandLayer band_;
+  MarkerLayer markers_;
+  CursorLayer cursor_;
   double window_ = 10.0;
   bool following_ = true;
-  std::optional<double> cursor_;
   std::uint64_t seenStoreRevision_ = ~0ull;
   std::uint64_t seenLogRevision_ = ~0ull;
   bool dirty_ = true;
-  bool settingRange_ = false;
-  bool ghost_ = false;
   std::uint64_t redraws_ = 0;
 };
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A private one-node Slurm cluster for the study test (../shared/notes/slurm-on-these-machines.md):
+# A private one-node Slurm cluster for the study test (docs/protocols.md):
 #   one_node_cluster.sh start DIR   munged on its own socket, slurmctld and slurmd on ports of their
 #                                   own, everything (config, state, logs, pids) under DIR; prints
 #                                   the SLURM_CONF to use; returns once the node is idle

@@ -1,8 +1,8 @@
-// Safe behaviour on faults (SPEC §5, DESIGN "faults are values"): in every state of every machine,
-// a stale/invalid or non-finite tick — with inputs that would otherwise fire that state's guards —
-// fires nothing, keeps the grip (Hold) and stops the arm; "object lost" in the servo phases stops
-// the arm without closing; and a randomized run checks the same invariants plus that every fired
-// guard really held on that tick's inputs.
+// Safe behaviour on faults (docs/method.md §5, DESIGN "faults are values"): in every state of every
+// machine, a stale/invalid or non-finite tick — with inputs that would otherwise fire that state's
+// guards — fires nothing, keeps the grip (Hold) and stops the arm; "object lost" in the servo
+// phases stops the arm without closing; and a randomized run checks the same invariants plus that
+// every fired guard really held on that tick's inputs.
 #include <gtest/gtest.h>
 
 #include <random>

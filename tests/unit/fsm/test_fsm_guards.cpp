@@ -1,5 +1,6 @@
-// The guards of SPEC §5 at and around their thresholds (strict vs non-strict inequalities, the
-// sign conventions of f_z^w and f_pull) and with NaN/∞ arguments, which must never fire.
+// The guards of docs/method.md §5 at and around their thresholds (strict vs non-strict
+// inequalities, the sign conventions of f_z^w and f_pull) and with NaN/∞ arguments, which must
+// never fire.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,7 +1,7 @@
-// R2R giver state machine (paper §3.3, SPEC §9.3): settle and present in Init, SA in Wait, the
-// pull cue (Eq. 17) records f_n,i, the release ramp with the virtual sliding angle ϑ_g (Eq. 18):
-// abort, back to f_n,i with the cue, then SA again on the first attempt, a successful release
-// from where SA has the grip on the second; and the precedence of "grip released".
+// R2R giver state machine (paper §3.3, docs/method.md §9.3): settle and present in Init, SA in
+// Wait, the pull cue (Eq. 17) records f_n,i, the release ramp with the virtual sliding angle ϑ_g
+// (Eq. 18): abort, back to f_n,i with the cue, then SA again on the first attempt, a successful
+// release from where SA has the grip on the second; and the precedence of "grip released".
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,7 +50,8 @@ TEST(R2rGiverFsm, AbortsOnTheVirtualAngleReturnsToTheRecordedGripThenReleases) {
   Driver<R2rGiverFsm> d(fsm);
   d.minGrip = 3.0;
   ASSERT_TRUE(testing::driveGiver(d, fsm, R2rGiverState::Wait));
-  EXPECT_EQ(d.last.grip.mode, GripMode::SlippingAvoidanceDynamic);  // SA in Wait (SPEC §9.3)
+  EXPECT_EQ(d.last.grip.mode,
+            GripMode::SlippingAvoidanceDynamic);  // SA in Wait (docs/method.md §9.3)
 
   // Small pulls are not the cue.
   d.in.pullForce = 0.6;

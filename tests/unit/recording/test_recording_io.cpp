@@ -515,7 +515,7 @@ TEST(RecordingReader, ASidecarWithoutTheControllersConfigurationReadsItsDefaults
   robot.remove("centre_of_gravity_in_grasp");
   QJsonObject plant = robot.value("plant").toObject();
   ASSERT_TRUE(plant.contains("bristle_stiffness_per_area"));
-  plant.remove("bristle_stiffness_per_area");  // not recorded before 2026-12-22
+  plant.remove("bristle_stiffness_per_area");  // absent from older sidecars
   robot.insert("plant", plant);
   robots[0] = robot;
   json.insert("robots", robots);

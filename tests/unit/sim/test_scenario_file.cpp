@@ -95,7 +95,7 @@ TEST(ScenarioFile, RobustnessScenariosChangeOnePlantPropertyEach) {
 
 // The controller's belief comes from objects.json; the plant's pad is the belief unless the
 // scenario overrides it, and where the entry has a constant σ1 the plant's β_a is the one for
-// which Eq. 11 gives that σ1 at the scenario's grip (SPEC §9.1, §9.2).
+// which Eq. 11 gives that σ1 at the scenario's grip (docs/method.md §9.1, §9.2).
 TEST(ScenarioFile, PlantFrictionIsTheWorldsOwnAndMayDifferFromTheBelief) {
   const ObjectDatabase database = objects();
   const auto r2r =

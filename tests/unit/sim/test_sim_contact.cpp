@@ -1,8 +1,8 @@
 // The simulated soft contact's emergent limit surface: slow rotations about different centres
 // of rotation, imposed on the distributed LuGre patch until every element slides, give friction
-// loads on SPEC §1's curves (k = 4) within 3%; and the plant's own, velocity-saturating viscous
-// law against SPEC §9.2's three conditions; the element loop's two-at-a-time path against the
-// one-at-a-time one.
+// loads on docs/method.md §1's curves (k = 4) within 3%; and the plant's own, velocity-saturating
+// viscous law against docs/method.md §9.2's three conditions; the element loop's two-at-a-time path
+// against the one-at-a-time one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,7 +50,7 @@ TEST(SimContact, EmergentLimitSurfaceMatchesSpecCurvesWithinThreePercent) {
           << "tau~ at c~=" << cor << " fn=" << fn;
     }
   }
-  // SPEC §1 check values directly.
+  // docs/method.md §1 check values directly.
   const Sweep quarter = sweepAbout(patch, 2.0, 0.25, 0.5, 4.0);
   EXPECT_NEAR(quarter.force, 0.263, 0.03 * 0.263);
   EXPECT_NEAR(quarter.torque, 0.949, 0.03 * 0.949);
@@ -146,9 +146,9 @@ PadLoad viscousLoad(const PadProperties& pad, double fn, const Vector2& velocity
   return load;
 }
 
-// SPEC §9.2 (a): at |ω| ≤ 0.1 rad/s the plant's rotational damping (viscous torsion / ω, about
-// the contact centre) is within 20 % of the σ1 the observer uses for that pad: the constant 0.02
-// for the SIA5F, Eq. 11 (β_a·π·ρ⁴/2 at c̃ = 0) for the iiwa, at the grips these pads hold with.
+// docs/method.md §9.2 (a): at |ω| ≤ 0.1 rad/s the plant's rotational damping (viscous torsion / ω,
+// about the contact centre) is within 20 % of the σ1 the observer uses for that pad: the constant
+// 0.02 for the SIA5F, Eq. 11 (β_a·π·ρ⁴/2 at c̃ = 0) for the iiwa, at the grips these pads hold with.
 TEST(SimContact, RotationalDampingAtSlowSlipIsTheObserversSigma1) {
   struct Case {
     const char* name;
@@ -173,9 +173,9 @@ TEST(SimContact, RotationalDampingAtSlowSlipIsTheObserversSigma1) {
   }
 }
 
-// SPEC §9.2 (b): sliding at 1 N grip (0.5 N per finger) and 6 mm/s — the R2R receiver's regrasp —
-// needs at most 2.5·μ·f_n (Coulomb and viscous together), on both pads. With the linear law the
-// iiwa's β_a would need about 20 times its Coulomb force.
+// docs/method.md §9.2 (b): sliding at 1 N grip (0.5 N per finger) and 6 mm/s — the R2R receiver's
+// regrasp — needs at most 2.5·μ·f_n (Coulomb and viscous together), on both pads. With the linear
+// law the iiwa's β_a would need about 20 times its Coulomb force.
 TEST(SimContact, SlidingAtTheRegraspSpeedNeedsAFewTimesTheCoulombForce) {
   for (const PadProperties& pad : {iiwaOnBoxC(), sia5fOnBoxC()}) {
     ContactPatch patch(pad);
@@ -192,10 +192,10 @@ TEST(SimContact, SlidingAtTheRegraspSpeedNeedsAFewTimesTheCoulombForce) {
   }
 }
 
-// SPEC §9.2 (c): with the saturating viscous law on, the limit surface that emerges from slow
-// rotations stays within 3 % of SPEC §1's curves, for both R2R pads. "Slow": no element moves
-// faster than 1 µm/s (the iiwa's β_a·A is ≈ 5 N per mm/s of a 3 N contact), 2 rad in 20 000
-// implicit bristle steps.
+// docs/method.md §9.2 (c): with the saturating viscous law on, the limit surface that emerges from
+// slow rotations stays within 3 % of docs/method.md §1's curves, for both R2R pads. "Slow": no
+// element moves faster than 1 µm/s (the iiwa's β_a·A is ≈ 5 N per mm/s of a 3 N contact), 2 rad in
+// 20 000 implicit bristle steps.
 TEST(SimContact, EmergentLimitSurfaceWithTheViscousLawStaysWithinThreePercent) {
   const core::LimitSurfaceCurves reference(4.0);
   for (const PadProperties& pad : {iiwaOnBoxC(), sia5fOnBoxC()}) {

@@ -169,8 +169,8 @@ TEST(SimHumanReceiver, TouchesSharesWithdrawsSharesAgainAndPulls) {
 
 // The receiver carries what it means to while the robot still holds the object: its share, then
 // the whole weight before it pulls out of the gripper. Its hand is a 300 N/m spring against the
-// robot's 3000 N/m arm, so without load regulation it carries ≈ 9 % less (SPEC §8's premature
-// release is judged at 90 %).
+// robot's 3000 N/m arm, so without load regulation it carries ≈ 9 % less (docs/method.md §8's
+// premature release is judged at 90 %).
 TEST(SimHumanReceiver, CarriesTheLoadItMeansToWhileTheRobotHolds) {
   auto supportWhile = [](double regulationTime) {
     ScenarioSpec spec = robotPresents();

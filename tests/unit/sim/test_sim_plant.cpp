@@ -120,8 +120,8 @@ TEST(SimPlant, FrictionCreatesNoEnergy) {
   EXPECT_EQ(energyIncreases(world, 3000), 0);
 }
 
-// The same with the saturating viscous law (SPEC §9.2) and a fast spin, the case where the
-// Newton step once fed energy in (with the law's exact tangent in its Jacobian): the empty
+// The same with the saturating viscous law (docs/method.md §9.2) and a fast spin, the case where
+// the Newton step once fed energy in (with the law's exact tangent in its Jacobian): the empty
 // bottle spinning at 3 rad/s in a 20 N grip stops within a second and never gains energy.
 TEST(SimPlant, FrictionWithTheSaturatingViscousLawCreatesNoEnergy) {
   ScenarioSpec spec = heldObject(20.0, Vector2(0.0, 0.03));
@@ -181,11 +181,11 @@ TEST(SimPlant, NewtonConvergesInFewIterations) {
   EXPECT_EQ(world.plant().unconvergedSteps(), 0u);
 }
 
-// The saturating viscous law (SPEC §9.2), linearised with its secant, converges only linearly
-// where the elements saturate, and some steps end at the iteration limit (in the R2R run about
-// 6 %). The size of their last update is kept: a light grip on a box sliding at 6 mm/s and
-// spinning with the law on ends every step with a last update under 0.1 mm/s (measured: 3e-5;
-// tolerance 1e-12 m/s), i.e. the positions within ≈ 0.1 µm per 1 ms step.
+// The saturating viscous law (docs/method.md §9.2), linearised with its secant, converges only
+// linearly where the elements saturate, and some steps end at the iteration limit (in the R2R run
+// about 6 %). The size of their last update is kept: a light grip on a box sliding at 6 mm/s and
+// spinning with the law on ends every step with a last update under 0.1 mm/s, i.e. the positions
+// within ≈ 0.1 µm per 1 ms step.
 TEST(SimPlant, StepsOfTheSaturatingViscousLawEndCloseToConverged) {
   ScenarioSpec spec = heldObject(1.0, Vector2(0.0, 0.03));
   spec.robots[0].pad.viscousSaturation = 1.2;

@@ -1,5 +1,5 @@
-// Closed loop of SPEC §4 on the simulated camera: the grasp pose is reached within ε_v from
-// several start poses and with a moving giver (and the pipeline says so, except from orbitY:
+// Closed loop of docs/method.md §4 on the simulated camera: the grasp pose is reached within ε_v
+// from several start poses and with a moving giver (and the pipeline says so, except from orbitY:
 // see StartPose); ‖e‖ starts at zero and is bell-shaped (Figure 6).
 #include <gtest/gtest.h>
 
@@ -21,9 +21,8 @@ struct StartPose {
   double ax, ay, az;
   double rollDeg;
   // Whether the measured ‖e‖ gets under ε_v, which fires H2R Init → Grasp. From orbitY it does
-  // not: the camera ends 0.8–1.5 mm from the grasp pose but ‖e‖ settles at 2.0–2.5 mm (8 camera
-  // seeds, with the renderer before 25c7154 as with today's: 1 seed of 8 under 2 mm, the one this
-  // test had used) — a floor of the measured error the servo's guard sits on (issue 13's note).
+  // not: the camera ends about a millimetre from the grasp pose but ‖e‖ settles above 2 mm for
+  // most camera seeds — a floor of the measured error the servo's guard sits on.
   bool measuredErrorReachesEpsilon = true;
 };
 
