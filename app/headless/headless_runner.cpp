@@ -22,6 +22,7 @@
 #include "app/config/scenario_file.hpp"
 #include "app/headless/recording_observer.hpp"
 #include "app/headless/seed_batch.hpp"
+#include "app/recording/recording_format.hpp"
 #include "app/runtime/lockstep_loop.hpp"
 #include "app/task/sim_handover_task.hpp"
 
@@ -329,6 +330,23 @@ int runHeadless(const QStringList& arguments, const QString& defaultResources, s
         !QFileInfo(QFileInfo(options.recordPath).absolutePath()).isDir()) {
       usageError(QStringLiteral("--record: the folder of \"") + options.recordPath +
                  QStringLiteral("\" does not exist"));
+    }
+    if (!options.reportPath.isEmpty() && !options.recordPath.isEmpty()) {
+      // The report must not overwrite a recording or its sidecar (FILE.json beside FILE.csv).
+      const QString reportFile = QFileInfo(options.reportPath).absoluteFilePath();
+      const std::uint64_t firstSeed = options.seed.value_or(base.seed);
+      for (int index = 0; index < options.seeds; ++index) {
+        const RunObserverRequest request{options.recordPath, scenarioFile, index, options.seeds,
+                                         firstSeed + static_cast<std::uint64_t>(index)};
+        const QString csv = recordingPathFor(request);
+        for (const QString& written : {csv, sidecarPathFor(csv)}) {
+          if (QFileInfo(written).absoluteFilePath() == reportFile) {
+            usageError(QStringLiteral("--report \"") + options.reportPath +
+                       QStringLiteral("\" is the file --record writes (\"") + written +
+                       QStringLiteral("\"); choose another name for the report"));
+          }
+        }
+      }
     }
     if (!options.reportPath.isEmpty()) {
       report = openOutputFile(options.reportPath, QStringLiteral("--report"));

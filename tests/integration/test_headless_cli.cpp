@@ -127,6 +127,24 @@ TEST(HeadlessCli, UsageErrorsExit2) {
   EXPECT_NE(o.err.find("cannot write"), std::string::npos) << o.err;
 }
 
+// A report named like a recording's sidecar (run.json beside run.csv, or run_seed<S>.json of a
+// batch) would overwrite it: refused before any run, naming both files; nothing is written.
+TEST(HeadlessCli, AReportOverARecordingsSidecarIsRefused) {
+  QTemporaryDir dir;
+  const QString a = shippedScenario("h2r_r2h_object_A.json");
+  const QString csv = dir.filePath(QStringLiteral("run.csv"));
+  Outcome o = run({QStringLiteral("--scenario"), a, QStringLiteral("--record"), csv,
+                   QStringLiteral("--report"), dir.filePath(QStringLiteral("run.json"))});
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("is the file --record writes"), std::string::npos) << o.err;
+  o = run({QStringLiteral("--scenario"), a, QStringLiteral("--seeds"), QStringLiteral("3"),
+           QStringLiteral("--seed"), QStringLiteral("7"), QStringLiteral("--record"), csv,
+           QStringLiteral("--report"), dir.filePath(QStringLiteral("run_seed9.json"))});
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("run_seed9.json"), std::string::npos) << o.err;
+  EXPECT_TRUE(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+}
+
 TEST(HeadlessCli, ShortBatchWritesAReportWithTheDocumentedKeys) {
   QTemporaryDir dir;
   const QString scenario = shortH2rScenario(dir, 10.0);  // camera servo: grasp at ≈ 7.5 s
