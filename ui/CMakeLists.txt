@@ -1,7 +1,9 @@
 # handover_ui: the window. model/ (signal store, event log, parameter set, run controller, the
 # opened recording and its what-if re-runs, run snapshots, seed batches: no widgets), plots/
 # (QCustomPlot views), panels/ (parameters, event log, loop health, camera, cursor, timeline,
-# what-if, compare, batch) and the main window that composes them.
+# what-if, compare, batch), window/ (the window's workflows: run control and status, the scenario
+# and source choice, hardware profiles, recordings and compare, batches, settings) and the main
+# window that composes them.
 add_library(handover_ui STATIC
   model/signal_catalog.cpp
   model/signal_store.cpp
@@ -25,8 +27,16 @@ add_library(handover_ui STATIC
   panels/compare_panel.cpp
   panels/batch_panel.cpp
   figures/figures.cpp
+  window/window_widgets.cpp
+  window/run_status.cpp
+  window/run_control.cpp
+  window/scenario_choice.cpp
+  window/hardware_workflow.cpp
+  window/recordings_workflow.cpp
+  window/batch_workflow.cpp
+  window/window_settings.cpp
+  window/help_dialogs.cpp
   main_window.cpp
-  main_window_studies.cpp
   ui_resources.qrc
 )
 set_target_properties(handover_ui PROPERTIES AUTOMOC ON AUTORCC ON)

@@ -1,17 +1,15 @@
-// The operator and tuning window: composes the run control (toolbar, menus, shortcuts), the
-// live time plots, the threshold sliders, the limit-surface and camera views, the event log,
-// the full parameter panel, the loop health and the cursor readout; keeps the layout and the
-// last choices (QSettings). The data and the run live in ui/model; the views in ui/plots and
-// ui/panels; this class only wires them.
+// The operator and tuning window: a shell that composes one workflow each (ui/window) for run
+// control and the run's status, the choice of scenario or source, hardware profiles,
+// recordings with what-if and compare, seed batches, and the remembered settings; it builds the
+// views (ui/plots, ui/panels) and their docks and menus, and delegates its public API to the
+// workflows. The data and the run live in ui/model.
 #pragma once
 
-#include <QElapsedTimer>
 #include <QJsonObject>
 #include <QMainWindow>
 #include <QString>
-#include <QTimer>
 #include <memory>
-#include <optional>
+#include <string>
 #include <vector>
 
 #include "app/config/object_database.hpp"
@@ -24,15 +22,10 @@
 #include "ui/model/run_controller.hpp"
 #include "ui/model/run_snapshot.hpp"
 #include "ui/model/signal_store.hpp"
+#include "ui/window/window_parts.hpp"
 
 class QAction;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
 class QDockWidget;
-class QToolButton;
-class QSettings;
-class QToolBar;
 class QDragEnterEvent;
 class QDropEvent;
 
@@ -99,14 +92,14 @@ class MainWindow : public QMainWindow {
   // changes. Choosing a scenario, a task × object or a recording closes it.
   bool openHardwareProfile(const QString& path);
   void closeHardwareProfile();
-  const app::HardwareProfile* hardwareProfile() const { return hardware_ ? &*hardware_ : nullptr; }
+  const app::HardwareProfile* hardwareProfile() const;
 
-  // --- recordings, compare and batches (main_window_studies.cpp) -----------------------
+  // --- recordings, compare and batches -------------------------------------------------
   // Opens a recording (CSV + sidecar): plots, band and log from it, its parameters in the
   // panel, the timeline shown. A file the reader refuses: its message, nothing else changes.
   bool openRecording(const QString& csvPath);
   void closeRecording();
-  bool recordingOpen() const { return session_->isOpen(); }
+  bool recordingOpen() const { return parts_->session.isOpen(); }
   // Overlays a second recording, or the last live run, aligned at a transition both have.
   bool overlayRecording(const QString& csvPath);
   bool overlayLastRun();
@@ -115,27 +108,27 @@ class MainWindow : public QMainWindow {
   // N seeds of the selected scenario in the background (as --seeds N --jobs J).
   bool runBatch(int seeds, int jobs);
   // --- parts, for tests and the benchmarks ---------------------------------------------
-  RunController& controller() { return *controller_; }
+  RunController& controller() { return parts_->controller; }
   SignalStore& store() { return store_; }
-  EventLog& log() { return *log_; }
-  ParameterSet& parameters() { return *parameters_; }
-  TimePlots* timePlots() const { return plots_; }
-  LimitSurfacePlot* limitSurfacePlot() const { return limitSurface_; }
-  CameraView* cameraView() const { return camera_; }
-  ThresholdStrip* thresholdStrip() const { return thresholds_; }
-  ParameterPanel* parameterPanel() const { return parameterPanel_; }
-  LoopHealthPanel* loopHealthPanel() const { return loopHealth_; }
-  CursorReadout* cursorReadout() const { return cursor_; }
-  EventLogView* eventLogView() const { return eventView_; }
-  RecordingSession& recordingSession() { return *session_; }
-  BatchController& batch() { return *batch_; }
-  TimelineBar* timeline() const { return timeline_; }
-  WhatIfPanel* whatIfPanel() const { return whatIf_; }
-  ComparePanel* comparePanel() const { return compare_; }
-  BatchPanel* batchPanel() const { return batchPanel_; }
-  const RunSnapshot* overlay() const { return overlay_ ? &*overlay_ : nullptr; }
-  double overlayOffset() const { return overlayOffset_; }
-  const ScenarioSelection& selection() const { return selection_; }
+  EventLog& log() { return parts_->log; }
+  ParameterSet& parameters() { return parts_->parameters; }
+  TimePlots* timePlots() const { return parts_->plots; }
+  LimitSurfacePlot* limitSurfacePlot() const { return parts_->limitSurface; }
+  CameraView* cameraView() const { return parts_->camera; }
+  ThresholdStrip* thresholdStrip() const { return parts_->thresholds; }
+  ParameterPanel* parameterPanel() const { return parts_->parameterPanel; }
+  LoopHealthPanel* loopHealthPanel() const { return parts_->loopHealth; }
+  CursorReadout* cursorReadout() const { return parts_->cursor; }
+  EventLogView* eventLogView() const { return parts_->eventView; }
+  RecordingSession& recordingSession() { return parts_->session; }
+  BatchController& batch() { return parts_->batch; }
+  TimelineBar* timeline() const;
+  WhatIfPanel* whatIfPanel() const;
+  ComparePanel* comparePanel() const;
+  BatchPanel* batchPanel() const;
+  const RunSnapshot* overlay() const;
+  double overlayOffset() const;
+  const ScenarioSelection& selection() const;
   QString bannerText() const;
   QString statusText() const;
   QAction* action(const QString& objectName) const;
@@ -148,108 +141,22 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
-  void buildActions();
-  void buildToolBar();
   void buildDocks();
   void buildMenus();
-  void loadSettings();
-  void saveSettings();
-  void applySelection(ScenarioSelection selection);
-  void showSelectionInChoosers();
-  // Fresh columns, store, log, limit-surface plot and cursor for a run of `robots` robots.
-  void resetRunViews(int robots, const std::vector<std::vector<app::MachineKind>>& machines,
-                     const QStringList& titles);
-  void showHardwareProfile();
-  bool startHardwareRun();
-  int currentSourceIndex() const;
-  void updateRunControls();
-  void updateStatus();
-  void updateLoopHealth();
-  void showBanner(const QString& text, bool error);
-  void showShortcuts();
-  void showAbout();
-  QString recordPathFor(const QString& label) const;
-  // The recording folder exists (else a banner says so: false) and `path` is the run's file in it.
-  bool prepareRecording(const QString& label, QString& path);
-  QDockWidget* addDock(QWidget* widget, const QString& title, const QString& name,
-                       Qt::DockWidgetArea area, bool closable = true);
-  // main_window_studies.cpp
-  void buildStudies(QDockWidget* tabbedWith);
-  void onParametersChangedForWhatIf();
-  void onWhatIfFinished();
-  void onPlayhead(double time);
-  void onBatchFinished();
-  void takeLiveRunSnapshot();
-  void applyOverlay(const QString& preferredKey);
-  std::vector<LogEntry> currentTransitions() const;
-  core::ControlParameters currentRunParameters() const;
+
   MainWindowOptions options_;
   app::ObjectDatabase objects_;
   std::unique_ptr<app::ScenarioCatalog> catalog_;
-  std::unique_ptr<QSettings> settings_;
   SignalStore store_;
-  EventLog* log_ = nullptr;
-  ParameterSet* parameters_ = nullptr;
-  RunController* controller_ = nullptr;
-  ScenarioSelection selection_;
-  std::optional<app::HardwareProfile> hardware_;  // the Hardware profile source when chosen
-  bool connectingBanner_ = false;                 // "Connecting …" shown until the rig answers
-  app::RunSpeed speed_ = app::RunSpeed::RealTime;
-  bool recording_ = false;
-  QString recordFolder_;
-  QTimer frameTimer_;
-  int frameCount_ = 0;
-  std::uint64_t seenCameraSequence_ = 0;
-
-  TimePlots* plots_ = nullptr;
-  LimitSurfacePlot* limitSurface_ = nullptr;
-  CameraView* camera_ = nullptr;
-  ThresholdStrip* thresholds_ = nullptr;
-  ParameterPanel* parameterPanel_ = nullptr;
-  LoopHealthPanel* loopHealth_ = nullptr;
-  CursorReadout* cursor_ = nullptr;
-  EventLogView* eventView_ = nullptr;
-  QLabel* banner_ = nullptr;
-  RecordingSession* session_ = nullptr;
-  BatchController* batch_ = nullptr;
-  TimelineBar* timeline_ = nullptr;
-  QToolBar* timelineBar_ = nullptr;
-  WhatIfPanel* whatIf_ = nullptr;
-  ComparePanel* compare_ = nullptr;
-  BatchPanel* batchPanel_ = nullptr;
-  QDockWidget* whatIfDock_ = nullptr;
-  bool loadingRecording_ = false;
-  QElapsedTimer playClock_;
-  std::optional<RunSnapshot> lastLiveRun_;
-  std::optional<RunSnapshot> overlay_;
-  double overlayOffset_ = 0.0;
-  QAction* openRecordingAction_ = nullptr;
-
-  QComboBox* source_ = nullptr;
-  QComboBox* scenario_ = nullptr;
-  QComboBox* task_ = nullptr;
-  QComboBox* object_ = nullptr;
-  std::vector<QAction*> scenarioGroup_;  // the scenario, task and object choosers with labels
-  QLabel* profileLabel_ = nullptr;       // the hardware profile in their place
-  QAction* profileAction_ = nullptr;
-  QComboBox* speedBox_ = nullptr;
-  QDoubleSpinBox* windowBox_ = nullptr;
-  QToolButton* estopButton_ = nullptr;
-  QAction* startAction_ = nullptr;
-  QAction* stopAction_ = nullptr;
-  QAction* holdAction_ = nullptr;
-  QAction* estopAction_ = nullptr;
-  QAction* recordAction_ = nullptr;
-  QAction* pauseAction_ = nullptr;
-  QAction* exportAction_ = nullptr;
-  QAction* openAction_ = nullptr;
-  QAction* quitAction_ = nullptr;
-  QLabel* statusTime_ = nullptr;
-  QLabel* statusFactor_ = nullptr;
-  QLabel* statusRobots_ = nullptr;
-  QLabel* statusHold_ = nullptr;
-  QLabel* statusVersion_ = nullptr;
-  bool selecting_ = false;
+  // The models, views and workflows, as the workflows share them.
+  std::unique_ptr<WindowParts> parts_;
+  std::unique_ptr<RunStatus> status_;
+  std::unique_ptr<RunControl> run_;
+  std::unique_ptr<ScenarioChoice> scenarios_;
+  std::unique_ptr<HardwareWorkflow> hardware_;
+  std::unique_ptr<RecordingsWorkflow> recordings_;
+  std::unique_ptr<BatchWorkflow> batches_;
+  std::unique_ptr<WindowSettings> settings_;
 };
 
 }  // namespace handover::ui
