@@ -46,8 +46,7 @@ void ScenarioChoice::buildSourceChooser(QToolBar& bar) {
       source_, 2, true,
       QStringLiteral("A hardware profile (resources/hardware/*.json): the WSG grippers, "
                      "SUNTouch fingertips and RGB-D camera it names (the arm is "
-                     "simulated); Start connects them and runs in real time (README, "
-                     "\"Real devices\")"));
+                     "simulated); Start connects them and runs in real time (docs/hardware.md)"));
   source_->setToolTip(QStringLiteral("Where the run's data come from"));
   connect(source_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     RecordingsWorkflow& recordings = *parts_.recordings;
