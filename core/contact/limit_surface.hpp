@@ -61,8 +61,8 @@ struct ContactFriction {
   double viscousPerArea = 3.47e8;  // β_a, viscous friction per unit area (Eq. 11)
   double contactThreshold = 0.03;  // below this normal force (N) the finger is not in contact
   // σ1 at c̃ = 0 as one constant per fingertip (N·m·s/rad, docs/method.md §9.1: the authors'
-  // released observer runs it as a constant), with Eq. 11's CoR factor: σ1 = σ1,0·(1 + 2c̃²) (ours,
-  // issue 11); 0: σ1 from Eq. 11 with β_a.
+  // released observer runs it as a constant), with Eq. 11's CoR factor: σ1 = σ1,0·(1 + 2c̃²) (ours);
+  // 0: σ1 from Eq. 11 with β_a.
   double viscousCoefficient = 0.0;
 };
 

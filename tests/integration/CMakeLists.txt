@@ -12,7 +12,7 @@ handover_use_precompiled_headers(explore_e2e)
 handover_add_gtest(test_end_to_end SOURCES test_end_to_end.cpp LIBS handover_app handover_headless
   LABELS slow TIMEOUT 600)
 
-# The SPEC §8 score on synthetic record streams.
+# The score of docs/method.md §8 on synthetic record streams.
 handover_add_gtest(test_run_metrics SOURCES test_run_metrics.cpp LIBS handover_headless)
 
 # The operator at the worst moment: a hold while closing, random operators over every shipped
@@ -43,10 +43,10 @@ handover_add_gtest(test_batch SOURCES test_batch.cpp LIBS handover_headless LABE
 # R2H runs, 5 to 15 s a case under ASan).
 handover_add_gtest(test_seed_batch SOURCES test_seed_batch.cpp LIBS handover_headless LABELS slow)
 
-# Bumps by a hand that does not hold the object, in Wait and while sharing (issue 12).
+# Bumps by a hand that does not hold the object, in Wait and while sharing.
 handover_add_gtest(test_disturbances SOURCES test_disturbances.cpp LIBS handover_app)
 
-# SPEC §6 live: the measured fingertip noise refuses the handover or keeps the object (issue 12).
+# docs/method.md §6 live: the measured fingertip noise refuses the handover or keeps the object.
 handover_add_gtest(test_force_noise SOURCES test_force_noise.cpp LIBS handover_app)
 
 # The task's watchdog: silent sensor, device faults, deadline streak, e-stop → safe hold.
