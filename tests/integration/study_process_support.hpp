@@ -29,6 +29,10 @@ inline void ensureCoreApplication() {
 // the deadline is a safety net only. True when the text appeared.
 inline bool waitForStandardError(QProcess& process, const QByteArray& text, QByteArray& seen,
                                  int safetyMilliseconds) {
+  // waitForReadyRead wakes on the current read channel only: standard error, else it would sleep
+  // its whole interval while the program writes there (and a signal meant for the run in
+  // progress would reach the next one).
+  process.setReadChannel(QProcess::StandardError);
   const QDeadlineTimer deadline(safetyMilliseconds);
   while (!seen.contains(text)) {
     if (process.state() == QProcess::NotRunning || deadline.hasExpired()) {
