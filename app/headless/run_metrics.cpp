@@ -35,6 +35,8 @@ RobotScore robotScore(int robot) {
   score.peakSlipDistance = kNaN;
   score.observerRmsError = kNaN;
   score.observerSamples = 0.0;
+  score.turnAfterRelease = kNaN;
+  score.slideAfterRelease = kNaN;
   return score;
 }
 
@@ -60,6 +62,10 @@ const char* failureKindName(FailureKind kind) {
       return "premature_release";
     case FailureKind::Fault:
       return "fault";
+    case FailureKind::TurnedInReceiver:
+      return "turned_in_receiver";
+    case FailureKind::SlidInReceiver:
+      return "slid_in_receiver";
     case FailureKind::Stopped:
       return "stopped";
   }
@@ -328,12 +334,12 @@ void RunMetrics::updatePhase(PhaseAccumulator& phase, const TelemetryRecord& r,
     phase.holdReason[robot->robot] = reason;
   }
 
-  if (s.receiver.robot >= 0) updateRobot(phase, s.receiver, r, gripping, dt);
-  if (s.giver.robot >= 0) updateRobot(phase, s.giver, r, receiverContact, dt);
+  if (s.receiver.robot >= 0) updateRobot(phase, s.receiver, r, gripping, phase.released, dt);
+  if (s.giver.robot >= 0) updateRobot(phase, s.giver, r, receiverContact, false, dt);
 }
 
 void RunMetrics::updateRobot(PhaseAccumulator& phase, RobotScore& score, const TelemetryRecord& r,
-                             bool partnerHolds, double dt) noexcept {
+                             bool partnerHolds, bool received, double dt) noexcept {
   if (score.robot >= r.robotCount) return;
   const RobotTelemetry& t = r.robots[score.robot];
   RobotAccumulator& a = phase.robots[score.robot];
@@ -385,6 +391,18 @@ void RunMetrics::updateRobot(PhaseAccumulator& phase, RobotScore& score, const T
       score.slideOutsideRelease += std::abs(t.trueSlipSpeed) * dt;
       score.turnOutsideRelease = std::max(score.turnOutsideRelease, std::abs(a.heldAngle));
     }
+    // A received object stays put: from the giver's full release on.
+    if (received && std::isnan(score.turnAfterRelease)) {
+      score.turnAfterRelease = 0.0;
+      score.slideAfterRelease = 0.0;
+      a.receivedAngle = 0.0;
+    }
+    if (received && !deliberate && std::isfinite(t.trueSlipRate) &&
+        std::isfinite(t.trueSlipSpeed)) {
+      a.receivedAngle += t.trueSlipRate * dt;
+      score.slideAfterRelease += std::abs(t.trueSlipSpeed) * dt;
+      score.turnAfterRelease = std::max(score.turnAfterRelease, std::abs(a.receivedAngle));
+    }
     const bool alone =
         !partnerHolds && !deliberate && mode != GripMode::ReleaseRamp && mode != GripMode::Open;
     if (alone && t.trueMinGripForce > 0.0 && t.trueGripForce > 0.0 &&
@@ -406,13 +424,20 @@ void RunMetrics::closePhase(PhaseAccumulator& phase) noexcept {
     s.failure = FailureKind::Timeout;
     return;
   }
-  s.success = phase.confirmed && !s.dropped && s.prematureReleases == 0;
+  // The object stays where the receiving robot holds it (a human receiver has no such figure).
+  const bool turned = s.receiver.robot >= 0 && s.receiver.turnAfterRelease >= kReceivedTurnLimit;
+  const bool slid = s.receiver.robot >= 0 && s.receiver.slideAfterRelease >= kReceivedSlideLimit;
+  s.success = phase.confirmed && !s.dropped && s.prematureReleases == 0 && !turned && !slid;
   if (s.success) {
     s.failure = FailureKind::None;
   } else if (s.prematureReleases > 0) {
     s.failure = FailureKind::PrematureRelease;
   } else if (s.dropped) {
     s.failure = FailureKind::Drop;
+  } else if (phase.confirmed && turned) {
+    s.failure = FailureKind::TurnedInReceiver;
+  } else if (phase.confirmed && slid) {
+    s.failure = FailureKind::SlidInReceiver;
   } else if (stoppedByOperator_) {
     s.failure = FailureKind::Stopped;
   } else if (s.faultHolds > 0) {
@@ -489,6 +514,10 @@ std::vector<MetricValue> RunMetrics::metrics() const {
       out.push_back({r + "worst_grip_deficit_N", robot->worstGripDeficit});
       out.push_back({r + "slide_outside_release_m", robot->slideOutsideRelease});
       out.push_back({r + "turn_outside_release_rad", robot->turnOutsideRelease});
+      if (robot == &s.receiver && s.phase != HandoverPhase::R2H) {
+        out.push_back({r + "turn_after_release_rad", robot->turnAfterRelease});
+        out.push_back({r + "slide_after_release_m", robot->slideAfterRelease});
+      }
     }
   }
   return out;

@@ -16,9 +16,26 @@
 namespace handover::app {
 
 // Stopped: the operator stopped the run before the handover completed (nothing failed).
-enum class FailureKind : std::uint8_t { None, Drop, Timeout, PrematureRelease, Fault, Stopped };
-// "drop", "timeout", "premature_release", "fault", "stopped"; nullptr for None.
+// TurnedInReceiver / SlidInReceiver: the giver let go, but the object did not stay where the
+// receiving robot holds it (docs/method.md §8, §9.4).
+enum class FailureKind : std::uint8_t {
+  None,
+  Drop,
+  Timeout,
+  PrematureRelease,
+  Fault,
+  Stopped,
+  TurnedInReceiver,
+  SlidInReceiver,
+};
+// "drop", "timeout", "premature_release", "fault", "stopped", "turned_in_receiver",
+// "slid_in_receiver"; nullptr for None.
 const char* failureKindName(FailureKind kind);
+// Every kind of failure, in the order reports and tables list them.
+inline constexpr FailureKind kFailureKinds[] = {
+    FailureKind::Drop,          FailureKind::Timeout, FailureKind::PrematureRelease,
+    FailureKind::Fault,         FailureKind::Stopped, FailureKind::TurnedInReceiver,
+    FailureKind::SlidInReceiver};
 
 // One handover inside a run: H2R (the human gives to robot 0), R2H (robot 0 gives to the human),
 // R2R (robot 1 gives to robot 0).
@@ -60,12 +77,21 @@ struct RobotScore {
   // the robot neither lets it go nor slides or turns it on purpose.
   double slideOutsideRelease = 0.0;  // m
   double turnOutsideRelease = 0.0;   // rad
+  // A robot receiver only (truth): the object's turn (largest net angle) and slide (path length)
+  // in its fingers from the giver's full release to the phase's end, outside what it does on
+  // purpose. NaN until the giver has fully released.
+  double turnAfterRelease = 0.0;   // rad
+  double slideAfterRelease = 0.0;  // m
 };
 
 // The grip loop's lag the invariant allows (the gripper's 50 Hz command loop and more).
 inline constexpr double kGripLag = 0.05;  // s
 // A slide in the fingers outside a release that counts as the object lost its place.
 inline constexpr double kSlideLimit = 0.005;  // m
+// A received object stays put (docs/method.md §8, §9.4): after the giver's full release it turns
+// less than ψ_ϑ of Table 1 and slides less than 1 cm in the receiving robot's fingers.
+inline constexpr double kReceivedTurnLimit = 0.087;  // rad
+inline constexpr double kReceivedSlideLimit = 0.01;  // m
 
 struct PhaseScore {
   HandoverPhase phase = HandoverPhase::H2R;
@@ -148,6 +174,7 @@ class RunMetrics {
     std::uint8_t lastActiveMode = 0;  // the last grip mode other than Hold
     double deficitFor = 0.0;          // s, the current episode of f_n,ref < f_nLS
     double heldAngle = 0.0;           // rad, net turn outside releases within the grasp
+    double receivedAngle = 0.0;       // rad, net turn since the giver's full release
   };
 
   struct PhaseAccumulator {
@@ -169,7 +196,7 @@ class RunMetrics {
   void startPhase(PhaseAccumulator& phase, const TelemetryRecord& record) noexcept;
   void updatePhase(PhaseAccumulator& phase, const TelemetryRecord& record, double dt) noexcept;
   void updateRobot(PhaseAccumulator& phase, RobotScore& score, const TelemetryRecord& record,
-                   bool partnerHolds, double dt) noexcept;
+                   bool partnerHolds, bool received, double dt) noexcept;
   void closePhase(PhaseAccumulator& phase) noexcept;
   PhaseAccumulator* phaseOfMachine(MachineKind machine) noexcept;
   bool phaseRunsNow(const PhaseAccumulator& phase, const TelemetryRecord& record) const noexcept;

@@ -103,9 +103,7 @@ RunResult runResultFromJson(const QJsonObject& object) {
   run.success = object.value(QStringLiteral("success")).toBool();
   const QString failure = object.value(QStringLiteral("failure")).toString();
   run.failure = FailureKind::None;
-  for (const FailureKind kind :
-       {FailureKind::Drop, FailureKind::Timeout, FailureKind::PrematureRelease, FailureKind::Fault,
-        FailureKind::Stopped}) {
+  for (const FailureKind kind : kFailureKinds) {
     if (failure == QLatin1String(failureKindName(kind))) run.failure = kind;
   }
   const QJsonObject metrics = object.value(QStringLiteral("metrics")).toObject();
@@ -255,18 +253,20 @@ bool endsWith(const std::string& text, const char* suffix) {
 ObjectKeptSummary objectKeptSummary(const std::vector<RunResult>& runs) {
   ObjectKeptSummary summary;
   for (const RunResult& run : runs) {
-    double deficitTime = 0.0, worstDeficit = 0.0, slide = 0.0;
+    double deficitTime = 0.0, worstDeficit = 0.0, slide = 0.0, turn = 0.0;
     for (const MetricValue& m : run.metrics) {
       if (!std::isfinite(m.value)) continue;
       if (endsWith(m.key, ".grip_deficit_time_s")) deficitTime = std::max(deficitTime, m.value);
       if (endsWith(m.key, ".worst_grip_deficit_N")) worstDeficit = std::max(worstDeficit, m.value);
       if (endsWith(m.key, ".slide_outside_release_m")) slide = std::max(slide, m.value);
+      if (endsWith(m.key, ".turn_after_release_rad")) turn = std::max(turn, m.value);
     }
     if (deficitTime > 0.0) ++summary.runsWithGripDeficit;
     summary.gripDeficitTime = std::max(summary.gripDeficitTime, deficitTime);
     summary.worstGripDeficit = std::max(summary.worstGripDeficit, worstDeficit);
     if (slide > kSlideLimit) ++summary.runsWithSlide;
     summary.largestSlide = std::max(summary.largestSlide, slide);
+    summary.largestReceivedTurn = std::max(summary.largestReceivedTurn, turn);
     if (run.failure == FailureKind::Drop) ++summary.drops;
   }
   return summary;
@@ -278,12 +278,13 @@ std::string objectKeptText(const ObjectKeptSummary& s) {
     std::snprintf(deficit, sizeof deficit, " (longest %.3f s, worst %.2f N)", s.gripDeficitTime,
                   s.worstGripDeficit);
   }
-  char text[320];
+  char text[400];
   std::snprintf(text, sizeof text,
                 "object kept: grip under f_nLS past %.0f ms in %d run(s)%s; slid > %.0f mm "
-                "outside a release in %d run(s) (largest %.2f mm); drops %d",
+                "outside a release in %d run(s) (largest %.2f mm); turn in the receiver after "
+                "the release at most %.3f rad; drops %d",
                 1000.0 * kGripLag, s.runsWithGripDeficit, deficit, 1000.0 * kSlideLimit,
-                s.runsWithSlide, 1000.0 * s.largestSlide, s.drops);
+                s.runsWithSlide, 1000.0 * s.largestSlide, s.largestReceivedTurn, s.drops);
   return text;
 }
 
@@ -330,6 +331,7 @@ QJsonObject seedBatchReport(const SeedBatchOptions& options, const SeedBatchResu
            {QStringLiteral("worst_grip_deficit_N"), result.objectKept.worstGripDeficit},
            {QStringLiteral("runs_slid_over_5mm"), result.objectKept.runsWithSlide},
            {QStringLiteral("largest_slide_m"), result.objectKept.largestSlide},
+           {QStringLiteral("largest_turn_in_receiver_rad"), result.objectKept.largestReceivedTurn},
            {QStringLiteral("drops"), result.objectKept.drops}}},
       {QStringLiteral("metrics"), metricSummaries}};
   return root;

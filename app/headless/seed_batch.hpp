@@ -49,16 +49,18 @@ struct SeedBatchProgress {
 // controller's signals (*.grip_deficit_time_s, *.worst_grip_deficit_N) and the truth's slide in
 // the fingers outside a release (*.slide_outside_release_m), over every phase and robot.
 struct ObjectKeptSummary {
-  int runsWithGripDeficit = 0;    // runs with some time under f_nLS past the grip loop's lag
-  double gripDeficitTime = 0.0;   // s, the longest of one run
-  double worstGripDeficit = 0.0;  // N
-  int runsWithSlide = 0;          // runs that slid more than kSlideLimit outside a release
-  double largestSlide = 0.0;      // m
+  int runsWithGripDeficit = 0;       // runs with some time under f_nLS past the grip loop's lag
+  double gripDeficitTime = 0.0;      // s, the longest of one run
+  double worstGripDeficit = 0.0;     // N
+  int runsWithSlide = 0;             // runs that slid more than kSlideLimit outside a release
+  double largestSlide = 0.0;         // m
+  double largestReceivedTurn = 0.0;  // rad, in a robot receiver's fingers after the release
   int drops = 0;
 };
 ObjectKeptSummary objectKeptSummary(const std::vector<RunResult>& runs);
 // One line for a summary: "object kept: grip under f_nLS past 50 ms in 0 runs; slid > 5 mm
-// outside a release in 0 runs (largest 0.1 mm); drops 0".
+// outside a release in 0 runs (largest 0.1 mm); turn in the receiver after the release at most
+// 0.047 rad; drops 0".
 std::string objectKeptText(const ObjectKeptSummary& summary);
 
 struct SeedBatchResult {

@@ -252,9 +252,13 @@ QJsonObject mergeStudyReports(const std::vector<QJsonObject>& reports, const QSt
       }
       const RunResult parsed = runResultFromJson(json);
       if (!parsed.success && parsed.failure == FailureKind::None) {
-        refuse(file, QStringLiteral("run %1 failed without a failure kind (allowed: drop, "
-                                    "timeout, premature_release, fault)")
-                         .arg(index));
+        QStringList kinds;
+        for (const FailureKind kind : kFailureKinds) {
+          kinds << QString::fromUtf8(failureKindName(kind));
+        }
+        refuse(file, QStringLiteral("run %1 failed without a failure kind (allowed: %2)")
+                         .arg(index)
+                         .arg(kinds.join(QStringLiteral(", "))));
       }
       const auto [at, inserted] = holder.emplace(index, i);
       if (!inserted) {
@@ -298,11 +302,12 @@ QByteArray studyCsv(const QJsonObject& report) {
       metricKeys.insert(key);
     }
   }
-  const char* failureKinds[] = {"drop", "timeout", "premature_release", "fault", "stopped"};
   QByteArray csv = "point,scenario";
   for (const QString& key : gridKeys) csv += ',' + csvText(key);
   csv += ",runs,successes,success_rate,success_rate_ci95_low,success_rate_ci95_high";
-  for (const char* kind : failureKinds) csv += QByteArray(",failures_") + kind;
+  for (const FailureKind kind : kFailureKinds) {
+    csv += QByteArray(",failures_") + failureKindName(kind);
+  }
   for (const QString& key : metricKeys) {
     const QByteArray k = csvText(key);
     csv += ',' + k + ".mean," + k + ".ci95," + k + ".n";
@@ -320,8 +325,9 @@ QByteArray studyCsv(const QJsonObject& report) {
            csvNumber(point.value(QStringLiteral("success_rate"))) + ',' + csvNumber(interval[0]) +
            ',' + csvNumber(interval[1]);
     const QJsonObject failures = point.value(QStringLiteral("failures")).toObject();
-    for (const char* kind : failureKinds) {
-      csv += ',' + QByteArray::number(failures.value(QLatin1String(kind)).toInt(0));
+    for (const FailureKind kind : kFailureKinds) {
+      csv +=
+          ',' + QByteArray::number(failures.value(QLatin1String(failureKindName(kind))).toInt(0));
     }
     const QJsonObject metrics = point.value(QStringLiteral("metrics")).toObject();
     for (const QString& key : metricKeys) {

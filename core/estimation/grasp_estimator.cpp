@@ -49,6 +49,7 @@ const GraspEstimate& GraspEstimator::step(const Wrench& finger0, const Wrench& f
   e.minGripForce = 0.0;
   e.contacts = 0;
   e.insideLimitSurface = true;
+  e.insideVirtualLimitSurface = true;
   for (int i = 0; i < 2; ++i) {
     FingerEstimate& finger = e.fingers[i];
     finger.load = contactLoadFromWrench(*wrenches[i]);
@@ -66,6 +67,7 @@ const GraspEstimate& GraspEstimator::step(const Wrench& finger0, const Wrench& f
     e.tangentialForce += finger.load.tangentialForce;
     e.minGripForce += finger.limitSurface.minGripForce;
     e.insideLimitSurface = e.insideLimitSurface && finger.limitSurface.inside;
+    e.insideVirtualLimitSurface = e.insideVirtualLimitSurface && finger.virtualLimitSurface.inside;
   }
   e.minGripForce *= parameters_.staticMargin;
   e.freePivotForce = e.tangentialForce / parameters_.friction.mu;

@@ -46,6 +46,7 @@ struct GraspEstimate {
   double slipVelocity = 0.0;               // ω (rad/s)
   double virtualSlipVelocity = 0.0;        // ω_g (rad/s)
   bool insideLimitSurface = true;          // both loaded contacts inside their LS
+  bool insideVirtualLimitSurface = true;   // and inside the contracted (κ·μ) LS
   int contacts = 0;                        // fingers in contact
   Wrench graspLoad;                        // object load in the grasp frame
   WorldLoad world;                         // f_z^w, f_pull of this sample

@@ -16,6 +16,7 @@ inline void copyEstimateInputs(const GraspEstimate& e, FsmInputs& in) {
   in.contacts = e.contacts;
   in.slipVelocity = e.slipVelocity;
   in.virtualSlipVelocity = e.virtualSlipVelocity;
+  in.insideContractedLimitSurface = e.insideVirtualLimitSurface;
 }
 
 }  // namespace handover::core::fsm

@@ -20,6 +20,9 @@
 //   slipVelocity         rad/s ω of the slip observer (Eqs. 9–11), real μ
 //   virtualSlipVelocity  rad/s ω_g of the virtual observer (μ_virtual = κ·μ); R2R giver only. The
 //                             giver integrates ϑ_g = ∫ω_g dt itself (Eq. 18)
+//   insideContractedLimitSurface  every touching finger's load, translation included, inside its
+//                             contracted (κ·μ) LS; R2R giver only (its load abort, docs/method.md
+//                             §9.4)
 //   visionValid               the visual servo tracks the object (features fresh; not "object
 //   lost") servoTrajectoryEnded      the time-varying reference of Eq. 5 has reached t_f
 //   servoErrorNorm       m    ‖e‖ of Eq. 1 (the servo's norm definition)
@@ -56,22 +59,23 @@
 namespace handover::core::fsm {
 
 struct FsmInputs {
-  double time = 0.0;                    // s
-  double period = 0.002;                // s, h
-  bool valid = false;                   // a default-constructed input is a fault tick
-  double verticalForce = 0.0;           // f_z^w (N), < 0 holding the weight
-  double pullForce = 0.0;               // f_pull (N), > 0 pulled out
-  bool pullDefined = true;              // y_pull exists
-  double gripForce = 0.0;               // f_n measured (N)
-  double minGripForce = 0.0;            // f_nLS of the grasp's load (N, with m_s)
-  double gripForceReference = 0.0;      // f_n reference (N)
-  int contacts = 0;                     // fingers in contact
-  double slipVelocity = 0.0;            // ω (rad/s)
-  double virtualSlipVelocity = 0.0;     // ω_g (rad/s)
-  bool visionValid = false;             // object tracked
-  bool servoTrajectoryEnded = false;    // t ≥ t_f of Eq. 5
-  double servoErrorNorm = 0.0;          // ‖e‖ (m)
-  std::uint32_t completedMotionId = 0;  // from ArmState
+  double time = 0.0;                         // s
+  double period = 0.002;                     // s, h
+  bool valid = false;                        // a default-constructed input is a fault tick
+  double verticalForce = 0.0;                // f_z^w (N), < 0 holding the weight
+  double pullForce = 0.0;                    // f_pull (N), > 0 pulled out
+  bool pullDefined = true;                   // y_pull exists
+  double gripForce = 0.0;                    // f_n measured (N)
+  double minGripForce = 0.0;                 // f_nLS of the grasp's load (N, with m_s)
+  double gripForceReference = 0.0;           // f_n reference (N)
+  int contacts = 0;                          // fingers in contact
+  double slipVelocity = 0.0;                 // ω (rad/s)
+  double virtualSlipVelocity = 0.0;          // ω_g (rad/s)
+  bool insideContractedLimitSurface = true;  // every touching finger's load inside the κ·μ LS
+  bool visionValid = false;                  // object tracked
+  bool servoTrajectoryEnded = false;         // t ≥ t_f of Eq. 5
+  double servoErrorNorm = 0.0;               // ‖e‖ (m)
+  std::uint32_t completedMotionId = 0;       // from ArmState
   Eigen::Vector3d retreatDirection = Eigen::Vector3d::Zero();     // unit, world
   Eigen::Vector3d regraspDirection = Eigen::Vector3d::Zero();     // unit, world
   Eigen::Vector3d presentDisplacement = Eigen::Vector3d::Zero();  // m, world

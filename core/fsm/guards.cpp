@@ -55,6 +55,11 @@ bool virtualSlipExceeded(double virtualAngle, double virtualAngleThreshold) {
   return std::abs(virtualAngle) > virtualAngleThreshold;  // Eq. 18
 }
 
+bool giverLoadOutsideContractedLs(bool insideContractedLs, double gripForce, double minGripForce) {
+  if (!allFinite(gripForce, minGripForce)) return false;
+  return !insideContractedLs && gripForce > minGripForce;
+}
+
 bool receiverAbortCueDetected(double pullForce, double pullThreshold) {
   if (!allFinite(pullForce, pullThreshold)) return false;
   return pullForce < -pullThreshold;  // Eq. 19

@@ -28,6 +28,11 @@ bool giverPullCueDetected(double pullForce, double pullThreshold);
 // Eq. 18: |ϑ_g| > ψ_ϑ, ϑ_g = ∫ω_g dt with the virtual (κ·μ) observer — the giver foresees slip.
 bool virtualSlipExceeded(double virtualAngle, double virtualAngleThreshold);
 
+// Ours (docs/method.md §9.4): the giver's measured load, translation included, is outside its
+// contracted (κ·μ) LS while the grip is still above f_n,min — the slip Eq. 18 foresees from a
+// twist, foreseen for a load that is mostly a force. Below f_n,min the grip is letting go anyway.
+bool giverLoadOutsideContractedLs(bool insideContractedLs, double gripForce, double minGripForce);
+
 // Eq. 19: f_pull,r < −ψ_p — the receiver feels the giver's forward-and-back (abort) cue.
 bool receiverAbortCueDetected(double pullForce, double pullThreshold);
 

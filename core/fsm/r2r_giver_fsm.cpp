@@ -2,6 +2,7 @@
 // (Eq. 18, abort: f_n,i and the cue, then SA) → Release (Eq. 17) …
 #include "core/fsm/r2r_giver_fsm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -50,6 +51,7 @@ void R2rGiverFsm::enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out,
   if (next == R2rGiverState::Release) {
     releasePhase_ = R2rGiverReleasePhase::CueEnding;
     releaseConfirm_.reset();
+    loadOutsideTime_ = 0.0;
     virtualAngle_.reset();             // ϑ_g from 0 (docs/method.md §2)
     initialGripForce_ = in.gripForce;  // f_n,i: the grip the ramp starts from (docs/method.md §9.3)
   }
@@ -124,11 +126,27 @@ void R2rGiverFsm::evaluate(const FsmInputs& in, FsmOutput& out) {
               {{"theta_g", angle}, {"psi_theta", p.virtualAngleThreshold}, {"f_n", in.gripForce}});
         waitPhase_ = R2rGiverWaitPhase::AbortCue;
         ++aborts_;
+      } else if (p.giverLoadAbortTime > 0.0 && updateLoadOutsideTime(in) >= p.giverLoadAbortTime) {
+        // Ours (docs/method.md §9.4): a load that is mostly a force gives Eq. 18 no twist to
+        // integrate; the contracted LS it has left foresees the slip all the same.
+        enter(R2rGiverState::Wait, in, out, "load outside kappa LS",
+              {{"f_n", in.gripForce},
+               {"f_n,min", p.closingGripForce},
+               {"T_kappa", p.giverLoadAbortTime}});
+        waitPhase_ = R2rGiverWaitPhase::AbortCue;
+        ++aborts_;
       }
       break;
     case R2rGiverState::End:
       break;
   }
+}
+
+double R2rGiverFsm::updateLoadOutsideTime(const FsmInputs& in) {
+  const bool outside = giverLoadOutsideContractedLs(in.insideContractedLimitSurface, in.gripForce,
+                                                    parameters_.closingGripForce);
+  loadOutsideTime_ = std::max(0.0, loadOutsideTime_ + (outside ? in.period : -in.period));
+  return loadOutsideTime_;
 }
 
 void R2rGiverFsm::command(const FsmInputs& in, FsmOutput& out) {

@@ -76,6 +76,8 @@ class R2rGiverFsm final : public HandoverMachine {
  private:
   void evaluate(const FsmInputs& in, FsmOutput& out);
   void command(const FsmInputs& in, FsmOutput& out);
+  // The net time of the load outside the κ·μ LS above f_n,min, this tick included (ours).
+  double updateLoadOutsideTime(const FsmInputs& in);
   void enter(R2rGiverState next, const FsmInputs& in, FsmOutput& out, const char* guard,
              std::initializer_list<GuardValue> values);
 
@@ -86,6 +88,9 @@ class R2rGiverFsm final : public HandoverMachine {
   R2rGiverReleasePhase releasePhase_ = R2rGiverReleasePhase::CueEnding;
   detail::SettleTimer settle_;
   detail::SettleTimer releaseConfirm_;  // measured grip under the contact threshold, how long
+  // s the load has been outside the κ·μ LS above f_n,min more than inside it (ours): a net time,
+  // so that the sensor noise flickering the load across the LS's edge does not restart it.
+  double loadOutsideTime_ = 0.0;
   detail::RelativeMotionTracker motionTracker_;
   SlipAngleIntegrator virtualAngle_;   // ϑ_g (Eq. 18)
   detail::PullBaseline pullBaseline_;  // Eq. 17 compares f_pull,g − baseline with ψ_p

@@ -40,6 +40,7 @@ constexpr std::array kBindings{
     ParameterBinding{"fsm.slip_velocity_threshold", &ControlParameters::slipVelocityThreshold},
     ParameterBinding{"fsm.regrasp_distance", &ControlParameters::regraspDistance},
     ParameterBinding{"fsm.cue_baseline_time", &ControlParameters::cueBaselineTime},
+    ParameterBinding{"fsm.giver_load_abort_time", &ControlParameters::giverLoadAbortTime},
     ParameterBinding{"motion.cue_distance", &ControlParameters::cueDistance},
     ParameterBinding{"motion.cue_duration", &ControlParameters::cueDuration},
     ParameterBinding{"motion.move_back_distance", &ControlParameters::moveBackDistance},

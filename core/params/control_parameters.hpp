@@ -56,6 +56,10 @@ struct ControlParameters {
   double slipVelocityThreshold = 0.05;   // ψ_ω (Eq. 20, rad/s)
   double regraspDistance = 0.025;        // m, R2R receiver Regrasp
   double cueBaselineTime = 0.5;  // s, T_b: the R2R cue guards' f_pull baseline lag (≤ 0: absolute)
+  // T_κ (ours, 0 = off, docs/method.md §9.4): the R2R giver also aborts a release when its
+  // measured load, translation included, stays outside its contracted LS (κ·μ) this long while
+  // the grip is above f_n,min.
+  double giverLoadAbortTime = 0.0;
   // state-machine arm motions and timers (docs/method.md §5: cues, MoveBack, Regrasp, "load
   // stable")
   double cueDistance = 0.002;  // m, each haptic cue (out and back)

@@ -315,6 +315,9 @@ void PrintTo(const ObjectAndSeed& p, std::ostream* os) {
 
 class H2rBeyondThePaper : public ::testing::TestWithParam<ObjectAndSeed> {};
 
+// fsm.giver_load_abort_time as docs/results.md measures it (R2R).
+constexpr double kGiverLoadAbortTime = 1.5;
+
 double metricOf(const RunResult& run, const std::string& key) {
   for (const MetricValue& m : run.metrics) {
     if (m.key == key) return m.value;
@@ -355,6 +358,43 @@ INSTANTIATE_TEST_SUITE_P(ObjectsABC, H2rBeyondThePaper,
                            return file.substr(file.rfind('_') + 1, 1) + "_seed" +
                                   std::to_string(info.param.seed);
                          });
+
+// A world whose twist has passed to the force couple of the two grasps before the release
+// (stiff giver pads, docs/method.md §9.4): the paper's giver (Eq. 18, an angle) lets go and
+// the box turns in the receiver's fingers — a failure by the score; with the giver's load
+// abort (ours) it aborts on the load outside its contracted LS, the receiver regrasps, and
+// the second release succeeds.
+TEST(EndToEnd, AForceDominatedR2rReleaseTurnsInTheReceiverWithoutTheLoadAbort) {
+  sim::ScenarioSpec spec = testing::shippedScenario("robustness/r2r_giver_pads_2e8.json");
+  spec.duration = 62.0;  // seed 1: the giver has let go by ≈ 55.4 s
+  core::ControlParameters parameters = testing::defaultParameters();
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
+  const RunResult run = runScenarioOnce(spec, parameters, curves);
+  ASSERT_EQ(run.phases.size(), 1u);
+  EXPECT_EQ(run.phases[0].aborts, 0);
+  EXPECT_EQ(run.failure, FailureKind::TurnedInReceiver);
+  EXPECT_GT(metricOf(run, "r2r.receiver.turn_after_release_rad"), 0.5);
+  EXPECT_FALSE(run.phases[0].dropped);
+}
+
+TEST(EndToEnd, AForceDominatedR2rReleaseAbortsAndRegraspsWithTheLoadAbort) {
+  sim::ScenarioSpec spec = testing::shippedScenario("robustness/r2r_giver_pads_2e8.json");
+  spec.duration = 105.0;  // seed 1: the second release is over by ≈ 100 s
+  core::ControlParameters parameters = testing::defaultParameters();
+  parameters.giverLoadAbortTime = kGiverLoadAbortTime;
+  const auto curves = std::make_shared<const core::LimitSurfaceCurves>(parameters.pressureExponent);
+  const RunResult run = runScenarioOnce(spec, parameters, curves);
+  ASSERT_EQ(run.phases.size(), 1u);
+  int loadAborts = 0;
+  for (const TransitionEntry& t : run.transitions) {
+    if (std::string(t.guard) == "load outside kappa LS") ++loadAborts;
+  }
+  EXPECT_EQ(loadAborts, 1);
+  EXPECT_EQ(run.phases[0].aborts, 1);
+  EXPECT_EQ(run.phases[0].regrasps, 1);
+  EXPECT_TRUE(run.success) << failureKindName(run.failure);
+  EXPECT_LT(metricOf(run, "r2r.receiver.turn_after_release_rad"), 0.087);
+}
 
 TEST(EndToEnd, FullBottleNeedsMoreGripThanEmptyAsInThePaper) {
   // The holding figures are read from 2.5 s to 0.5 s before R2H starts (≈ 12.8 s for A and B):

@@ -160,6 +160,63 @@ TEST(RunMetrics, GripBelowTheTrueMinimumGivesANegativeMarginAndItsDuration) {
   EXPECT_TRUE(s.success);  // the score of the grip does not decide success
 }
 
+// A received object stays put (docs/method.md §8, §9.4): after the giver's full release (1.6 s)
+// the object turns less than 0.087 rad and slides less than 1 cm in the robot's fingers.
+TEST(RunMetrics, AnObjectThatTurnsInTheReceiversFingersAfterTheReleaseFails) {
+  RunMetrics m(TaskKind::H2R);
+  feed(
+      m, 4.0, 1,
+      [](double t, TelemetryRecord& r) {
+        h2rShape(t, r);
+        if (t >= 3.0 - 1e-9 && t < 3.5 - 1e-9) r.robots[0].trueSlipRate = -0.3;  // 0.15 rad
+      },
+      h2rCue);
+  const PhaseScore& s = m.phase(0);
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, FailureKind::TurnedInReceiver);
+  EXPECT_STREQ(failureKindName(s.failure), "turned_in_receiver");
+  // The shape's own 0.05 rad at [2, 2.5) and then −0.15 rad: the net turn's largest magnitude.
+  EXPECT_NEAR(s.receiver.turnAfterRelease, 0.1, 1e-6);
+  EXPECT_NEAR(metric(m, "h2r.receiver.turn_after_release_rad"), 0.1, 1e-6);
+  EXPECT_NEAR(s.transferTime, 0.6, 1e-9);  // the transfer itself happened
+}
+
+TEST(RunMetrics, AnObjectThatSlidesACentimetreInTheReceiversFingersAfterTheReleaseFails) {
+  RunMetrics m(TaskKind::H2R);
+  feed(
+      m, 4.0, 1,
+      [](double t, TelemetryRecord& r) {
+        h2rShape(t, r);
+        if (t >= 3.0 - 1e-9 && t < 3.5 - 1e-9) r.robots[0].trueSlipSpeed = 0.012;  // 6 mm
+      },
+      h2rCue);
+  const PhaseScore& s = m.phase(0);
+  EXPECT_EQ(s.failure, FailureKind::SlidInReceiver);
+  EXPECT_STREQ(failureKindName(s.failure), "slid_in_receiver");
+  EXPECT_NEAR(metric(m, "h2r.receiver.slide_after_release_m"), 0.011, 1e-6);  // 5 + 6 mm
+}
+
+TEST(RunMetrics, ATurnBeforeTheReleaseOrOnPurposeIsNotCountedAgainstTheReceiver) {
+  RunMetrics m(TaskKind::H2R);
+  feed(
+      m, 4.0, 1,
+      [](double t, TelemetryRecord& r) {
+        h2rShape(t, r);
+        RobotTelemetry& robot = r.robots[0];
+        if (t >= 1.0 - 1e-9 && t < 1.5 - 1e-9) robot.trueSlipRate = 0.4;  // shared: 0.2 rad
+        if (t >= 3.0 - 1e-9 && t < 3.5 - 1e-9) {  // pivoting on purpose: 0.5 rad
+          robot.gripMode = raw(core::GripMode::Pivoting);
+          robot.trueSlipRate = 1.0;
+          robot.trueSlipSpeed = 0.05;
+        }
+      },
+      h2rCue);
+  const PhaseScore& s = m.phase(0);
+  EXPECT_TRUE(s.success) << failureKindName(s.failure);
+  EXPECT_NEAR(s.receiver.turnAfterRelease, 0.05, 1e-6);  // the shape's own slip only
+  EXPECT_NEAR(s.receiver.slideAfterRelease, 0.005, 1e-7);
+}
+
 TEST(RunMetrics, H2rDropAfterTheReleaseIsADrop) {
   RunMetrics m(TaskKind::H2R);
   feed(

@@ -41,6 +41,7 @@ class Figures : public QObject {
   void slipShowsOnlyTheSlipVelocityWithItsThreshold();
   void theStateBandNamesEveryStateWithRoomAndNoneBeyondIt();
   void sweepDrawsTheMetricAtEachGridValue();
+  void aSweepOverTwoAxesDrawsItsPointsAsCategoriesBesideTheLegend();
   void badRequestsAreRefusedWithAMessage();
 
  private:
@@ -273,6 +274,36 @@ void Figures::theStateBandNamesEveryStateWithRoomAndNoneBeyondIt() {
   }
   QVERIFY(named >= 2);
   std::printf("%d of %zu states named, %d by the state alone\n", named, spans.size(), short_);
+}
+
+// Two axes: the points are categories 0 … n−1, each with half a category of room either side
+// (the last one's label inside the plot), and the legend in a row of its own above the data.
+void Figures::aSweepOverTwoAxesDrawsItsPointsAsCategoriesBesideTheLegend() {
+  QJsonArray points;
+  for (int i = 0; i < 4; ++i) {
+    points.append(QJsonObject{{QStringLiteral("point"), i},
+                              {QStringLiteral("scenario"), QStringLiteral("r2r_object_C.json")},
+                              {QStringLiteral("values"), QJsonObject{{QStringLiteral("a"), i / 2},
+                                                                     {QStringLiteral("b"), i % 2}}},
+                              {QStringLiteral("success_rate"), 0.25 * i},
+                              {QStringLiteral("success_rate_ci95"), QJsonArray{0.2 * i, 0.3 * i}},
+                              {QStringLiteral("metrics"), QJsonObject{}}});
+  }
+  const QJsonObject report{
+      {QStringLiteral("report"), QStringLiteral("handover-studio study report")},
+      {QStringLiteral("study"),
+       QJsonObject{{QStringLiteral("name"), QStringLiteral("two axes")},
+                   {QStringLiteral("axes"),
+                    QJsonArray{QJsonObject{{QStringLiteral("keys"), QJsonArray{"a"}}},
+                               QJsonObject{{QStringLiteral("keys"), QJsonArray{"b"}}}}}}},
+      {QStringLiteral("points"), points}};
+  SweepFigure figure(report, QStringLiteral("success_rate"), FigureOptions{});
+  QCOMPARE(figure.plot().graph(0)->dataCount(), 4);
+  QCOMPARE(figure.plot().xAxis->range().lower, -0.5);
+  QCOMPARE(figure.plot().xAxis->range().upper, 3.5);
+  QVERIFY(figure.plot().axisRect()->insetLayout()->elementCount() == 0);  // not over the data
+  QVERIFY(figure.plot().plotLayout()->hasElement(1, 0));
+  QCOMPARE(figure.plot().plotLayout()->element(1, 0), figure.plot().legend);
 }
 
 void Figures::sweepDrawsTheMetricAtEachGridValue() {

@@ -225,8 +225,25 @@ SweepFigure::SweepFigure(const QJsonObject& report, const QString& metric,
     const double margin = r.size() > 0.0 ? 0.08 * r.size() : 0.5;
     axis->setRange(r.lower - margin, r.upper + margin);
   };
-  pad(plot_->xAxis);
+  if (onlyKey.isEmpty()) {
+    // Grid points as categories: half a category either side, so that the first and the last
+    // point and their labels stand inside the plot like the others.
+    int categories = 0;
+    for (const auto& [name, seen] : pointsSeen) categories = std::max(categories, seen);
+    plot_->xAxis->setRange(-0.5, std::max(categories, 1) - 0.5);
+  } else {
+    pad(plot_->xAxis);
+  }
   pad(plot_->yAxis);
+  // The legend in a row of its own under the title, where it covers no point.
+  if (count > 0) {
+    plot_->axisRect()->insetLayout()->take(plot_->legend);
+    plot_->plotLayout()->insertRow(1);
+    plot_->plotLayout()->addElement(1, 0, plot_->legend);
+    plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    plot_->plotLayout()->setRowStretchFactor(1, 0.001);
+    plot_->legend->setMargins(QMargins(6, 2, 6, 2));
+  }
   plot_->replot();
 }
 

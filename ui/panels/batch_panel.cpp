@@ -117,10 +117,10 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent) {
   left->addWidget(histogram_, 1);
   runs_ = new QTableWidget(0, kRecordingColumn + 1, this);
   runs_->setObjectName(QStringLiteral("batchRuns"));
-  runs_->setHorizontalHeaderLabels({QStringLiteral("seed"), QStringLiteral("outcome"),
-                                    QStringLiteral("task time [s]"),
-                                    QStringLiteral("grip under f_nLS [s]"),
-                                    QStringLiteral("slide [mm]"), QStringLiteral("recording")});
+  runs_->setHorizontalHeaderLabels(
+      {QStringLiteral("seed"), QStringLiteral("outcome"), QStringLiteral("task time [s]"),
+       QStringLiteral("grip under f_nLS [s]"), QStringLiteral("slide [mm]"),
+       QStringLiteral("turn in receiver [rad]"), QStringLiteral("recording")});
   runs_->horizontalHeaderItem(kGripDeficitColumn)
       ->setToolTip(
           QStringLiteral("Time the grip reference stayed under the estimate's f_nLS past the grip "
@@ -130,6 +130,10 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent) {
       ->setToolTip(
           QStringLiteral("How far the object slid in the fingers while it was not being released "
                          "(the simulated world's truth)"));
+  runs_->horizontalHeaderItem(kReceivedTurnColumn)
+      ->setToolTip(QStringLiteral(
+          "How far the object turned in the receiving robot's fingers after the giver let go "
+          "(the simulated world's truth); 0.087 rad or more fails the run as turned_in_receiver"));
   runs_->horizontalHeader()->setStretchLastSection(true);
   runs_->verticalHeader()->setVisible(false);
   runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -211,6 +215,9 @@ void BatchPanel::showResult(const app::SeedBatchResult& result) {
     runs_->setItem(i, kSlideColumn,
                    new QTableWidgetItem(QString::number(
                        1000.0 * largestOf(run, ".slide_outside_release_m"), 'f', 2)));
+    runs_->setItem(i, kReceivedTurnColumn,
+                   new QTableWidgetItem(QString::number(
+                       largestOf(run, ".receiver.turn_after_release_rad"), 'f', 3)));
     runs_->setItem(i, kRecordingColumn,
                    new QTableWidgetItem(QString::fromStdString(run.recording)));
   }

@@ -26,7 +26,8 @@ class BatchPanel : public QWidget {
   // The runs table's columns: seed, outcome, task time, grip under f_nLS, slide, recording.
   static constexpr int kGripDeficitColumn = 3;
   static constexpr int kSlideColumn = 4;
-  static constexpr int kRecordingColumn = 5;
+  static constexpr int kReceivedTurnColumn = 5;
+  static constexpr int kRecordingColumn = 6;
 
   explicit BatchPanel(QWidget* parent = nullptr);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "fsm_test_support.hpp"
 
@@ -278,6 +279,83 @@ TEST(R2rGiverFsm, CueIsAFastPullOnTopOfASlowPreload) {
   }
   EXPECT_EQ(paper.state(), R2rGiverState::Release);  // the preload crossed ψ_p
   EXPECT_NEAR(e.events.back().value("f_pull,g"), 0.6, 0.01);
+}
+
+// The load abort (ours, docs/method.md §9.4, fsm.giver_load_abort_time T_κ): a release whose
+// measured load is outside the contracted (κ·μ) LS while the grip is above f_n,min.
+namespace load_abort {
+
+ControlParameters withLoadAbort(double abortTime) {
+  ControlParameters p;
+  p.giverLoadAbortTime = abortTime;
+  return p;
+}
+
+// Ramps the first release (from f_n,i = 3 N at 0.3 N/s) with ω_g = 0 (a load that is mostly a
+// force gives Eq. 18 nothing) and the load outside the contracted LS while `outside` says so;
+// returns at the first transition out of Release (or false after 15 s).
+bool rampWithLoad(Driver<R2rGiverFsm>& d, R2rGiverFsm& fsm,
+                  const std::function<bool(double reference)>& outside) {
+  d.minGrip = 3.0;
+  if (!testing::driveGiver(d, fsm, R2rGiverState::Release)) return false;
+  return d.tickUntil(
+      [&] {
+        d.in.virtualSlipVelocity = 0.0;
+        d.in.insideContractedLimitSurface = !outside(d.gripper.forceReference());
+        return fsm.state() != R2rGiverState::Release;
+      },
+      7500);
+}
+
+}  // namespace load_abort
+
+TEST(R2rGiverFsm, ALoadOutsideTheContractedLsAboveTheLeastGripAbortsWithTheLoadAbortOn) {
+  R2rGiverFsm fsm(load_abort::withLoadAbort(0.1));
+  Driver<R2rGiverFsm> d(fsm);
+  double outsideFrom = -1.0;
+  ASSERT_TRUE(load_abort::rampWithLoad(d, fsm, [&](double reference) {
+    const bool outside = reference < 2.0;  // the load leaves the κ·μ LS as the grip falls
+    if (outside && outsideFrom < 0.0) outsideFrom = d.now();
+    return outside;
+  }));
+  const TransitionEvent abort = d.events.back();
+  EXPECT_TRUE(labelIs(abort, "Release", "Wait", "load outside kappa LS"));
+  EXPECT_NEAR(abort.time - outsideFrom, 0.1, 0.005);  // after T_κ outside
+  EXPECT_GT(abort.value("f_n"), 1.9);                 // aborted with grip left
+  EXPECT_DOUBLE_EQ(abort.value("T_kappa"), 0.1);
+  EXPECT_EQ(fsm.aborts(), 1);
+  // As Eq. 18's abort: back to f_n,i with the giver's cue.
+  EXPECT_EQ(fsm.waitPhase(), R2rGiverWaitPhase::AbortCue);
+  EXPECT_EQ(d.last.grip.mode, GripMode::FixedForce);
+  EXPECT_DOUBLE_EQ(d.last.grip.fixedForce, fsm.initialGripForce());
+  EXPECT_EQ(d.last.arm.kind, ArmMotionKind::Cue);
+}
+
+TEST(R2rGiverFsm, ALoadInsideTheContractedLsIsReleasedWithTheLoadAbortOn) {
+  R2rGiverFsm fsm(load_abort::withLoadAbort(0.1));
+  Driver<R2rGiverFsm> d(fsm);
+  // Outside only for less than T_κ at a time: no abort either.
+  ASSERT_TRUE(load_abort::rampWithLoad(
+      d, fsm, [&](double reference) { return reference < 2.0 && std::fmod(d.now(), 0.2) < 0.08; }));
+  EXPECT_TRUE(labelIs(d.events.back(), "Release", "End", "grip released"));
+  EXPECT_EQ(fsm.aborts(), 0);
+}
+
+TEST(R2rGiverFsm, ALoadOutsideTheContractedLsOnlyBelowTheLeastGripIsReleased) {
+  // f_n,min = 0.5 N: under it the grip is letting go anyway, whatever the load.
+  R2rGiverFsm fsm(load_abort::withLoadAbort(0.1));
+  Driver<R2rGiverFsm> d(fsm);
+  ASSERT_TRUE(load_abort::rampWithLoad(d, fsm, [](double reference) { return reference <= 0.5; }));
+  EXPECT_TRUE(labelIs(d.events.back(), "Release", "End", "grip released"));
+  EXPECT_EQ(fsm.aborts(), 0);
+}
+
+TEST(R2rGiverFsm, TheLoadAbortIsOffByDefault) {
+  R2rGiverFsm fsm;  // T_κ = 0: the paper's giver, Eq. 18 alone
+  Driver<R2rGiverFsm> d(fsm);
+  ASSERT_TRUE(load_abort::rampWithLoad(d, fsm, [](double) { return true; }));
+  EXPECT_TRUE(labelIs(d.events.back(), "Release", "End", "grip released"));
+  EXPECT_EQ(fsm.aborts(), 0);
 }
 
 }  // namespace

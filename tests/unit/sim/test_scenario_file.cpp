@@ -61,7 +61,8 @@ TEST(ScenarioFile, ShippedScenariosLoad) {
 TEST(ScenarioFile, RobustnessScenariosChangeOnePlantPropertyEach) {
   const ObjectDatabase database = objects();
   const QDir folder(kResources.filePath(QStringLiteral("scenarios/robustness")));
-  const QStringList files = folder.entryList({QStringLiteral("*.json")});
+  // The 18 H2R → R2H cases (A/B/C × property); the r2r_* worlds below.
+  const QStringList files = folder.entryList({QStringLiteral("[ABC]_*.json")});
   ASSERT_EQ(files.size(), 18);
   for (const QString& file : files) {
     const auto spec = loadScenario(folder.filePath(file), database);
@@ -90,6 +91,32 @@ TEST(ScenarioFile, RobustnessScenariosChangeOnePlantPropertyEach) {
       EXPECT_NEAR(c.actual, c.factor, 1e-5) << name;
     }
     EXPECT_EQ(named, 1) << name;
+  }
+}
+
+// The R2R worlds of docs/method.md §9.4: the shipped R2R with one plant property of the giver
+// changed, named in the file (pads_2e8: the SIA5F pads' bristle stiffness 2e8 N/m³).
+TEST(ScenarioFile, RobustnessR2rWorldsChangeTheGiversPads) {
+  const ObjectDatabase database = objects();
+  const QDir folder(kResources.filePath(QStringLiteral("scenarios/robustness")));
+  const QStringList files = folder.entryList({QStringLiteral("r2r_*.json")});
+  ASSERT_FALSE(files.isEmpty());
+  const auto shipped =
+      loadScenario(kResources.filePath(QStringLiteral("scenarios/r2r_object_C.json")), database);
+  for (const QString& file : files) {
+    const auto spec = loadScenario(folder.filePath(file), database);
+    const std::string name = file.toStdString();
+    ASSERT_EQ(spec.task, drivers::sim::TaskKind::R2R) << name;
+    ASSERT_EQ(spec.robots.size(), 2u) << name;
+    EXPECT_EQ(spec.robots[0].pad.bristleStiffnessPerArea,
+              shipped.robots[0].pad.bristleStiffnessPerArea)
+        << name;
+    if (file.contains(QStringLiteral("pads_2e8"))) {
+      EXPECT_EQ(spec.robots[1].pad.bristleStiffnessPerArea, 2e8) << name;
+    }
+    EXPECT_GT(spec.robots[1].pad.bristleStiffnessPerArea,
+              shipped.robots[1].pad.bristleStiffnessPerArea)  // stiffer than δ makes them
+        << name;
   }
 }
 
