@@ -196,13 +196,25 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
     handover::ui::MainWindow window(options);
     window.resize(1600, 1000);
     if (!arguments.scenario.isEmpty()) {
-      const QString shipped =
-          QDir(resources).filePath(QStringLiteral("scenarios/") + arguments.scenario);
-      const bool ok = QFileInfo::exists(arguments.scenario)
-                          ? window.openScenarioFile(arguments.scenario)
-                          : window.selectShippedScenario(QFileInfo(shipped).fileName());
+      // A file as given; else one of resources/scenarios/ (the chooser's own, or one in a
+      // folder below it, e.g. robustness/A_mu_minus15.json, opened as a file).
+      const QDir scenarios(QDir(resources).filePath(QStringLiteral("scenarios")));
+      const QString shipped = scenarios.filePath(arguments.scenario);
+      bool ok = false;
+      if (QFileInfo::exists(arguments.scenario)) {
+        ok = window.openScenarioFile(arguments.scenario);
+      } else if (QFileInfo(shipped).absolutePath() == scenarios.absolutePath()) {
+        ok = window.selectShippedScenario(QFileInfo(shipped).fileName());
+      } else if (QFileInfo::exists(shipped)) {
+        ok = window.openScenarioFile(shipped);
+      }
       if (!ok) {
-        std::cerr << "handover-studio: --scenario: " << window.bannerText().toStdString() << "\n";
+        const QString reason = window.bannerText().isEmpty()
+                                   ? QStringLiteral("\"") + arguments.scenario +
+                                         QStringLiteral("\" is neither a file nor a scenario of ") +
+                                         scenarios.path()
+                                   : window.bannerText();
+        std::cerr << "handover-studio: --scenario: " << reason.toStdString() << "\n";
         return 2;
       }
     }

@@ -135,6 +135,7 @@ BatchPanel::BatchPanel(QWidget* parent) : QWidget(parent) {
           "How far the object turned in the receiving robot's fingers after the giver let go "
           "(the simulated world's truth); 0.087 rad or more fails the run as turned_in_receiver"));
   runs_->horizontalHeader()->setStretchLastSection(true);
+  runs_->resizeColumnsToContents();  // the headers readable before the first batch
   runs_->verticalHeader()->setVisible(false);
   runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
