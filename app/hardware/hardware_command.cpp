@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "app/cli/command_line.hpp"
@@ -22,7 +23,8 @@ const CommandSpec& hardwareCommand() {
   static const CommandSpec spec{
       QStringLiteral("--hardware"),
       {QStringLiteral("[--headless] --hardware PROFILE [--set key=value ...] [--record FILE]"),
-       QStringLiteral("    [--connect-timeout S] [--deadline-miss-limit N] [--resources DIR]")},
+       QStringLiteral("    [--connect-timeout S] [--deadline-miss-limit N]"),
+       QStringLiteral("    [--sensor-silence-limit S] [--resources DIR]")},
       QStringLiteral("Runs the controller on the devices of a hardware profile without the "
                      "window; events and safe holds are printed as they happen."),
       {{QStringLiteral("hardware"), QStringLiteral("PROFILE"),
@@ -39,6 +41,10 @@ const CommandSpec& hardwareCommand() {
        {QStringLiteral("deadline-miss-limit"), QStringLiteral("N"),
         QStringLiteral("missed loop deadlines in a row that put the task in its safe hold "
                        "(default 5)")},
+       {QStringLiteral("sensor-silence-limit"), QStringLiteral("S"),
+        QStringLiteral("seconds without a new fingertip sample after which a sensor counts as "
+                       "silent and the task holds the object, for every robot (default: the "
+                       "profile's fingertips.silence_limit, 0.01)")},
        {QStringLiteral("resources"), QStringLiteral("DIR"),
         QStringLiteral("folder with parameters.json")}},
       0,
@@ -59,6 +65,7 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
   std::vector<std::string> assignments;
   double connectTimeout = 5.0;
   int deadlineMissLimit = WorkerOptions{}.deadlineMissLimit;
+  std::optional<double> silenceLimit;
   try {
     const ParsedCommand command = parseCommand(hardwareCommand(), arguments);
     profilePath = command.text(QStringLiteral("hardware"));
@@ -70,6 +77,9 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
     connectTimeout = command.number(QStringLiteral("connect-timeout"), 5.0, 0.001, 600.0);
     deadlineMissLimit = static_cast<int>(
         command.integer(QStringLiteral("deadline-miss-limit"), deadlineMissLimit, 1, 1000000));
+    if (command.isSet(QStringLiteral("sensor-silence-limit"))) {
+      silenceLimit = command.number(QStringLiteral("sensor-silence-limit"), 0.0, 0.002, 1.0);
+    }
     if (profilePath.isEmpty()) {
       usageError(QStringLiteral("--hardware needs a profile file; try --hardware --help"));
     }
@@ -86,6 +96,10 @@ int runHardwareCommand(const QStringList& arguments, const QString& defaultResou
     parameters = schema.defaults();
     schema.applyAssignments(parameters, assignments, QStringLiteral("--set"));
     profile = loadHardwareProfile(profilePath);
+    if (silenceLimit) {
+      for (HardwareRobotProfile& robot : profile.robots)
+        robot.fingertips.silenceLimit = *silenceLimit;
+    }
     rig = std::make_unique<HardwareRigTask>(profile, parameters);
   } catch (const std::exception& error) {
     err << "handover-studio: " << error.what() << "\n";

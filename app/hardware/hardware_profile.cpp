@@ -95,7 +95,11 @@ HardwareProfile parseHardwareProfile(const QJsonObject& json, const QString& fil
         g.optionalNumber(QStringLiteral("force_gain"), 1e-6, 0.1, robot.gripper.forceGain);
 
     const JsonFields t = r.child(QStringLiteral("fingertips"));
-    t.rejectUnknownKeys({"kind", "devices", "calibrations", "force_range", "torque_range"});
+    t.rejectUnknownKeys(
+        {"kind", "devices", "calibrations", "force_range", "torque_range", "silence_limit"});
+    robot.fingertips.silenceLimit =
+        t.optionalNumber(QStringLiteral("silence_limit"), 0.002, 1.0,
+                         HardwareFingertipsProfile::kDefaultSilenceLimit);
     robot.fingertips.forceRange =
         t.optionalNumber(QStringLiteral("force_range"), 1.0, 10000.0, 0.0);
     robot.fingertips.torqueRange =

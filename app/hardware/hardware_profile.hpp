@@ -32,6 +32,10 @@ struct HardwareFingertipsProfile {
   // sample beyond is a fault (drivers/ports/sample_check.hpp).
   double forceRange = 0.0;   // N
   double torqueRange = 0.0;  // N·m
+  // s without a new sample after which the fingertips count as silent, a fault that holds the
+  // object (a real rig's sensor rate decides it; an emulated one on a loaded machine needs more).
+  double silenceLimit = kDefaultSilenceLimit;
+  static constexpr double kDefaultSilenceLimit = 0.01;
 };
 
 struct HardwareCameraProfile {

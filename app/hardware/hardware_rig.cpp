@@ -1,6 +1,8 @@
 // The hardware rig backend (hardware_rig.hpp).
 #include "app/hardware/hardware_rig.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <thread>
 
 #include "app/vision/camera_mount.hpp"
@@ -21,7 +23,8 @@ MachineKind machineFor(const std::string& task, int robot) {
 
 }  // namespace
 
-RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int index) {
+RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int index,
+                                          double loopRate) {
   const HardwareRobotProfile& spec = profile.robots[static_cast<std::size_t>(index)];
   RobotControllerConfig config;
   config.machine = machineFor(profile.task, index);
@@ -38,6 +41,8 @@ RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int in
     config.sampleLimits.fingertipTorque = spec.fingertips.torqueRange;
   }
   config.initialGrip = spec.initialGrip;
+  config.staleTicks =
+      std::max(1, static_cast<int>(std::lround(spec.fingertips.silenceLimit * loopRate)));
   return config;
 }
 
@@ -60,7 +65,8 @@ RunMetadata rigRecordingMetadata(const HardwareProfile& profile,
   for (std::size_t i = 0; i < profile.robots.size(); ++i) {
     const HardwareRobotProfile& spec = profile.robots[i];
     RobotRunInfo robot;
-    const RobotControllerConfig config = rigControllerConfig(profile, static_cast<int>(i));
+    const RobotControllerConfig config =
+        rigControllerConfig(profile, static_cast<int>(i), parameters.loopRate);
     robot.machines = {machineKindName(config.machine)};
     robot.robot = spec.robot;
     robot.mu = config.mu;
@@ -120,8 +126,8 @@ HardwareRigTask::HardwareRigTask(const HardwareProfile& profile,
     robot.arm = std::make_unique<drivers::VirtualArm>(drivers::VirtualArmParameters{}, start);
 
     robot.controller = std::make_unique<RobotController>(
-        index, curves, parameters, rigControllerConfig(profile, index), *robot.fingertips,
-        *robot.gripper, *robot.arm);
+        index, curves, parameters, rigControllerConfig(profile, index, parameters.loopRate),
+        *robot.fingertips, *robot.gripper, *robot.arm);
 
     robot.camera = spec.camera;
     if (spec.camera.kind != "none") {

@@ -28,8 +28,9 @@ namespace handover::app {
 
 // The controller configuration of robot `robot` on the rig: its machine, the Table 1 friction,
 // the device limit, the object width and initial grip of the profile (also what a recording's
-// sidecar keeps of it).
-RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int robot);
+// sidecar keeps of it); the fingertips' silence limit in ticks of a loop at `loopRate` Hz.
+RobotControllerConfig rigControllerConfig(const HardwareProfile& profile, int robot,
+                                          double loopRate);
 
 // The profile's task as the run metrics and the window know it ("r2h" → R2H, …).
 drivers::sim::TaskKind rigTaskKind(const HardwareProfile& profile);

@@ -120,6 +120,21 @@ TEST(HardwareProfile, EveryMistakeIsNamedWithWhatIsAllowed) {
   expectProfileError(withRobot(good, nullptr, "gripers", QJsonObject{}), "gripers");
 }
 
+// The fingertips' silence limit (s) is the profile's, counted in ticks of the loop; out of its
+// range it is named with what is allowed.
+TEST(HardwareProfile, TheFingertipsSilenceLimitIsTheProfilesInTicksOfTheLoop) {
+  const QJsonObject good = profileJson(1000, "/dev/ttyUSB0", "/dev/ttyUSB1");
+  const HardwareProfile standard = parseHardwareProfile(good, QStringLiteral("rig.json"));
+  EXPECT_DOUBLE_EQ(standard.robots[0].fingertips.silenceLimit, 0.01);
+  EXPECT_EQ(rigControllerConfig(standard, 0, 500.0).staleTicks, 5);
+  const HardwareProfile tolerant = parseHardwareProfile(
+      withRobot(good, "fingertips", "silence_limit", 0.1), QStringLiteral("rig.json"));
+  EXPECT_EQ(rigControllerConfig(tolerant, 0, 500.0).staleTicks, 50);
+  EXPECT_EQ(rigControllerConfig(tolerant, 0, 1000.0).staleTicks, 100);
+  expectProfileError(withRobot(good, "fingertips", "silence_limit", 5.0),
+                     "robots[0].fingertips.silence_limit");
+}
+
 TEST(HardwareProfile, AMissingCalibrationFileIsNamedWhenTheRigIsBuilt) {
   HardwareProfile profile =
       parseHardwareProfile(profileJson(1000, "/dev/a", "/dev/b"), QStringLiteral("rig.json"));
@@ -140,6 +155,9 @@ TEST(HardwareProfile, AMissingCalibrationFileIsNamedWhenTheRigIsBuilt) {
 // deadlines, and the worker's watchdog (tested in test_worker) would hold the object for it. Here
 // the devices and the controller are under test, so a hold must come from them alone.
 const QString kTolerantLoop = QStringLiteral("1000000");
+// And the emulated fingertip peers, starved of CPU there, may miss a few frames in a row: a
+// silence of 0.2 s (the profile's default is 10 ms) is still a silent sensor, not a slow one.
+const QString kTolerantSilence = QStringLiteral("0.2");
 
 int runHardware(const QStringList& arguments, std::string& out, std::string& err) {
   std::ostringstream o, e;
@@ -187,7 +205,8 @@ TEST(HardwareCommand, TheControllerRunsOnTheDevicesAndRecordsWhatTheyAnswered) {
   const QString csv = dir.filePath(QStringLiteral("rig.csv"));
   std::string out, err;
   ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
-                         "20", "--deadline-miss-limit", kTolerantLoop},
+                         "20", "--deadline-miss-limit", kTolerantLoop, "--sensor-silence-limit",
+                         kTolerantSilence},
                         out, err),
             0)
       << err << out;
@@ -225,7 +244,8 @@ TEST(HardwareCommand, ALostGripperIsASafeHoldThatKeepsTheGrip) {
   const QString csv = dir.filePath(QStringLiteral("rig.csv"));
   std::string out, err;
   ASSERT_EQ(runHardware({"--hardware", profile, "--record", csv, "--connect-timeout", "20",
-                         "--deadline-miss-limit", kTolerantLoop},
+                         "--deadline-miss-limit", kTolerantLoop, "--sensor-silence-limit",
+                         kTolerantSilence},
                         out, err),
             0)
       << err << out;
@@ -362,7 +382,8 @@ TEST(HardwareRig, AWholeR2hHandoverOnDevicesDrivenByTheSimulatedWorld) {
   const QString csv = dir.filePath(QStringLiteral("world.csv"));
   std::string out, err;
   ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
-                         "20", "--deadline-miss-limit", kTolerantLoop},
+                         "20", "--deadline-miss-limit", kTolerantLoop, "--sensor-silence-limit",
+                         kTolerantSilence},
                         out, err),
             0)
       << err << out;
@@ -486,7 +507,8 @@ TEST(HardwareRig, AnH2rRigServosOnItsRecordedCamera) {
 
   const QString csv = dir.filePath(QStringLiteral("h2r.csv"));
   ASSERT_EQ(runHardware({"--headless", "--hardware", profile, "--record", csv, "--connect-timeout",
-                         "20", "--deadline-miss-limit", kTolerantLoop},
+                         "20", "--deadline-miss-limit", kTolerantLoop, "--sensor-silence-limit",
+                         kTolerantSilence},
                         out, err),
             0)
       << err << out;
