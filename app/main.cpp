@@ -196,17 +196,16 @@ int runWindow(int argc, char** argv, const QString& resources, const QString& ta
     handover::ui::MainWindow window(options);
     window.resize(1600, 1000);
     if (!arguments.scenario.isEmpty()) {
-      // A file as given; else one of resources/scenarios/ (the chooser's own, or one in a
-      // folder below it, e.g. robustness/A_mu_minus15.json, opened as a file).
+      // Found as the headless command finds it: a file as given, else one of
+      // resources/scenarios/. The chooser's own are chosen in it; a file elsewhere (also one in a
+      // folder below, e.g. robustness/A_mu_minus15.json) is opened as a file.
       const QDir scenarios(QDir(resources).filePath(QStringLiteral("scenarios")));
-      const QString shipped = scenarios.filePath(arguments.scenario);
+      const QFileInfo found(handover::app::resolveScenario(arguments.scenario, resources));
       bool ok = false;
-      if (QFileInfo::exists(arguments.scenario)) {
-        ok = window.openScenarioFile(arguments.scenario);
-      } else if (QFileInfo(shipped).absolutePath() == scenarios.absolutePath()) {
-        ok = window.selectShippedScenario(QFileInfo(shipped).fileName());
-      } else if (QFileInfo::exists(shipped)) {
-        ok = window.openScenarioFile(shipped);
+      if (found.exists() && found.absolutePath() == scenarios.absolutePath()) {
+        ok = window.selectShippedScenario(found.fileName());
+      } else if (found.exists()) {
+        ok = window.openScenarioFile(found.filePath());
       }
       if (!ok) {
         const QString reason = window.bannerText().isEmpty()

@@ -514,7 +514,7 @@ std::vector<MetricValue> RunMetrics::metrics() const {
       out.push_back({r + "worst_grip_deficit_N", robot->worstGripDeficit});
       out.push_back({r + "slide_outside_release_m", robot->slideOutsideRelease});
       out.push_back({r + "turn_outside_release_rad", robot->turnOutsideRelease});
-      if (robot == &s.receiver && s.phase != HandoverPhase::R2H) {
+      if (robot == &s.receiver) {  // a robot receiver: H2R and R2R
         out.push_back({r + "turn_after_release_rad", robot->turnAfterRelease});
         out.push_back({r + "slide_after_release_m", robot->slideAfterRelease});
       }
